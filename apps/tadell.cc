@@ -1,0 +1,126 @@
+// tadell: the command line. Argument parsing only; the work is in lib/.
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "config/loader.h"
+#include "core/check.h"
+#include "core/version.h"
+#include "domains/domain.h"
+#include "experiment/config.h"
+#include "experiment/runner.h"
+#include "experiment/simulate.h"
+#include "learners/learner.h"
+#include "pg/estimators.h"
+
+namespace {
+
+constexpr int kInputErrorStatus = 2;
+
+template <class R>
+void PrintRegistry(const std::string& title, const R& registry) {
+  std::printf("%s:\n", title.c_str());
+  for (const auto& e : registry.entries()) std::printf("  %-12s %s\n", e.name.c_str(), e.summary.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("tadell"));
+  spdlog::set_pattern("[%H:%M:%S] %v");
+
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+
+  CLI::App app{"tadell: task-descriptor lifelong learning (TaDeLL, IJCAI 2016) experiments"};
+  app.require_subcommand(0, 1);
+  bool show_version = false;
+  app.add_flag("--version", show_version, "print version and git revision");
+
+  std::string config_file, out_dir;
+  std::vector<std::string> overrides;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  auto* run = app.add_subcommand("run", "run every method and experiment of a config");
+  run->add_option("config", config_file, "experiment YAML file")->required();
+  run->add_option("overrides", overrides, "key.path=value overrides (e.g. trials=2)");
+  run->add_option("--out", out_dir, "results directory (default results/<name>/)");
+  run->add_option("--threads", threads, "worker threads (results do not depend on it)")
+      ->check(CLI::PositiveNumber);
+
+  auto* validate = app.add_subcommand("validate", "check a config and print it resolved");
+  validate->add_option("config", config_file, "experiment YAML file")->required();
+  validate->add_option("overrides", overrides, "key.path=value overrides");
+
+  app.add_subcommand("list", "list registered domains, base learners, methods, experiments");
+
+  tadell::SimulateRequest sim;
+  auto* simulate = app.add_subcommand("simulate", "one trajectory as CSV on stdout");
+  simulate->add_option("--domain", sim.domain, "domain name")->required();
+  simulate->add_option("--task", sim.task, "task parameters, name=value,...")->required();
+  simulate->add_option("--x0", sim.x0, "start state, comma-separated")->required();
+  auto* theta_opt = simulate->add_option("--theta", sim.theta, "policy gains, action-major, comma-separated");
+  auto* actions_opt = simulate->add_option("--actions", sim.actions_file, "file of actions, one row per step");
+  theta_opt->excludes(actions_opt);
+  simulate->add_option("--sigma", sim.sigma, "policy noise std (default 0: deterministic)");
+  simulate->add_option("--steps", sim.steps, "steps (default 100 with --theta, all rows with --actions)");
+  simulate->add_option("--seed", sim.seed, "seed of the policy noise");
+  simulate->add_option("--action-cost", sim.action_cost, "c_u of the reward (default 0.1)");
+  simulate->add_option("--fail-reward", sim.fail_reward, "r_fail (default -10)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kInputErrorStatus;
+  }
+
+  try {
+    if (show_version) {
+      std::printf("tadell %s (git %s, %s build, %s)\n", tadell::Version().c_str(),
+                  tadell::GitRevision().c_str(), tadell::BuildType().c_str(), tadell::Compiler().c_str());
+      return 0;
+    }
+    if (*run) {
+      const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
+      tadell::RunOptions options;
+      options.out_dir = out_dir.empty() ? "results/" + config.name : out_dir;
+      options.threads = threads;
+      options.command_line = command_line;
+      spdlog::info("running {} ({} trials, domain {}) into {}", config.name, config.trials,
+                   config.domain.name, options.out_dir);
+      tadell::RunExperiment(config, options);
+      spdlog::info("done: {}", options.out_dir);
+      return 0;
+    }
+    if (*validate) {
+      const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
+      std::cout << tadell::ResolvedYaml(config);
+      return 0;
+    }
+    if (app.got_subcommand("list")) {
+      PrintRegistry("domains", tadell::Domains());
+      PrintRegistry("base learners", tadell::BaseLearners());
+      PrintRegistry("methods", tadell::Methods());
+      std::printf("experiments:\n");
+      for (const auto& e : tadell::ExperimentDescriptions())
+        std::printf("  %-12s %s\n", e.first.c_str(), e.second.c_str());
+      return 0;
+    }
+    if (*simulate) {
+      std::cout << tadell::SimulateCsv(sim);
+      return 0;
+    }
+    std::cout << app.help();
+    return 0;
+  } catch (const tadell::InputError& e) {
+    std::fprintf(stderr, "tadell: error: %s\n", e.what());
+    return kInputErrorStatus;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tadell: failed: %s\n", e.what());
+    return 1;
+  }
+}

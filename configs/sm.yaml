@@ -1,0 +1,17 @@
+# Spring-mass-damper (SPEC section 2), the paper's protocol at full scale.
+name: sm
+seed: 1
+trials: 7
+domain:
+  name: sm
+  horizon: 100
+tasks: {train: 40, tune: 20, test: 40}
+pg:
+  learner: enac
+  sigma: 0.5
+  learning_rate: 0.5
+  trajectories: 20
+session_iterations: 30
+evaluation: {iterations: 30, episodes: 20}
+methods: [pg]
+experiments: [learning]

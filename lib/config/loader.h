@@ -1,0 +1,263 @@
+// The YAML side of the options structs (schema.h): reading with errors that
+// name file, line, column and key; command-line overrides `a.b=value`; and
+// the resolved config (defaults filled in) written back as YAML.
+#pragma once
+
+#include <charconv>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "config/schema.h"
+#include "core/check.h"
+#include "core/format.h"
+
+namespace tadell::config {
+
+// Every problem found in a config, one per line; the CLI exits with status 2.
+class ConfigError : public InputError {
+ public:
+  explicit ConfigError(const std::vector<std::string>& errors);
+  const std::vector<std::string>& errors() const { return errors_; }
+
+ private:
+  std::vector<std::string> errors_;
+};
+
+// Where keys came from and what went wrong, shared by the whole load.
+class Context {
+ public:
+  explicit Context(std::string file) : file_(std::move(file)) {}
+
+  // "file:line:column" of a key, or the command-line override that set it.
+  std::string Where(const std::string& path) const;
+  void Error(const std::string& path, const std::string& message);
+  void ErrorAtMark(const YAML::Mark& mark, const std::string& message);
+  void ThrowIfErrors() const;
+  bool HasErrors() const { return !errors_.empty(); }
+
+  void RecordMark(const std::string& path, const YAML::Mark& mark) { marks_[path] = mark; }
+  void RecordOverride(const std::string& path, const std::string& text) { overrides_[path] = text; }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  std::map<std::string, YAML::Mark> marks_;
+  std::map<std::string, std::string> overrides_;
+  std::vector<std::string> errors_;
+};
+
+// The closest of `candidates` to `word` by edit distance, or "" if none is close.
+std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates);
+
+namespace internal {
+
+std::string Describe(const YAML::Node& node);  // for "got ..." in messages
+bool ParseScalar(const YAML::Node& n, bool* out);
+bool ParseScalar(const YAML::Node& n, int* out);
+bool ParseScalar(const YAML::Node& n, std::uint64_t* out);
+bool ParseScalar(const YAML::Node& n, double* out);
+bool ParseScalar(const YAML::Node& n, std::string* out);
+
+template <class T>
+constexpr const char* TypeName() {
+  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  else if constexpr (std::is_same_v<T, int>) return "an integer";
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return "a non-negative integer";
+  else if constexpr (std::is_same_v<T, double>) return "a number";
+  else if constexpr (std::is_same_v<T, std::string>) return "a string";
+  else return "a value";
+}
+
+inline std::string Join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+}  // namespace internal
+
+// Reads one YAML mapping into an options struct.
+class Reader {
+ public:
+  Reader(const YAML::Node& node, std::string prefix, Context& ctx)
+      : node_(node), prefix_(std::move(prefix)), ctx_(ctx) {}
+
+  template <Visitable T>
+  static void Read(const YAML::Node& node, const std::string& prefix, Context& ctx, T& value) {
+    if (node && !node.IsNull() && !node.IsMap()) {
+      ctx.Error(prefix, "'" + prefix + "' must be a mapping of keys, got " + internal::Describe(node));
+      return;
+    }
+    Reader r(node, prefix, ctx);
+    value.Visit(r);
+    r.CheckUnknownKeys();
+  }
+
+  // A nested options struct.
+  template <Visitable T>
+  void operator()(const char* key, T& value, const char* /*doc*/) {
+    const YAML::Node child = Child(key);
+    if (!child) return;
+    Read(child, internal::Join(prefix_, key), ctx_, value);
+  }
+
+  // A scalar with a numeric range.
+  template <class T>
+    requires(std::is_arithmetic_v<T>)
+  void operator()(const char* key, T& value, const char* /*doc*/, const Range& range) {
+    const YAML::Node child = Child(key);
+    if (!child) return;
+    const std::string path = internal::Join(prefix_, key);
+    T parsed{};
+    if (!ScalarOrError(child, path, &parsed)) return;
+    if (!range.Contains(static_cast<double>(parsed))) {
+      ctx_.Error(path, "'" + path + "' must be " + range.Describe() + ", got " + child.Scalar());
+      return;
+    }
+    value = parsed;
+  }
+
+  void operator()(const char* key, bool& value, const char* /*doc*/) {
+    const YAML::Node child = Child(key);
+    if (!child) return;
+    bool parsed = false;
+    if (ScalarOrError(child, internal::Join(prefix_, key), &parsed)) value = parsed;
+  }
+
+  void operator()(const char* key, std::string& value, const char* /*doc*/, const OneOf& allowed) {
+    const YAML::Node child = Child(key);
+    if (!child) return;
+    const std::string path = internal::Join(prefix_, key);
+    std::string parsed;
+    if (!ScalarOrError(child, path, &parsed)) return;
+    if (!allowed.Contains(parsed)) {
+      std::string msg = "'" + path + "' is '" + parsed + "'; allowed: " + allowed.Describe();
+      const std::string near = ClosestMatch(parsed, allowed.values);
+      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+      ctx_.Error(path, msg);
+      return;
+    }
+    value = parsed;
+  }
+
+  void operator()(const char* key, std::string& value, const char* /*doc*/, const AnyString&) {
+    const YAML::Node child = Child(key);
+    if (!child) return;
+    std::string parsed;
+    if (ScalarOrError(child, internal::Join(prefix_, key), &parsed)) value = parsed;
+  }
+
+  // A list of numbers, each in `range`.
+  void operator()(const char* key, std::vector<double>& value, const char* doc, const Range& range);
+  // A list of [lo, hi] pairs.
+  void operator()(const char* key, std::vector<std::vector<double>>& value, const char* doc,
+                  const Range& range);
+  // A list of names, each allowed.
+  void operator()(const char* key, std::vector<std::string>& value, const char* doc,
+                  const EachOneOf& allowed);
+
+ private:
+  YAML::Node Child(const char* key);
+  template <class T>
+  bool ScalarOrError(const YAML::Node& n, const std::string& path, T* out) {
+    if (!n.IsScalar() || !internal::ParseScalar(n, out)) {
+      ctx_.Error(path, "'" + path + "' must be " + internal::TypeName<T>() + ", got " +
+                           internal::Describe(n));
+      return false;
+    }
+    return true;
+  }
+  void CheckUnknownKeys();
+
+  YAML::Node node_;
+  std::string prefix_;
+  Context& ctx_;
+  std::vector<std::string> visited_;
+};
+
+// Writes an options struct as YAML (every field, defaults included), each
+// key preceded by its documentation as a comment when `comments` is set.
+class Writer {
+ public:
+  Writer(YAML::Emitter& out, bool comments) : out_(out), comments_(comments) {}
+
+  template <Visitable T>
+  void operator()(const char* key, T& value, const char* doc) {
+    out_ << YAML::Key << key << YAML::Value;
+    Comment(doc);
+    out_ << YAML::BeginMap;
+    value.Visit(*this);
+    out_ << YAML::EndMap;
+  }
+  template <class T, class C>
+  void operator()(const char* key, T& value, const char* doc, const C&) {
+    out_ << YAML::Key << key << YAML::Value;
+    Emit(value);
+    Comment(doc);
+  }
+  void operator()(const char* key, bool& value, const char* doc) {
+    out_ << YAML::Key << key << YAML::Value << (value ? "true" : "false");
+    Comment(doc);
+  }
+
+ private:
+  void Comment(const char* doc) {
+    if (comments_ && doc && *doc) out_ << YAML::Comment(doc);
+  }
+  void Emit(double v) { out_ << FormatDouble(v); }
+  void Emit(int v) { out_ << v; }
+  void Emit(std::uint64_t v) { out_ << v; }
+  void Emit(const std::string& v) { out_ << YAML::DoubleQuoted << v; }
+  void Emit(const std::vector<double>& v) {
+    out_ << YAML::Flow << YAML::BeginSeq;
+    for (double x : v) out_ << FormatDouble(x);
+    out_ << YAML::EndSeq;
+  }
+  void Emit(const std::vector<std::string>& v) {
+    out_ << YAML::Flow << YAML::BeginSeq;
+    for (const auto& x : v) out_ << x;
+    out_ << YAML::EndSeq;
+  }
+  void Emit(const std::vector<std::vector<double>>& v) {
+    out_ << YAML::Flow << YAML::BeginSeq;
+    for (const auto& row : v) Emit(row);
+    out_ << YAML::EndSeq;
+  }
+
+  YAML::Emitter& out_;
+  bool comments_;
+};
+
+// Parses `file`, applies the overrides ("a.b=value", value parsed as YAML),
+// and returns the root node; syntax errors and malformed overrides go to ctx.
+YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& overrides,
+                    Context& ctx);
+
+// Reads `file` with `overrides` into `options`; throws ConfigError listing
+// every problem. `validate(options, ctx)` adds cross-field checks.
+template <Visitable T, class Validate>
+void Load(const std::string& file, const std::vector<std::string>& overrides, T& options,
+          Validate&& validate) {
+  Context ctx(file);
+  const YAML::Node root = LoadYaml(file, overrides, ctx);
+  ctx.ThrowIfErrors();
+  Reader::Read(root, "", ctx, options);
+  if (!ctx.HasErrors()) validate(options, ctx);
+  ctx.ThrowIfErrors();
+}
+
+// The resolved config as YAML text.
+template <Visitable T>
+std::string ToYaml(T& options, bool comments) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  Writer w(out, comments);
+  options.Visit(w);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace tadell::config

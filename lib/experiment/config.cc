@@ -1,0 +1,70 @@
+#include "experiment/config.h"
+
+#include "config/loader.h"
+#include "learners/learner.h"
+
+namespace tadell {
+
+std::vector<std::pair<std::string, std::string>> ExperimentDescriptions() {
+  return {{"learning", "learning curves on the training tasks after the lifelong phase (Figure 1)"}};
+}
+
+std::vector<std::string> ExperimentNames() {
+  std::vector<std::string> names;
+  for (const auto& e : ExperimentDescriptions()) names.push_back(e.first);
+  return names;
+}
+
+std::vector<Interval> ExperimentConfig::StartBox() const {
+  if (domain.start_box.empty()) return GetDomain(domain.name).spec().start_box;
+  std::vector<Interval> box;
+  for (const auto& row : domain.start_box) box.push_back({row[0], row[1]});
+  return box;
+}
+
+RolloutOptions ExperimentConfig::Rollout() const {
+  RolloutOptions o;
+  o.horizon = domain.horizon;
+  o.sigma = pg.sigma;
+  o.gamma = pg.gamma;
+  o.start_noise = domain.start_noise;
+  o.reward.action_cost = domain.action_cost;
+  o.reward.fail_reward = domain.fail_reward;
+  if (domain.start == "box") o.start_box = StartBox();
+  return o;
+}
+
+namespace {
+
+void Validate(const ExperimentConfig& c, config::Context& ctx) {
+  const DomainSpec& spec = GetDomain(c.domain.name).spec();
+  if (!c.pg.theta_init.empty() && static_cast<int>(c.pg.theta_init.size()) != spec.policy_dim())
+    ctx.Error("pg.theta_init", "'pg.theta_init' has " + std::to_string(c.pg.theta_init.size()) +
+                                   " entries; domain '" + spec.name + "' needs d = ds * da = " +
+                                   std::to_string(spec.policy_dim()) + " (or [] for zeros)");
+  if (!c.domain.start_box.empty() &&
+      static_cast<int>(c.domain.start_box.size()) != spec.state_dim())
+    ctx.Error("domain.start_box", "'domain.start_box' has " +
+                                      std::to_string(c.domain.start_box.size()) +
+                                      " rows; domain '" + spec.name + "' has " +
+                                      std::to_string(spec.state_dim()) + " state coordinates");
+  if (c.methods.empty()) ctx.Error("methods", "'methods' must name at least one method");
+  if (c.name.empty() || c.name.find('/') != std::string::npos)
+    ctx.Error("name", "'name' must be a non-empty name without '/'");
+}
+
+}  // namespace
+
+ExperimentConfig LoadExperimentConfig(const std::string& file,
+                                      const std::vector<std::string>& overrides) {
+  ExperimentConfig c;
+  config::Load(file, overrides, c, Validate);
+  return c;
+}
+
+std::string ResolvedYaml(const ExperimentConfig& config) {
+  ExperimentConfig copy = config;
+  return config::ToYaml(copy, /*comments=*/true);
+}
+
+}  // namespace tadell

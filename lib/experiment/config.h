@@ -1,0 +1,112 @@
+// The experiment config: what a YAML file under configs/ holds. Every key
+// has a default here; `tadell validate` prints the resolved config.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "config/schema.h"
+#include "domains/domain.h"
+#include "learners/learner.h"
+#include "pg/policy_gradient.h"
+
+namespace tadell {
+
+struct DomainOptions {
+  std::string name = "sm";
+  int horizon = 100;            // steps per episode (H)
+  double action_cost = 0.1;     // c_u in r = -||x'|| - c_u ||a||
+  double fail_reward = -10.0;   // r_fail, for the failing step and every later one
+  std::string start = "per_task";  // per_task: x0 + noise; box: a fresh draw from the box
+  double start_noise = 0.01;    // std of the per-episode perturbation of x0
+  std::vector<std::vector<double>> start_box;  // [[lo, hi], ...]; [] = the domain's box
+
+  template <class V>
+  void Visit(V& v) {
+    v("name", name, "domain", config::OneOf{Domains().Names()});
+    v("horizon", horizon, "steps per episode (H)", config::AtLeast(1));
+    v("action_cost", action_cost, "c_u in r = -||x_{h+1}|| - c_u ||a_h||", config::NonNegative());
+    v("fail_reward", fail_reward, "reward of the failing step and every later step",
+      config::AnyNumber());
+    v("start", start, "per_task: episodes start at the task's x0 plus noise; box: fresh draw",
+      config::OneOf{{"per_task", "box"}});
+    v("start_noise", start_noise, "std of the per-episode perturbation of x0", config::NonNegative());
+    v("start_box", start_box, "start-state box [[lo, hi], ...] per state; [] = the domain's",
+      config::AnyNumber());
+  }
+};
+
+struct TaskCounts {
+  int train = 40;  // lifelong / multi-task training tasks
+  int tune = 20;   // only for tuning hyper-parameters
+  int test = 40;   // unseen tasks for zero-shot transfer
+
+  template <class V>
+  void Visit(V& v) {
+    v("train", train, "training tasks per trial", config::AtLeast(1));
+    v("tune", tune, "tuning tasks per trial", config::AtLeast(0));
+    v("test", test, "test tasks per trial (zero-shot)", config::AtLeast(0));
+  }
+};
+
+struct EvaluationOptions {
+  int iterations = 30;  // PG iterations of the learning curves (SPEC 5, step 4)
+  int episodes = 20;    // fresh episodes measuring the reward at each iteration
+
+  template <class V>
+  void Visit(V& v) {
+    v("iterations", iterations, "PG iterations of each learning curve", config::AtLeast(0));
+    v("episodes", episodes, "fresh episodes per reward measurement", config::AtLeast(1));
+  }
+};
+
+struct ExperimentConfig {
+  std::string name = "experiment";
+  std::uint64_t seed = 1;
+  int trials = 7;
+  DomainOptions domain;
+  TaskCounts tasks;
+  PgOptions pg;
+  int session_iterations = 30;  // PG iterations per lifelong presentation
+  EvaluationOptions evaluation;
+  std::vector<std::string> methods = {"pg"};
+  std::vector<std::string> experiments = {"learning"};
+
+  template <class V>
+  void Visit(V& v);
+
+  // The domain's start box, or the config's override.
+  std::vector<Interval> StartBox() const;
+  // Rollout settings shared by every PG run of this experiment.
+  RolloutOptions Rollout() const;
+};
+
+// The experiments a config can name, with one line each (`tadell list`).
+std::vector<std::pair<std::string, std::string>> ExperimentDescriptions();
+std::vector<std::string> ExperimentNames();
+
+template <class V>
+void ExperimentConfig::Visit(V& v) {
+  v("name", name, "run name; results go to results/<name>/ by default", config::AnyString{});
+  v("seed", seed, "root random seed", config::NonNegative());
+  v("trials", trials, "independent trials (task draws and schedules)", config::AtLeast(1));
+  v("domain", domain, "the control domain");
+  v("tasks", tasks, "task counts per trial");
+  v("pg", pg, "policy-gradient base learner");
+  v("session_iterations", session_iterations, "PG iterations per lifelong presentation",
+    config::AtLeast(1));
+  v("evaluation", evaluation, "learning-curve evaluation");
+  v("methods", methods, "methods to compare", config::EachOneOf{Methods().Names()});
+  v("experiments", experiments, "experiments to run", config::EachOneOf{ExperimentNames()});
+}
+
+// Reads a config file with overrides and validates it; throws
+// config::ConfigError listing every problem with file, line and key.
+ExperimentConfig LoadExperimentConfig(const std::string& file,
+                                      const std::vector<std::string>& overrides);
+
+// The resolved config as YAML (with the keys' documentation as comments).
+std::string ResolvedYaml(const ExperimentConfig& config);
+
+}  // namespace tadell

@@ -1,0 +1,106 @@
+#include "experiment/protocol.h"
+
+#include "core/check.h"
+#include "core/parallel.h"
+#include "pg/policy_gradient.h"
+
+namespace tadell {
+
+namespace {
+constexpr std::uint64_t kTaskLabel = StreamLabel("task");
+constexpr std::uint64_t kScheduleLabel = StreamLabel("schedule");
+constexpr std::uint64_t kSessionLabel = StreamLabel("session");
+constexpr std::uint64_t kHessianLabel = StreamLabel("hessian");
+constexpr std::uint64_t kLearningLabel = StreamLabel("learning");
+constexpr std::uint64_t kLearningEvalLabel = StreamLabel("learning-eval");
+
+std::uint64_t U(int v) { return static_cast<std::uint64_t>(v); }
+}  // namespace
+
+TrialTasks SampleTrialTasks(const ExperimentConfig& config, int trial) {
+  const DomainSpec& spec = GetDomain(config.domain.name).spec();
+  const std::vector<Interval> box = config.StartBox();
+  TrialTasks tasks;
+  auto draw = [&](Split split, int count, std::vector<Task>& out) {
+    for (int i = 0; i < count; ++i) {
+      Rng rng = Rng::ForStream(config.seed, {U(trial), kTaskLabel, U(static_cast<int>(split)), U(i)});
+      out.push_back(SampleTask(spec, box, rng));
+    }
+  };
+  draw(Split::kTrain, config.tasks.train, tasks.train);
+  draw(Split::kTune, config.tasks.tune, tasks.tune);
+  draw(Split::kTest, config.tasks.test, tasks.test);
+  return tasks;
+}
+
+std::vector<int> LifelongSchedule(std::uint64_t seed, int trial, int n) {
+  TADELL_CHECK_GT(n, 0);
+  Rng rng = Rng::ForStream(seed, {U(trial), kScheduleLabel});
+  std::vector<int> schedule;
+  std::vector<bool> seen(static_cast<std::size_t>(n), false);
+  int unseen = n;
+  while (unseen > 0) {
+    const int t = static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(n)));
+    schedule.push_back(t);
+    if (!seen[t]) {
+      seen[t] = true;
+      --unseen;
+    }
+  }
+  return schedule;
+}
+
+std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
+                                      const std::vector<Task>& train,
+                                      const std::vector<int>& schedule, int threads,
+                                      const std::function<void(std::uint64_t)>& progress) {
+  const Domain& domain = GetDomain(config.domain.name);
+  const RolloutOptions rollout = config.Rollout();
+  const Eigen::VectorXd theta_init = config.pg.ThetaInit(domain.spec().policy_dim());
+  std::vector<Presentation> stream(schedule.size());
+  std::vector<std::vector<int>> by_task(train.size());
+  for (std::size_t p = 0; p < schedule.size(); ++p) by_task[schedule[p]].push_back(static_cast<int>(p));
+
+  ParallelFor(train.size(), threads, [&](std::size_t t) {
+    const PolicyGradient pg(domain, train[t], config.pg, rollout);
+    Eigen::VectorXd alpha = theta_init;  // SPEC 5.3: a new task starts at theta_init
+    int visit = 0;
+    for (int p : by_task[t]) {
+      Presentation& out = stream[p];
+      out.task = static_cast<int>(t);
+      out.visit = visit++;
+      // Alg. 1 line 8: the session's trajectories come from pi_alpha(t).
+      for (int i = 0; i < config.session_iterations; ++i) {
+        Rng rng = Rng::ForStream(config.seed, {U(trial), kSessionLabel, U(p), U(i)});
+        const double r = pg.Iterate(alpha, rng);
+        if (i == 0) out.reward_first = r;
+        out.reward_last = r;
+      }
+      Rng hessian_rng = Rng::ForStream(config.seed, {U(trial), kHessianLabel, U(p)});
+      out.alpha = alpha;
+      out.gamma = pg.Hessian(alpha, hessian_rng);
+      if (progress) progress(static_cast<std::uint64_t>(config.session_iterations) + 1);
+    }
+  });
+  return stream;
+}
+
+std::vector<double> LearningCurve(const ExperimentConfig& config, int trial, int task_index,
+                                  const Task& task, Eigen::VectorXd theta,
+                                  const std::function<void(std::uint64_t)>& progress) {
+  const Domain& domain = GetDomain(config.domain.name);
+  const PolicyGradient pg(domain, task, config.pg, config.Rollout());
+  std::vector<double> curve;
+  curve.reserve(static_cast<std::size_t>(config.evaluation.iterations) + 1);
+  for (int i = 0;; ++i) {
+    Rng eval_rng = Rng::ForStream(config.seed, {U(trial), kLearningEvalLabel, U(task_index), U(i)});
+    curve.push_back(pg.Evaluate(theta, config.evaluation.episodes, eval_rng));
+    if (progress) progress(1);
+    if (i == config.evaluation.iterations) break;
+    Rng rng = Rng::ForStream(config.seed, {U(trial), kLearningLabel, U(task_index), U(i)});
+    pg.Iterate(theta, rng);
+  }
+  return curve;
+}
+
+}  // namespace tadell

@@ -1,0 +1,73 @@
+// The experiment protocol of SPEC section 5, steps 1-4: task sets, the
+// lifelong schedule, the sessions producing the per-trial stream of
+// (task, alpha, Gamma), and the learning-curve evaluation.
+//
+// Random streams (root = config seed), one per stochastic unit, so results
+// never depend on thread count or order:
+//   task i of split s:             {trial, "task", s, i}
+//   schedule:                      {trial, "schedule"}
+//   session p, PG iteration i:     {trial, "session", p, i}
+//   session p, Hessian episodes:   {trial, "hessian", p}
+//   learning curve, task t, iter i: training {trial, "learning", t, i},
+//                                   measurement {trial, "learning-eval", t, i}
+// Streams never include the method, so every method sees the same random
+// numbers for the same experience (common random numbers, SPEC section 4).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "domains/domain.h"
+#include "experiment/config.h"
+
+namespace tadell {
+
+enum class Split { kTrain = 0, kTune = 1, kTest = 2 };
+inline constexpr std::array<const char*, 3> kSplitNames = {"train", "tune", "test"};
+
+struct TrialTasks {
+  std::vector<Task> train, tune, test;
+  const std::vector<Task>& Get(Split s) const {
+    return s == Split::kTrain ? train : s == Split::kTune ? tune : test;
+  }
+};
+
+// Step 1: the trial's task sets.
+TrialTasks SampleTrialTasks(const ExperimentConfig& config, int trial);
+
+// Step 2: uniform draws with repetition over n tasks, stopping once every
+// task has been seen at least once.
+std::vector<int> LifelongSchedule(std::uint64_t seed, int trial, int n);
+
+// One presentation of the lifelong stream (step 3).
+struct Presentation {
+  int task = 0;
+  int visit = 0;                 // 0 on the task's first presentation
+  Eigen::VectorXd alpha;         // alpha(t) after the session
+  Eigen::MatrixXd gamma;         // Gamma(t) at that alpha
+  double reward_first = 0;       // mean per-step reward of the session's first batch
+  double reward_last = 0;        // ... and of its last batch
+};
+
+// Step 3: runs every session of a trial. Sessions of different tasks are
+// independent, so tasks run in parallel; each session starts from its
+// task's previous alpha (theta_init on the first visit). `progress` is told
+// of every PG iteration done.
+std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
+                                      const std::vector<Task>& train,
+                                      const std::vector<int>& schedule, int threads,
+                                      const std::function<void(std::uint64_t)>& progress);
+
+// Step 4: the learning curve of one task from `theta`: the mean per-step
+// reward on evaluation.episodes fresh episodes at iterations 0..iterations,
+// with a PG iteration between measurements.
+std::vector<double> LearningCurve(const ExperimentConfig& config, int trial, int task_index,
+                                  const Task& task, Eigen::VectorXd theta,
+                                  const std::function<void(std::uint64_t)>& progress);
+
+}  // namespace tadell

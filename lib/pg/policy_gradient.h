@@ -1,0 +1,77 @@
+// One policy-gradient learner on one task (SPEC section 3): sample N
+// episodes at theta, estimate a direction, theta <- theta + eta * step.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "config/schema.h"
+#include "domains/domain.h"
+#include "pg/estimators.h"
+
+namespace tadell {
+
+struct PgOptions {
+  std::string learner = "enac";   // registered base learner
+  double sigma = 0.5;             // policy noise standard deviation
+  double learning_rate = 0.5;     // eta
+  bool normalize_step = true;     // scale the step to unit length before eta
+  int trajectories = 20;          // episodes per iteration (N)
+  double gamma = 0.99;            // discount inside the estimators
+  std::vector<double> theta_init; // initial policy, empty = zeros (shared by every method)
+  std::string hessian = "full";   // full | diagonal
+  double hessian_ridge = 1e-6;    // relative ridge on Gamma
+
+  template <class V>
+  void Visit(V& v) {
+    v("learner", learner, "base policy-gradient learner", config::OneOf{BaseLearners().Names()});
+    v("sigma", sigma, "policy noise standard deviation (fixed, not learned)", config::Positive());
+    v("learning_rate", learning_rate, "step size eta", config::Positive());
+    v("normalize_step", normalize_step, "scale each step to unit length before eta");
+    v("trajectories", trajectories, "episodes per PG iteration (N)", config::AtLeast(1));
+    v("gamma", gamma, "discount inside the estimators", config::Between(0.0, 1.0));
+    v("theta_init", theta_init, "initial policy for every method, action-major; [] means zeros",
+      config::AnyNumber());
+    v("hessian", hessian, "Hessian Gamma: full matrix or its diagonal",
+      config::OneOf{{"full", "diagonal"}});
+    v("hessian_ridge", hessian_ridge, "ridge added to Gamma, times mean(diag(Gamma))",
+      config::NonNegative());
+  }
+
+  HessianOptions Hessian() const { return {hessian == "diagonal", hessian_ridge}; }
+  Eigen::VectorXd ThetaInit(int d) const;  // zeros when theta_init is empty
+};
+
+// The random stream of the rollouts of one iteration.
+using IterationStream = std::function<Rng(int iteration)>;
+
+class PolicyGradient {
+ public:
+  PolicyGradient(const Domain& domain, const Task& task, const PgOptions& pg,
+                 const RolloutOptions& rollout);
+
+  // One iteration: N episodes at theta from `rng`, then the step.
+  // Returns the batch's mean per-step reward (before the step).
+  double Iterate(Eigen::VectorXd& theta, Rng& rng) const;
+
+  // `iterations` iterations, the i-th drawing from stream(i).
+  void Run(Eigen::VectorXd& theta, int iterations, const IterationStream& stream) const;
+
+  // Gamma from N fresh episodes at theta (SPEC section 3).
+  Eigen::MatrixXd Hessian(const Eigen::VectorXd& theta, Rng& rng) const;
+
+  // Mean per-step reward of `episodes` episodes at theta (no score).
+  double Evaluate(const Eigen::VectorXd& theta, int episodes, Rng& rng) const;
+
+ private:
+  const Domain& domain_;
+  const Task& task_;
+  PgOptions pg_;
+  RolloutOptions rollout_;
+  GradientEstimator estimator_;
+};
+
+}  // namespace tadell
