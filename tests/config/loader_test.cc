@@ -1,0 +1,586 @@
+// The YAML loader (lib/config/loader.h) on small options structs defined
+// here, whose error messages can be checked exactly, and on the real
+// ExperimentConfig. The positions are those of the files each test writes,
+// so every line:column below can be counted by eye.
+#include "config/loader.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/files.h"
+#include "experiment/config.h"
+
+namespace tadell::config {
+namespace {
+
+namespace fs = std::filesystem;
+
+// gmock is not linked into tadell_tests, so substring checks are spelled out;
+// the message shows the whole text on failure.
+::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << part << "' not in:\n" << text;
+}
+::testing::AssertionResult StartsWith(const std::string& text, const std::string& prefix) {
+  if (text.starts_with(prefix)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << prefix << "' does not start:\n" << text;
+}
+
+struct Inner {
+  double rate = 0.5;
+  int count = 3;
+
+  template <class V>
+  void Visit(V& v) {
+    v("rate", rate, "a rate", Positive());
+    v("count", count, "a count", AtLeast(1));
+  }
+};
+
+struct Outer {
+  int trials = 1;
+  std::string mode = "fast";
+  bool flag = false;
+  std::vector<double> weights;
+  Inner inner;
+
+  template <class V>
+  void Visit(V& v) {
+    v("trials", trials, "trials", AtLeast(1));
+    v("mode", mode, "mode", OneOf{{"fast", "slow"}});
+    v("flag", flag, "a flag");
+    v("weights", weights, "weights", Between(-1.0, 1.0));
+    v("inner", inner, "nested options");
+  }
+};
+
+void NoValidation(const Outer&, Context&) {}
+
+// A fresh directory per test (tests may run in parallel under ctest).
+class LoaderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static std::atomic<int> counter{0};
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("tadell_loader_" + std::string(info->name()) + "_" + std::to_string(::getpid()) +
+            "_" + std::to_string(counter++));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string Write(const std::string& name, const std::string& content) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << content;
+    return path;
+  }
+
+  // The errors of loading `file`; empty when it loads.
+  static std::vector<std::string> OuterErrors(const std::string& file,
+                                              const std::vector<std::string>& overrides = {}) {
+    Outer o;
+    try {
+      Load(file, overrides, o, NoValidation);
+    } catch (const ConfigError& e) {
+      return e.errors();
+    }
+    return {};
+  }
+  static std::vector<std::string> ExperimentErrors(
+      const std::string& file, const std::vector<std::string>& overrides = {}) {
+    try {
+      LoadExperimentConfig(file, overrides);
+    } catch (const ConfigError& e) {
+      return e.errors();
+    }
+    return {};
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(LoaderTest, EmptyFileGivesValidExperimentDefaults) {
+  const std::string file = Write("empty.yaml", "");
+  ExperimentConfig loaded;
+  ASSERT_NO_THROW(loaded = LoadExperimentConfig(file, {}));
+  ExperimentConfig defaults;
+  EXPECT_EQ(ToYaml(loaded, false), ToYaml(defaults, false));
+  EXPECT_EQ(loaded.trials, 7);
+  EXPECT_EQ(loaded.domain.name, "sm");
+  EXPECT_EQ(loaded.pg.learner, "enac");
+}
+
+TEST_F(LoaderTest, CommentOnlyFileGivesDefaults) {
+  const std::string file = Write("comment.yaml", "# nothing set\n");
+  Outer o;
+  ASSERT_NO_THROW(Load(file, {}, o, NoValidation));
+  EXPECT_EQ(o.trials, 1);
+  EXPECT_EQ(o.inner.count, 3);
+}
+
+TEST_F(LoaderTest, ReadsEveryKind) {
+  const std::string file = Write("ok.yaml",
+                                 "trials: 4\n"
+                                 "mode: slow\n"
+                                 "flag: true\n"
+                                 "weights: [0.25, -1, 1]\n"
+                                 "inner: {rate: 2.5, count: 9}\n");
+  Outer o;
+  ASSERT_NO_THROW(Load(file, {}, o, NoValidation));
+  EXPECT_EQ(o.trials, 4);
+  EXPECT_EQ(o.mode, "slow");
+  EXPECT_TRUE(o.flag);
+  EXPECT_EQ(o.weights, (std::vector<double>{0.25, -1, 1}));
+  EXPECT_EQ(o.inner.rate, 2.5);
+  EXPECT_EQ(o.inner.count, 9);
+}
+
+TEST_F(LoaderTest, UnknownNestedKeyNamesPositionKeyAllowedAndSuggestion) {
+  const std::string file = Write("unknown.yaml",
+                                 "trials: 2\n"
+                                 "inner:\n"
+                                 "  rate: 0.1\n"
+                                 "  cuont: 4\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file +
+                           ":4:3: unknown key 'inner.cuont' (did you mean 'inner.count'?); "
+                           "allowed keys in 'inner': rate, count");
+}
+
+TEST_F(LoaderTest, UnknownTopLevelKeyListsTopLevelKeys) {
+  const std::string top = Write("top.yaml", "trials: 2\nmdoe: fast\n");
+  const auto top_errors = OuterErrors(top);
+  ASSERT_EQ(top_errors.size(), 1u);
+  EXPECT_EQ(top_errors[0], top +
+                               ":2:1: unknown key 'mdoe' (did you mean 'mode'?); allowed "
+                               "top-level keys: trials, mode, flag, weights, inner");
+}
+
+TEST_F(LoaderTest, UnknownKeyFarFromEveryNameHasNoSuggestion) {
+  const std::string file = Write("unknown.yaml", "zzzzzzzz: 1\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0], ":1:1: unknown key 'zzzzzzzz'"));
+  EXPECT_FALSE(Contains(errors[0], "did you mean"));
+}
+
+TEST_F(LoaderTest, UnknownExperimentKeyListsRealKeys) {
+  const std::string file = Write("exp.yaml",
+                                 "name: x\n"
+                                 "pg:\n"
+                                 "  sigma: 0.5\n"
+                                 "  lerning_rate: 0.3\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0], file + ":4:3: unknown key 'pg.lerning_rate'"));
+  EXPECT_TRUE(Contains(errors[0], "did you mean 'pg.learning_rate'?"));
+  EXPECT_TRUE(Contains(errors[0], "allowed keys in 'pg': learner, sigma, learning_rate, "
+                                   "normalize_step, trajectories, gamma, theta_init, hessian, "
+                                   "hessian_ridge"));
+}
+
+TEST_F(LoaderTest, StringWhereIntegerExpected) {
+  const std::string file = Write("type.yaml", "mode: fast\ntrials: two\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":2:1: 'trials' must be an integer, got 'two'");
+}
+
+TEST_F(LoaderTest, FractionWhereIntegerExpected) {
+  const std::string file = Write("type.yaml", "trials: 2.5\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":1:1: 'trials' must be an integer, got '2.5'");
+}
+
+TEST_F(LoaderTest, ListWhereNumberExpected) {
+  const std::string file = Write("type.yaml", "inner:\n  rate: [1, 2]\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":2:3: 'inner.rate' must be a number, got a list");
+}
+
+TEST_F(LoaderTest, MappingWhereScalarExpected) {
+  const std::string file = Write("type.yaml", "trials:\n  a: 1\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":1:1: 'trials' must be an integer, got a mapping");
+}
+
+TEST_F(LoaderTest, ScalarWhereMappingExpected) {
+  const std::string file = Write("type.yaml", "trials: 1\ninner: 3\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":2:1: 'inner' must be a mapping of keys, got '3'");
+}
+
+TEST_F(LoaderTest, OtherWrongTypes) {
+  const std::string file = Write("type.yaml",
+                                 "flag: yes please\n"
+                                 "weights: 0.5\n"
+                                 "mode: [fast]\n"
+                                 "inner: {rate: abc}\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 4u);
+  EXPECT_EQ(errors[0], file + ":3:1: 'mode' must be a string, got a list");
+  EXPECT_EQ(errors[1], file + ":1:1: 'flag' must be true or false, got 'yes please'");
+  EXPECT_EQ(errors[2], file + ":2:1: 'weights' must be a list of numbers, got '0.5'");
+  EXPECT_EQ(errors[3], file + ":4:2: 'inner.rate' must be a number, got 'abc'");
+}
+
+TEST_F(LoaderTest, NonFiniteNumbersAreRejected) {
+  const std::string file = Write("type.yaml", "inner: {rate: nan}\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0], "'inner.rate' must be a number, got 'nan'"));
+}
+
+TEST_F(LoaderTest, NegativeSeedIsNotANonNegativeInteger) {
+  const std::string file = Write("seed.yaml", "seed: -1\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":1:1: 'seed' must be a non-negative integer, got '-1'");
+}
+
+TEST_F(LoaderTest, ZeroTrialsIsOutOfRange) {
+  const std::string file = Write("range.yaml", "name: r\ntrials: 0\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":2:1: 'trials' must be >= 1, got 0");
+}
+
+TEST_F(LoaderTest, NegativeSigmaIsOutOfRange) {
+  const std::string file = Write("range.yaml", "pg:\n  sigma: -0.5\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":2:3: 'pg.sigma' must be > 0, got -0.5");
+}
+
+TEST_F(LoaderTest, ClosedIntervalAndListEntriesNameTheRange) {
+  const std::string file = Write("range.yaml", "pg: {gamma: 1.5}\nweights: [0, 2]\n");
+  const auto gamma = ExperimentErrors(file);
+  // ExperimentConfig has no 'weights': the range error and the unknown key
+  // are both reported.
+  ASSERT_EQ(gamma.size(), 2u);
+  EXPECT_EQ(gamma[0], file + ":1:6: 'pg.gamma' must be in [0, 1], got 1.5");
+  EXPECT_TRUE(Contains(gamma[1], ":2:1: unknown key 'weights'"));
+
+  const std::string outer = Write("weights.yaml", "weights: [0, 2]\n");
+  const auto errors = OuterErrors(outer);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], outer + ":1:1: 'weights' entry 1 must be in [-1, 1], got 2");
+}
+
+TEST_F(LoaderTest, UnknownChoiceListsAllowedValues) {
+  const std::string file = Write("choice.yaml",
+                                 "domain: {name: cartpoel}\n"
+                                 "methods: [pgg]\n"
+                                 "experiments: [learning, learning]\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_TRUE(Contains(errors[0], file + ":1:10: 'domain.name' is 'cartpoel'; allowed: "));
+  EXPECT_TRUE(Contains(errors[0], "sm"));
+  EXPECT_TRUE(Contains(errors[0], "(did you mean 'cartpole'?)"));
+  EXPECT_TRUE(Contains(errors[1], file + ":2:1: 'methods' entry 'pgg' is unknown; allowed: pg"));
+  EXPECT_TRUE(Contains(errors[1], "(did you mean 'pg'?)"));
+  EXPECT_EQ(errors[2], file + ":3:1: 'experiments' lists 'learning' twice");
+}
+
+TEST_F(LoaderTest, SeveralErrorsAreReportedTogether) {
+  const std::string file = Write("many.yaml",
+                                 "trials: 0\n"
+                                 "mode: medium\n"
+                                 "extra: 1\n"
+                                 "inner:\n"
+                                 "  rate: -1\n"
+                                 "  count: x\n");
+  Outer o;
+  try {
+    Load(file, {}, o, NoValidation);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.errors().size(), 5u);
+    EXPECT_EQ(e.errors()[0], file + ":1:1: 'trials' must be >= 1, got 0");
+    EXPECT_EQ(e.errors()[1], file + ":2:1: 'mode' is 'medium'; allowed: fast, slow");
+    EXPECT_EQ(e.errors()[2], file + ":5:3: 'inner.rate' must be > 0, got -1");
+    EXPECT_EQ(e.errors()[3], file + ":6:3: 'inner.count' must be an integer, got 'x'");
+    EXPECT_TRUE(Contains(e.errors()[4], file + ":3:1: unknown key 'extra'"));
+    // what() is what the CLI prints: every error, one per line.
+    const std::string what = e.what();
+    for (const auto& line : e.errors()) EXPECT_TRUE(Contains(what, line));
+    EXPECT_EQ(std::count(what.begin(), what.end(), '\n'), 4);
+  }
+  // Nothing half-read is left behind for a caller that ignores the error.
+  EXPECT_EQ(o.trials, 1);
+}
+
+TEST_F(LoaderTest, OverridesSetScalarsAndNestedKeys) {
+  const std::string file = Write("base.yaml", "name: base\ntrials: 5\npg: {sigma: 0.5}\n");
+  const ExperimentConfig c =
+      LoadExperimentConfig(file, {"trials=2", "pg.learning_rate=0.3", "methods=[pg]"});
+  EXPECT_EQ(c.trials, 2);
+  EXPECT_EQ(c.pg.learning_rate, 0.3);
+  EXPECT_EQ(c.pg.sigma, 0.5);  // siblings in the file are kept
+  EXPECT_EQ(c.methods, std::vector<std::string>{"pg"});
+}
+
+TEST_F(LoaderTest, OverridesCreateMissingMappings) {
+  const std::string file = Write("empty.yaml", "");
+  const ExperimentConfig c =
+      LoadExperimentConfig(file, {"domain.horizon=3", "evaluation.iterations=0"});
+  EXPECT_EQ(c.domain.horizon, 3);
+  EXPECT_EQ(c.domain.name, "sm");  // the rest of the created mapping is defaulted
+  EXPECT_EQ(c.evaluation.iterations, 0);
+}
+
+TEST_F(LoaderTest, LaterOverrideWins) {
+  const std::string file = Write("empty.yaml", "");
+  const ExperimentConfig c = LoadExperimentConfig(file, {"trials=2", "trials=3"});
+  EXPECT_EQ(c.trials, 3);
+}
+
+TEST_F(LoaderTest, OverrideThroughAScalarIsAnError) {
+  const std::string file = Write("base.yaml", "trials: 2\n");
+  const auto through_file = ExperimentErrors(file, {"trials.x=1"});
+  ASSERT_EQ(through_file.size(), 1u);
+  EXPECT_TRUE(Contains(through_file[0], "command-line override 'trials.x=1'"));
+  EXPECT_TRUE(Contains(through_file[0], "'trials' is not a mapping"));
+
+  const auto through_override = ExperimentErrors(file, {"domain=sm", "domain.horizon=3"});
+  ASSERT_EQ(through_override.size(), 1u);
+  EXPECT_TRUE(Contains(through_override[0], "command-line override 'domain.horizon=3'"));
+  EXPECT_TRUE(Contains(through_override[0], "'domain' is not a mapping"));
+}
+
+TEST_F(LoaderTest, ErrorsInOverriddenKeysNameTheOverride) {
+  const std::string file = Write("base.yaml", "name: base\ntrials: 2\n");
+  const auto errors = ExperimentErrors(file, {"trials=0", "pg.lerning_rate=0.3", "pg.sigma=abc"});
+  ASSERT_EQ(errors.size(), 3u);
+  // The file's trials: 2 at 2:1 is not where the bad value came from.
+  EXPECT_EQ(errors[0], "command-line override 'trials=0': 'trials' must be >= 1, got 0");
+  EXPECT_EQ(errors[1], "command-line override 'pg.sigma=abc': 'pg.sigma' must be a number, got 'abc'");
+  EXPECT_TRUE(Contains(errors[2], "command-line override 'pg.lerning_rate=0.3': unknown key "
+                                   "'pg.lerning_rate' (did you mean 'pg.learning_rate'?)"));
+  for (const auto& e : errors) EXPECT_FALSE(Contains(e, file));
+}
+
+TEST_F(LoaderTest, OverrideOfAWholeMappingCoversItsKeys) {
+  const std::string file = Write("base.yaml", "pg:\n  sigma: 0.5\n");
+  const auto errors = ExperimentErrors(file, {"pg={sigma: -1}"});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], "command-line override 'pg={sigma: -1}': 'pg.sigma' must be > 0, got -1");
+}
+
+TEST_F(LoaderTest, MalformedOverrides) {
+  const std::string file = Write("base.yaml", "trials: 2\n");
+  const auto errors = ExperimentErrors(file, {"trials", "=3", "pg..sigma=1", "trials=[1,"});
+  ASSERT_EQ(errors.size(), 4u);
+  EXPECT_TRUE(Contains(errors[0], "override 'trials' must look like key.path=value"));
+  EXPECT_TRUE(Contains(errors[1], "override '=3' must look like key.path=value"));
+  EXPECT_TRUE(Contains(errors[2], "override 'pg..sigma=1' has an empty key"));
+  EXPECT_TRUE(Contains(errors[3], "override 'trials=[1,': bad YAML value"));
+}
+
+TEST_F(LoaderTest, YamlSyntaxErrorNamesLine) {
+  const std::string file = Write("syntax.yaml",
+                                 "trials: 2\n"
+                                 "inner: {rate: 1\n"
+                                 "mode: fast\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0], "YAML syntax error"));
+  // The unclosed flow mapping opened on line 2 is detected on line 3.
+  EXPECT_TRUE(StartsWith(errors[0], file + ":3:"));
+}
+
+TEST_F(LoaderTest, TabIndentationIsASyntaxErrorWithLine) {
+  const std::string file = Write("tab.yaml", "inner:\n\trate: 1\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0], "YAML syntax error"));
+  EXPECT_TRUE(StartsWith(errors[0], file + ":2:"));
+}
+
+TEST_F(LoaderTest, TopLevelMustBeAMapping) {
+  const std::string file = Write("list.yaml", "- trials: 2\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":1:1: a config must be a mapping of keys, got a list");
+}
+
+TEST_F(LoaderTest, MissingFile) {
+  const std::string file = (dir_ / "does_not_exist.yaml").string();
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ": cannot open config file");
+  // The CLI maps InputError to exit status 2.
+  EXPECT_THROW(LoadExperimentConfig(file, {}), InputError);
+}
+
+TEST_F(LoaderTest, CrossFieldThetaInitLength) {
+  // sm has ds = 2, da = 1, so d = 2.
+  const std::string file = Write("theta.yaml",
+                                 "domain: {name: sm}\n"
+                                 "pg:\n"
+                                 "  theta_init: [0.1, 0.2, 0.3]\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file +
+                           ":3:3: 'pg.theta_init' has 3 entries; domain 'sm' needs d = ds * da = "
+                           "2 (or [] for zeros)");
+  EXPECT_NO_THROW(LoadExperimentConfig(file, {"pg.theta_init=[0.1, 0.2]"}));
+  EXPECT_NO_THROW(LoadExperimentConfig(file, {"pg.theta_init=[]"}));
+  // The same length is right for cartpole (ds = 4).
+  EXPECT_NO_THROW(LoadExperimentConfig(file, {"pg.theta_init=[1, 2, 3, 4]", "domain.name=cartpole"}));
+}
+
+TEST_F(LoaderTest, CrossFieldStartBoxSize) {
+  const std::string file = Write("box.yaml",
+                                 "domain:\n"
+                                 "  name: sm\n"
+                                 "  start_box: [[-1, 1]]\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file +
+                           ":3:3: 'domain.start_box' has 1 rows; domain 'sm' has 2 state "
+                           "coordinates");
+  const ExperimentConfig ok = LoadExperimentConfig(file, {"domain.start_box=[[-1, 1], [0, 0.5]]"});
+  ASSERT_EQ(ok.StartBox().size(), 2u);
+  EXPECT_EQ(ok.StartBox()[1].hi, 0.5);
+}
+
+TEST_F(LoaderTest, StartBoxRowsMustBeOrderedPairs) {
+  const std::string file = Write("box.yaml", "domain: {start_box: [[1, -1], [0, 1]]}\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0], ":1:10: 'domain.start_box' must be a list of [lo, hi] pairs "
+                                   "with lo <= hi"));
+  const std::string triple = Write("triple.yaml", "domain: {start_box: [[1, 2, 3], [0, 1]]}\n");
+  const auto triple_errors = ExperimentErrors(triple);
+  ASSERT_EQ(triple_errors.size(), 1u);
+  EXPECT_TRUE(Contains(triple_errors[0], "entry 0 is a list"));
+}
+
+TEST_F(LoaderTest, CrossFieldChecksWaitForPerKeyErrors) {
+  // With a bad domain name the theta_init length cannot be judged; only the
+  // per-key error is reported, not a confusing second one.
+  const std::string file = Write("both.yaml", "domain: {name: nope}\npg: {theta_init: [1, 2, 3]}\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0], "'domain.name' is 'nope'"));
+}
+
+TEST_F(LoaderTest, OtherCrossFieldChecks) {
+  const std::string file = Write("x.yaml", "name: a/b\nmethods: []\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0], file + ":2:1: 'methods' must name at least one method");
+  EXPECT_EQ(errors[1], file + ":1:1: 'name' must be a non-empty name without '/'");
+}
+
+// ToYaml of a loaded config, read back, gives the same config: the
+// config.yaml written beside the results reproduces the run.
+TEST_F(LoaderTest, RoundTripOfSmokeConfig) {
+  const std::string smoke = std::string(TADELL_SOURCE_DIR) + "/configs/smoke.yaml";
+  const ExperimentConfig c = LoadExperimentConfig(smoke, {});
+  ExperimentConfig copy = c;
+  for (const bool comments : {true, false}) {
+    const std::string text = ToYaml(copy, comments);
+    const std::string file = Write(comments ? "with.yaml" : "without.yaml", text);
+    ExperimentConfig back = LoadExperimentConfig(file, {});
+    EXPECT_EQ(ToYaml(back, comments), text) << "comments=" << comments;
+    EXPECT_EQ(ToYaml(back, false), ToYaml(copy, false)) << "comments=" << comments;
+  }
+  EXPECT_EQ(ResolvedYaml(c), ToYaml(copy, true));
+  EXPECT_TRUE(Contains(ResolvedYaml(c), "# "));
+  EXPECT_FALSE(Contains(ToYaml(copy, false), "#"));
+}
+
+TEST_F(LoaderTest, RoundTripOfUnusualValues) {
+  // Doubles that need every digit, the largest seed, a name YAML would
+  // misread unquoted, non-empty lists and every non-default choice.
+  const std::string file = Write("odd.yaml",
+                                 "name: 'run: #1 \"x\"'\n"
+                                 "seed: 18446744073709551615\n"
+                                 "domain:\n"
+                                 "  name: cartpole\n"
+                                 "  start: box\n"
+                                 "  fail_reward: -1e300\n"
+                                 "  start_box: [[-0.1, 0.1], [-1e-9, 2.5e-7], [0, 0], [1, 3]]\n"
+                                 "pg:\n"
+                                 "  learner: reinforce\n"
+                                 "  learning_rate: 0.1\n"
+                                 "  sigma: 0.30000000000000004\n"
+                                 "  normalize_step: false\n"
+                                 "  theta_init: [0.1, -2, 3.141592653589793, 1e-300]\n"
+                                 "  hessian: diagonal\n"
+                                 "  hessian_ridge: 0\n"
+                                 "methods: [pg]\n");
+  ExperimentConfig c = LoadExperimentConfig(file, {});
+  ASSERT_EQ(c.name, "run: #1 \"x\"");
+  ASSERT_EQ(c.seed, UINT64_MAX);
+  for (const bool comments : {true, false}) {
+    const std::string text = ToYaml(c, comments);
+    const std::string again = Write("again.yaml", text);
+    ExperimentConfig back = LoadExperimentConfig(again, {});
+    EXPECT_EQ(ToYaml(back, comments), text) << "comments=" << comments;
+    EXPECT_EQ(back.name, c.name);
+    EXPECT_EQ(back.seed, c.seed);
+    EXPECT_EQ(back.pg.sigma, 0.30000000000000004);
+    EXPECT_EQ(back.pg.theta_init, c.pg.theta_init);
+    EXPECT_EQ(back.domain.start_box, c.domain.start_box);
+    EXPECT_FALSE(back.pg.normalize_step);
+  }
+}
+
+TEST_F(LoaderTest, RoundTripOfDefaults) {
+  ExperimentConfig defaults;
+  const std::string text = ToYaml(defaults, true);
+  const std::string file = Write("defaults.yaml", text);
+  ExperimentConfig back = LoadExperimentConfig(file, {});
+  EXPECT_EQ(ToYaml(back, true), text);
+}
+
+TEST_F(LoaderTest, WriterEmitsEveryKey) {
+  Outer o;
+  const std::string text = ToYaml(o, false);
+  const YAML::Node n = YAML::Load(text);
+  for (const char* key : {"trials", "mode", "flag", "weights", "inner"})
+    EXPECT_TRUE(n[key]) << key << " missing from\n" << text;
+  EXPECT_EQ(n["inner"]["count"].as<int>(), 3);
+  EXPECT_EQ(n["mode"].as<std::string>(), "fast");
+}
+
+TEST(ClosestMatchTest, SuggestsOnlyNearNames) {
+  EXPECT_EQ(ClosestMatch("lerning_rate", {"learner", "learning_rate", "sigma"}), "learning_rate");
+  EXPECT_EQ(ClosestMatch("sigam", {"learner", "learning_rate", "sigma"}), "sigma");
+  EXPECT_EQ(ClosestMatch("qqqq", {"learner", "learning_rate", "sigma"}), "");
+  EXPECT_EQ(ClosestMatch("x", {}), "");
+}
+
+TEST(RangeTest, DescribeAndContains) {
+  EXPECT_EQ(Positive().Describe(), "> 0");
+  EXPECT_EQ(NonNegative().Describe(), ">= 0");
+  EXPECT_EQ(AtLeast(1).Describe(), ">= 1");
+  EXPECT_EQ(Between(0, 1).Describe(), "in [0, 1]");
+  EXPECT_EQ(AnyNumber().Describe(), "finite");
+  EXPECT_FALSE(Positive().Contains(0));
+  EXPECT_TRUE(NonNegative().Contains(0));
+  EXPECT_TRUE(Between(0, 1).Contains(1));
+  EXPECT_FALSE(Between(0, 1).Contains(1.0000001));
+  EXPECT_FALSE(AnyNumber().Contains(std::nan("")));
+}
+
+}  // namespace
+}  // namespace tadell::config
