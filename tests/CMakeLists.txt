@@ -7,3 +7,18 @@ target_compile_definitions(tadell_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURC
   TADELL_BINARY="$<TARGET_FILE:tadell>")
 add_dependencies(tadell_tests tadell)
 gtest_discover_tests(tadell_tests DISCOVERY_TIMEOUT 60)
+
+# `tadell simulate` against the independent pure-Python reference of SPEC
+# section 2 (tests/reference/domains_ref.py): every number to 1e-9.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME simulate_reference
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_simulate.py $<TARGET_FILE:tadell>)
+set_tests_properties(simulate_reference PROPERTIES TIMEOUT 120)
+
+# Saved models re-computed independently (scripts/check_models.py): the bases
+# are the batch closed form, zero-shot codes are LASSO optima, theta = L s.
+add_test(NAME check_models_smoke
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
+    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run")
+set_tests_properties(check_models_smoke PROPERTIES TIMEOUT 120)

@@ -154,6 +154,23 @@ void Reader::CheckUnknownKeys() {
   }
 }
 
+void Reader::operator()(const char* key, AutoNumber& value, const char*, const Range& range) {
+  const YAML::Node child = Child(key);
+  if (!child) return;
+  const std::string path = internal::Join(prefix_, key);
+  double v = 0;
+  if (child.IsScalar() && child.Scalar() == "auto") {
+    value = {true, 0.0};
+  } else if (!child.IsScalar() || !internal::ParseScalar(child, &v)) {
+    ctx_.Error(path, "'" + path + "' must be auto or a number, got " + internal::Describe(child));
+  } else if (!range.Contains(v)) {
+    ctx_.Error(path, "'" + path + "' must be auto or a number " + range.Describe() + ", got " +
+                         child.Scalar());
+  } else {
+    value = {false, v};
+  }
+}
+
 void Reader::operator()(const char* key, std::vector<double>& value, const char*,
                         const Range& range) {
   const YAML::Node child = Child(key);
@@ -206,6 +223,27 @@ void Reader::operator()(const char* key, std::vector<std::vector<double>>& value
       return;
     }
     parsed.push_back({lo, hi});
+  }
+  value = parsed;
+}
+
+void Reader::operator()(const char* key, std::vector<std::string>& value, const char*,
+                        const AnyString&) {
+  const YAML::Node child = Child(key);
+  if (!child) return;
+  const std::string path = internal::Join(prefix_, key);
+  if (!child.IsSequence()) {
+    ctx_.Error(path, "'" + path + "' must be a list of strings, got " + internal::Describe(child));
+    return;
+  }
+  std::vector<std::string> parsed;
+  for (std::size_t i = 0; i < child.size(); ++i) {
+    if (!child[i].IsScalar()) {
+      ctx_.Error(path, "'" + path + "' entry " + std::to_string(i) + " must be a string, got " +
+                           internal::Describe(child[i]));
+      return;
+    }
+    parsed.push_back(child[i].Scalar());
   }
   value = parsed;
 }

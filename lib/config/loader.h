@@ -150,11 +150,17 @@ class Reader {
     if (ScalarOrError(child, internal::Join(prefix_, key), &parsed)) value = parsed;
   }
 
+  // `auto` or a number in `range`.
+  void operator()(const char* key, AutoNumber& value, const char* doc, const Range& range);
+
   // A list of numbers, each in `range`.
   void operator()(const char* key, std::vector<double>& value, const char* doc, const Range& range);
   // A list of [lo, hi] pairs.
   void operator()(const char* key, std::vector<std::vector<double>>& value, const char* doc,
                   const Range& range);
+  // A list of strings (checked elsewhere).
+  void operator()(const char* key, std::vector<std::string>& value, const char* doc,
+                  const AnyString&);
   // A list of names, each allowed.
   void operator()(const char* key, std::vector<std::string>& value, const char* doc,
                   const EachOneOf& allowed);
@@ -208,6 +214,12 @@ class Writer {
     if (comments_ && doc && *doc) out_ << YAML::Comment(doc);
   }
   void Emit(double v) { out_ << FormatDouble(v); }
+  void Emit(const AutoNumber& v) {
+    if (v.is_auto)
+      out_ << "auto";
+    else
+      Emit(v.value);
+  }
   void Emit(int v) { out_ << v; }
   void Emit(std::uint64_t v) { out_ << v; }
   void Emit(const std::string& v) { out_ << YAML::DoubleQuoted << v; }

@@ -81,6 +81,12 @@ struct EachOneOf {
   std::vector<std::string> values;
 };
 
+// A number or the word `auto` (e.g. TaDeLL's rho).
+struct AutoNumber {
+  bool is_auto = true;
+  double value = 0.0;
+};
+
 // An options struct: anything with a Visit(visitor) member template.
 template <class T>
 concept Visitable = requires(T t, int& v) { t.Visit(v); };

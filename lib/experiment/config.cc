@@ -6,7 +6,9 @@
 namespace tadell {
 
 std::vector<std::pair<std::string, std::string>> ExperimentDescriptions() {
-  return {{"learning", "learning curves on the training tasks after the lifelong phase (Figure 1)"}};
+  return {{"learning", "learning curves on the training tasks after the lifelong phase (Figure 1)"},
+          {"zero_shot", "zero-shot policies on the test tasks from their descriptors (Figure 3a)"},
+          {"warm_start", "PG on the test tasks from the zero-shot policies (Figures 3b-d, 4)"}};
 }
 
 std::vector<std::string> ExperimentNames() {
@@ -48,12 +50,35 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
                                       std::to_string(c.domain.start_box.size()) +
                                       " rows; domain '" + spec.name + "' has " +
                                       std::to_string(spec.state_dim()) + " state coordinates");
+  for (const auto& f : c.descriptor.features) {
+    bool known = false;
+    std::string names;
+    for (const auto& p : spec.params) {
+      known = known || p.name == f;
+      names += (names.empty() ? "" : ", ") + p.name;
+    }
+    if (!known)
+      ctx.Error("descriptor.features", "'descriptor.features' entry '" + f +
+                                           "' is not a task parameter of '" + spec.name +
+                                           "'; allowed: " + names);
+  }
+  if (c.tuning && c.tasks.tune < 2)
+    ctx.Error("tasks.tune", "'tuning: true' needs at least 2 tuning tasks ('tasks.tune')");
   if (c.methods.empty()) ctx.Error("methods", "'methods' must name at least one method");
   if (c.name.empty() || c.name.find('/') != std::string::npos)
     ctx.Error("name", "'name' must be a non-empty name without '/'");
 }
 
 }  // namespace
+
+ExperimentConfig EffectiveConfig(const ExperimentConfig& config) {
+  ExperimentConfig c = config;
+  if (c.tuning) {
+    c.tasks.train = (c.tasks.tune + 1) / 2;
+    c.tasks.test = c.tasks.tune - c.tasks.train;
+  }
+  return c;
+}
 
 ExperimentConfig LoadExperimentConfig(const std::string& file,
                                       const std::vector<std::string>& overrides) {

@@ -8,7 +8,9 @@
 
 #include "config/schema.h"
 #include "domains/domain.h"
+#include "experiment/descriptors.h"
 #include "learners/learner.h"
+#include "learners/method_options.h"
 #include "pg/policy_gradient.h"
 
 namespace tadell {
@@ -61,15 +63,28 @@ struct EvaluationOptions {
   }
 };
 
+struct WarmStartOptions {
+  int iterations = 30;  // PG iterations from each zero-shot policy (SPEC 5, step 6)
+
+  template <class V>
+  void Visit(V& v) {
+    v("iterations", iterations, "PG iterations of each warm-start curve", config::AtLeast(0));
+  }
+};
+
 struct ExperimentConfig {
   std::string name = "experiment";
   std::uint64_t seed = 1;
   int trials = 7;
+  bool tuning = false;  // run on the tuning tasks (first half trains, second half tests)
   DomainOptions domain;
   TaskCounts tasks;
   PgOptions pg;
   int session_iterations = 30;  // PG iterations per lifelong presentation
   EvaluationOptions evaluation;
+  WarmStartOptions warm_start;
+  DescriptorOptions descriptor;
+  MethodOptions method_options;  // visited as the top-level sections pg_ella:, tadell:
   std::vector<std::string> methods = {"pg"};
   std::vector<std::string> experiments = {"learning"};
 
@@ -91,15 +106,26 @@ void ExperimentConfig::Visit(V& v) {
   v("name", name, "run name; results go to results/<name>/ by default", config::AnyString{});
   v("seed", seed, "root random seed", config::NonNegative());
   v("trials", trials, "independent trials (task draws and schedules)", config::AtLeast(1));
+  v("tuning", tuning,
+    "run the protocol on the tuning tasks only: the first half as training tasks, the second as "
+    "test tasks (for choosing hyper-parameters without touching the test tasks)");
   v("domain", domain, "the control domain");
   v("tasks", tasks, "task counts per trial");
   v("pg", pg, "policy-gradient base learner");
   v("session_iterations", session_iterations, "PG iterations per lifelong presentation",
     config::AtLeast(1));
   v("evaluation", evaluation, "learning-curve evaluation");
+  v("warm_start", warm_start, "warm starts from zero-shot policies on the test tasks");
+  v("descriptor", descriptor, "task descriptor features phi(m)");
+  v("pg_ella", method_options.pg_ella, "PG-ELLA options");
+  v("tadell", method_options.tadell, "TaDeLL options");
   v("methods", methods, "methods to compare", config::EachOneOf{Methods().Names()});
   v("experiments", experiments, "experiments to run", config::EachOneOf{ExperimentNames()});
 }
+
+// The config a run actually executes: with `tuning`, tasks.train and
+// tasks.test become the two halves of the tuning tasks.
+ExperimentConfig EffectiveConfig(const ExperimentConfig& config);
 
 // Reads a config file with overrides and validates it; throws
 // config::ConfigError listing every problem with file, line and key.

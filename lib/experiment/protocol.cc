@@ -13,6 +13,8 @@ constexpr std::uint64_t kSessionLabel = StreamLabel("session");
 constexpr std::uint64_t kHessianLabel = StreamLabel("hessian");
 constexpr std::uint64_t kLearningLabel = StreamLabel("learning");
 constexpr std::uint64_t kLearningEvalLabel = StreamLabel("learning-eval");
+constexpr std::uint64_t kWarmStartLabel = StreamLabel("warm_start");
+constexpr std::uint64_t kWarmStartEvalLabel = StreamLabel("warm_start-eval");
 
 std::uint64_t U(int v) { return static_cast<std::uint64_t>(v); }
 }  // namespace
@@ -21,15 +23,22 @@ TrialTasks SampleTrialTasks(const ExperimentConfig& config, int trial) {
   const DomainSpec& spec = GetDomain(config.domain.name).spec();
   const std::vector<Interval> box = config.StartBox();
   TrialTasks tasks;
-  auto draw = [&](Split split, int count, std::vector<Task>& out) {
-    for (int i = 0; i < count; ++i) {
+  auto draw = [&](Split split, int first, int count, std::vector<Task>& out) {
+    for (int i = first; i < first + count; ++i) {
       Rng rng = Rng::ForStream(config.seed, {U(trial), kTaskLabel, U(static_cast<int>(split)), U(i)});
       out.push_back(SampleTask(spec, box, rng));
     }
   };
-  draw(Split::kTrain, config.tasks.train, tasks.train);
-  draw(Split::kTune, config.tasks.tune, tasks.tune);
-  draw(Split::kTest, config.tasks.test, tasks.test);
+  draw(Split::kTune, 0, config.tasks.tune, tasks.tune);
+  if (config.tuning) {
+    // EffectiveConfig split the tuning tasks: train first, test second.
+    TADELL_CHECK_EQ(config.tasks.train + config.tasks.test, config.tasks.tune);
+    tasks.train.assign(tasks.tune.begin(), tasks.tune.begin() + config.tasks.train);
+    tasks.test.assign(tasks.tune.begin() + config.tasks.train, tasks.tune.end());
+  } else {
+    draw(Split::kTrain, 0, config.tasks.train, tasks.train);
+    draw(Split::kTest, 0, config.tasks.test, tasks.test);
+  }
   return tasks;
 }
 
@@ -85,22 +94,37 @@ std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
   return stream;
 }
 
-std::vector<double> LearningCurve(const ExperimentConfig& config, int trial, int task_index,
-                                  const Task& task, Eigen::VectorXd theta,
-                                  const std::function<void(std::uint64_t)>& progress) {
+std::vector<double> PgCurve(const ExperimentConfig& config, int trial, CurvePhase phase,
+                            int task_index, const Task& task, Eigen::VectorXd theta,
+                            int iterations, const std::function<void(std::uint64_t)>& progress) {
   const Domain& domain = GetDomain(config.domain.name);
   const PolicyGradient pg(domain, task, config.pg, config.Rollout());
+  const bool learning = phase == CurvePhase::kLearning;
+  const std::uint64_t train_label = learning ? kLearningLabel : kWarmStartLabel;
+  const std::uint64_t eval_label = learning ? kLearningEvalLabel : kWarmStartEvalLabel;
   std::vector<double> curve;
-  curve.reserve(static_cast<std::size_t>(config.evaluation.iterations) + 1);
+  curve.reserve(static_cast<std::size_t>(iterations) + 1);
   for (int i = 0;; ++i) {
-    Rng eval_rng = Rng::ForStream(config.seed, {U(trial), kLearningEvalLabel, U(task_index), U(i)});
+    Rng eval_rng = Rng::ForStream(config.seed, {U(trial), eval_label, U(task_index), U(i)});
     curve.push_back(pg.Evaluate(theta, config.evaluation.episodes, eval_rng));
     if (progress) progress(1);
-    if (i == config.evaluation.iterations) break;
-    Rng rng = Rng::ForStream(config.seed, {U(trial), kLearningLabel, U(task_index), U(i)});
+    if (i == iterations) break;
+    Rng rng = Rng::ForStream(config.seed, {U(trial), train_label, U(task_index), U(i)});
     pg.Iterate(theta, rng);
   }
   return curve;
+}
+
+std::vector<double> LearningCurve(const ExperimentConfig& config, int trial, int task_index,
+                                  const Task& task, Eigen::VectorXd theta,
+                                  const std::function<void(std::uint64_t)>& progress) {
+  return PgCurve(config, trial, CurvePhase::kLearning, task_index, task, std::move(theta),
+                 config.evaluation.iterations, progress);
+}
+
+double ZeroShotReward(const ExperimentConfig& config, int trial, int task_index, const Task& task,
+                      const Eigen::VectorXd& theta) {
+  return PgCurve(config, trial, CurvePhase::kWarmStart, task_index, task, theta, 0, nullptr)[0];
 }
 
 }  // namespace tadell

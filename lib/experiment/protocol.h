@@ -10,6 +10,8 @@
 //   session p, Hessian episodes:   {trial, "hessian", p}
 //   learning curve, task t, iter i: training {trial, "learning", t, i},
 //                                   measurement {trial, "learning-eval", t, i}
+//   warm start, test task t, iter i: {trial, "warm_start", t, i} and
+//                                   {trial, "warm_start-eval", t, i}
 // Streams never include the method, so every method sees the same random
 // numbers for the same experience (common random numbers, SPEC section 4).
 #pragma once
@@ -37,7 +39,8 @@ struct TrialTasks {
   }
 };
 
-// Step 1: the trial's task sets.
+// Step 1: the trial's task sets (with `tuning`, from EffectiveConfig, the
+// training and test sets are the two halves of the tuning set).
 TrialTasks SampleTrialTasks(const ExperimentConfig& config, int trial);
 
 // Step 2: uniform draws with repetition over n tasks, stopping once every
@@ -63,11 +66,27 @@ std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
                                       const std::vector<int>& schedule, int threads,
                                       const std::function<void(std::uint64_t)>& progress);
 
-// Step 4: the learning curve of one task from `theta`: the mean per-step
-// reward on evaluation.episodes fresh episodes at iterations 0..iterations,
-// with a PG iteration between measurements.
+// Which tasks a PG curve runs on: the training tasks after the lifelong
+// phase (step 4) or the test tasks from a zero-shot policy (step 6).
+enum class CurvePhase { kLearning, kWarmStart };
+
+// A PG curve of one task from `theta`: the mean per-step reward on
+// evaluation.episodes fresh episodes at iterations 0..iterations, with a PG
+// iteration between measurements. Streams: {trial, "<phase>", task, i} for
+// the PG batch, {trial, "<phase>-eval", task, i} for the measurement.
+std::vector<double> PgCurve(const ExperimentConfig& config, int trial, CurvePhase phase,
+                            int task_index, const Task& task, Eigen::VectorXd theta,
+                            int iterations, const std::function<void(std::uint64_t)>& progress);
+
+// Step 4: the learning curve of training task `task_index`.
 std::vector<double> LearningCurve(const ExperimentConfig& config, int trial, int task_index,
                                   const Task& task, Eigen::VectorXd theta,
                                   const std::function<void(std::uint64_t)>& progress);
+
+// Step 5: the zero-shot reward of `theta` on test task `task_index`: the same
+// measurement as iteration 0 of its warm-start curve (common random numbers
+// across methods).
+double ZeroShotReward(const ExperimentConfig& config, int trial, int task_index, const Task& task,
+                      const Eigen::VectorXd& theta);
 
 }  // namespace tadell

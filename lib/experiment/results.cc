@@ -1,9 +1,12 @@
 #include "experiment/results.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "core/format.h"
 #include "experiment/statistics.h"
+#include "sparse/basis.h"
 
 namespace tadell {
 
@@ -117,6 +120,107 @@ nlohmann::json Summary(const std::string& name, const std::string& domain, int t
            "per trial, the mean over tasks of the per-step reward; across trials, mean and "
            "standard error (ddof = 1)"},
           {"phases", phases}};
+}
+
+std::string ZeroShotCsv(const std::vector<ZeroShotRow>& rows) {
+  std::string out = "trial,task,method,reward,jumpstart\n";
+  for (const auto& row : rows) {
+    out += std::to_string(row.trial) + "," + std::to_string(row.task) + "," + row.method + ",";
+    AppendDouble(out, row.reward);
+    out += ",";
+    AppendDouble(out, row.jumpstart);
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows) {
+  // method -> trial -> (sum reward, sum jumpstart, count), in first-seen method order.
+  std::vector<std::string> order;
+  std::map<std::string, std::map<int, std::array<double, 3>>> acc;
+  for (const auto& row : rows) {
+    if (!acc.count(row.method)) order.push_back(row.method);
+    auto& a = acc[row.method][row.trial];
+    a[0] += row.reward;
+    a[1] += row.jumpstart;
+    a[2] += 1;
+  }
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& method : order) {
+    std::vector<double> reward, jump;
+    for (const auto& [trial, a] : acc[method]) {
+      reward.push_back(a[0] / a[2]);
+      jump.push_back(a[1] / a[2]);
+    }
+    out[method] = {{"reward", ToJson(ComputeMeanSe(reward))}, {"jumpstart", ToJson(ComputeMeanSe(jump))}};
+  }
+  return out;
+}
+
+nlohmann::json Coherence(const LearnedModel& model, int trial) {
+  nlohmann::json j = {{"trial", trial}, {"L", MutualCoherence(model.l)}, {"D", nullptr}, {"K", nullptr}};
+  if (model.d.size() > 0) {
+    Eigen::MatrixXd k(model.l.rows() + model.d.rows(), model.l.cols());
+    k << model.l, model.d;
+    j["D"] = MutualCoherence(model.d);
+    j["K"] = MutualCoherence(k);
+  }
+  return j;
+}
+
+namespace {
+nlohmann::json VectorJson(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+nlohmann::json MatrixJson(const Eigen::MatrixXd& m) {  // a list of rows
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(VectorJson(m.row(i).transpose()));
+  return a;
+}
+}  // namespace
+
+nlohmann::json ModelJson(const std::string& method, int trial, const LearnedModel& model,
+                         const std::vector<Presentation>& stream,
+                         const std::vector<Eigen::VectorXd>& train_phi,
+                         const std::vector<Eigen::VectorXd>& test_phi,
+                         const std::vector<ZeroShotPolicy>* zero_shot) {
+  // The latest presentation of each task holds the alpha and Gamma of its
+  // latest contribution to the bases.
+  std::map<int, const Presentation*> latest;
+  for (const Presentation& p : stream) latest[p.task] = &p;
+  nlohmann::json train = nlohmann::json::array();
+  for (const auto& [task, s] : model.codes) {
+    const Presentation& p = *latest.at(task);
+    nlohmann::json t = {{"task", task},
+                        {"alpha", VectorJson(p.alpha)},
+                        {"gamma", MatrixJson(p.gamma)},
+                        {"phi", VectorJson(train_phi.at(task))},
+                        {"s", VectorJson(s)},
+                        {"theta", VectorJson(model.l * s)}};
+    if (auto it = model.rhos.find(task); it != model.rhos.end()) t["rho"] = it->second;
+    train.push_back(t);
+  }
+  nlohmann::json j = {{"method", method},
+                      {"trial", trial},
+                      {"k", model.l.cols()},
+                      {"mu", model.mu},
+                      {"zero_shot_mu", model.zero_shot_mu},
+                      {"lambda", model.lambda},
+                      {"L", MatrixJson(model.l)},
+                      {"train", train}};
+  if (model.d.size() > 0) j["D"] = MatrixJson(model.d);
+  if (zero_shot) {
+    nlohmann::json test = nlohmann::json::array();
+    for (std::size_t t = 0; t < zero_shot->size(); ++t)
+      test.push_back({{"task", t},
+                      {"phi", VectorJson(test_phi.at(t))},
+                      {"s", VectorJson((*zero_shot)[t].code)},
+                      {"theta", VectorJson((*zero_shot)[t].theta)}});
+    j["test"] = test;
+  }
+  return j;
 }
 
 std::string DumpJson(const nlohmann::json& j) { return j.dump(2) + "\n"; }

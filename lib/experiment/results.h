@@ -8,6 +8,7 @@
 
 #include "domains/domain.h"
 #include "experiment/protocol.h"
+#include "learners/learner.h"
 
 namespace tadell {
 
@@ -32,6 +33,34 @@ std::string SessionsCsv(const std::vector<std::vector<Presentation>>& streams);
 // and at every iteration.
 nlohmann::json Summary(const std::string& name, const std::string& domain, int trials,
                        const std::vector<CurveSet>& curves);
+
+// One row of zero_shot.csv: the reward of a method's zero-shot policy on a
+// test task and its jumpstart over theta_init (SPEC section 5, step 5).
+struct ZeroShotRow {
+  int trial = 0;
+  int task = 0;
+  std::string method;
+  double reward = 0;
+  double jumpstart = 0;
+};
+
+// zero_shot.csv: trial,task,method,reward,jumpstart.
+std::string ZeroShotCsv(const std::vector<ZeroShotRow>& rows);
+
+// Per method: across-trial mean and s.e. of the per-trial task-mean reward and jumpstart.
+nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows);
+
+// {"trial", "L", "D", "K"}: the mutual coherence of L, D and K = [L; D].
+nlohmann::json Coherence(const LearnedModel& model, int trial);
+
+// A saved model (models/<method>_trial<r>.json): L (and D), and for every
+// training task its latest alpha, Gamma, phi, s, rho and theta = L s; for
+// every test task its phi, zero-shot code s and theta.
+nlohmann::json ModelJson(const std::string& method, int trial, const LearnedModel& model,
+                         const std::vector<Presentation>& stream,
+                         const std::vector<Eigen::VectorXd>& train_phi,
+                         const std::vector<Eigen::VectorXd>& test_phi,
+                         const std::vector<ZeroShotPolicy>* zero_shot);
 
 // JSON text with a trailing newline; NaN becomes null.
 std::string DumpJson(const nlohmann::json& j);

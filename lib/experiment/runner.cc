@@ -14,6 +14,7 @@
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/version.h"
+#include "experiment/descriptors.h"
 #include "experiment/protocol.h"
 #include "experiment/results.h"
 #include "learners/learner.h"
@@ -26,8 +27,8 @@ namespace {
 
 // Files a run writes; stale copies are removed before a run starts so a
 // failed run never sits beside an older run's results.
-const char* const kResultFiles[] = {"config.yaml", "tasks.csv", "curves.csv", "sessions.csv",
-                                    "summary.json"};
+const char* const kResultFiles[] = {"config.yaml", "tasks.csv",     "curves.csv",
+                                    "sessions.csv", "zero_shot.csv", "summary.json"};
 
 std::string IsoTime(std::chrono::system_clock::time_point t) {
   const std::time_t tt = std::chrono::system_clock::to_time_t(t);
@@ -42,6 +43,29 @@ std::string HostName() {
   char buf[256] = {};
   if (::gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
   return buf;
+}
+
+// Removes every stale result file it can, then reports the first it could
+// not: a failed run then leaves as little of an older run as possible, and
+// the error lands in meta.json rather than before it is written.
+void RemoveStaleResults(const fs::path& dir) {
+  std::error_code first;
+  fs::path first_path;
+  for (const char* f : kResultFiles) {
+    std::error_code ec;
+    fs::remove(dir / f, ec);
+    if (ec && !first) {
+      first = ec;
+      first_path = dir / f;
+    }
+  }
+  std::error_code ec;
+  fs::remove_all(dir / "models", ec);
+  if (ec && !first) {
+    first = ec;
+    first_path = dir / "models";
+  }
+  if (first) throw fs::filesystem_error("cannot remove a stale result file", first_path, first);
 }
 
 bool Contains(const std::vector<std::string>& v, const std::string& s) {
@@ -70,13 +94,26 @@ struct RunData {
   std::vector<std::vector<int>> schedules;
   std::vector<std::vector<Presentation>> streams;
   std::vector<CurveSet> curves;
+  std::vector<ZeroShotRow> zero_shot;
+  nlohmann::json coherence = nlohmann::json::object();  // method -> per-trial M(L), M(D), M(K)
+  std::vector<std::pair<std::string, nlohmann::json>> models;  // file name -> model
 };
+
+// The stream root of a learner: its own, so its random draws (initial bases,
+// column redraws) depend on nothing else.
+std::uint64_t LearnerSeed(std::uint64_t seed, int trial, const std::string& method) {
+  return Rng::ForStream(seed, {static_cast<std::uint64_t>(trial), StreamLabel("method"),
+                               StreamLabel(method)})
+      .NextU64();
+}
 
 RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohmann::json& timings) {
   const Domain& domain = GetDomain(config.domain.name);
   const DomainSpec& spec = domain.spec();
   const int trials = config.trials;
   const int threads = std::max(1, options.threads);
+  const int d = spec.policy_dim();
+  const Eigen::VectorXd theta_init = config.pg.ThetaInit(d);
   using Clock = std::chrono::steady_clock;
   auto seconds_since = [](Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
@@ -84,18 +121,38 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
 
   RunData data;
   // Steps 1-2: tasks and schedules (cheap, serial, each from its own stream).
+  std::vector<DescriptorMap> descriptors;
   for (int r = 0; r < trials; ++r) {
     data.tasks.push_back(SampleTrialTasks(config, r));
     data.schedules.push_back(LifelongSchedule(config.seed, r, config.tasks.train));
+    descriptors.emplace_back(spec, config.descriptor, data.tasks[r].train);
   }
+  auto phis = [&](int r, const std::vector<Task>& tasks) {
+    std::vector<Eigen::VectorXd> out;
+    for (const Task& t : tasks) out.push_back(descriptors[r].Phi(t));
+    return out;
+  };
+
+  // Methods with a zero-shot policy, and those whose warm starts are run:
+  // every zero-shot method, and pg (from theta_init) when it is listed.
+  std::vector<std::size_t> zero_shot_methods, warm_methods;
+  for (std::size_t m = 0; m < config.methods.size(); ++m) {
+    const bool zs = Methods().Get(config.methods[m]).zero_shot;
+    if (zs) zero_shot_methods.push_back(m);
+    if (zs || config.methods[m] == "pg") warm_methods.push_back(m);
+  }
+  const bool learning = Contains(config.experiments, "learning");
+  const bool zero_shot = Contains(config.experiments, "zero_shot");
+  const bool warm_start = Contains(config.experiments, "warm_start");
 
   // Progress is counted in PG iterations (each one a batch of episodes).
   std::uint64_t total = 0;
   for (const auto& s : data.schedules) total += s.size() * (config.session_iterations + 1ull);
-  const bool learning = Contains(config.experiments, "learning");
+  const std::uint64_t tr = static_cast<std::uint64_t>(trials);
   if (learning)
-    total += static_cast<std::uint64_t>(trials) * config.methods.size() * config.tasks.train *
-             (config.evaluation.iterations + 1ull);
+    total += tr * config.methods.size() * config.tasks.train * (config.evaluation.iterations + 1ull);
+  if (warm_start)
+    total += tr * warm_methods.size() * config.tasks.test * (config.warm_start.iterations + 1ull);
   Progress progress(config.name, total, options.progress);
   auto tick = [&progress](std::uint64_t n) { progress.Add(n); };
 
@@ -109,26 +166,26 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
 
   // The learners consume each trial's stream in schedule order.
   t0 = Clock::now();
-  const int d = spec.policy_dim();
   std::vector<std::vector<std::unique_ptr<Learner>>> learners(config.methods.size());
   for (std::size_t m = 0; m < config.methods.size(); ++m) {
     const MethodInfo& info = Methods().Get(config.methods[m]);
+    nlohmann::json per_trial = nlohmann::json::array();
     for (int r = 0; r < trials; ++r) {
       LearnerContext ctx;
       ctx.policy_dim = d;
-      ctx.descriptor_dim = static_cast<int>(spec.params.size());
+      ctx.descriptor_dim = descriptors[r].dim();
       ctx.train_tasks = config.tasks.train;
-      ctx.theta_init = config.pg.ThetaInit(d);
-      ctx.seed = Rng::ForStream(config.seed, {static_cast<std::uint64_t>(r), StreamLabel("method"),
-                                              StreamLabel(config.methods[m])})
-                     .NextU64();
-      auto learner = info.make(ctx);
-      const Eigen::VectorXd no_phi;
+      ctx.theta_init = theta_init;
+      ctx.seed = LearnerSeed(config.seed, r, config.methods[m]);
+      auto learner = info.make(ctx, config.method_options);
+      const std::vector<Eigen::VectorXd> phi = phis(r, data.tasks[r].train);
       for (const Presentation& p : data.streams[r])
-        learner->Observe({p.task, p.alpha, p.gamma, no_phi});
+        learner->Observe({p.task, p.alpha, p.gamma, phi[p.task]});
       learner->Finish();
+      if (const auto model = learner->Model()) per_trial.push_back(Coherence(*model, r));
       learners[m].push_back(std::move(learner));
     }
+    if (!per_trial.empty()) data.coherence[config.methods[m]] = per_trial;
   }
   timings["learners_seconds"] = seconds_since(t0);
 
@@ -139,12 +196,12 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
     progress.SetStage("learning curves");
     const std::size_t methods = config.methods.size();
     const std::size_t per_method = static_cast<std::size_t>(trials) * config.tasks.train;
+    const std::size_t base = data.curves.size();
     for (const auto& name : config.methods) {
       CurveSet c{"learning", name, {}};
       c.values.assign(trials, std::vector<std::vector<double>>(config.tasks.train));
       data.curves.push_back(std::move(c));
     }
-    const std::size_t base = data.curves.size() - methods;
     ParallelFor(methods * per_method, threads, [&](std::size_t unit) {
       const std::size_t m = unit / per_method;
       const int r = static_cast<int>((unit % per_method) / config.tasks.train);
@@ -154,7 +211,78 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
     });
     timings["learning_seconds"] = seconds_since(t0);
   }
+
+  // Step 5: zero-shot policies on the test tasks (Alg. 2).
+  // zs[m][r][t]: method m's zero-shot policy of test task t, theta_init for pg.
+  std::vector<std::vector<std::vector<ZeroShotPolicy>>> zs(config.methods.size());
+  std::vector<std::vector<Eigen::VectorXd>> test_phi(trials);
+  for (int r = 0; r < trials; ++r) test_phi[r] = phis(r, data.tasks[r].test);
+  for (std::size_t m : warm_methods) {
+    zs[m].resize(trials);
+    for (int r = 0; r < trials; ++r)
+      for (int t = 0; t < config.tasks.test; ++t) {
+        std::optional<ZeroShotPolicy> z = learners[m][r]->ZeroShot(test_phi[r][t]);
+        zs[m][r].push_back(z ? *z : ZeroShotPolicy{Eigen::VectorXd(), theta_init});
+      }
+  }
+  if (zero_shot) {
+    t0 = Clock::now();
+    progress.SetStage("zero-shot");
+    const std::size_t n = static_cast<std::size_t>(trials) * config.tasks.test;
+    std::vector<double> baseline(n);
+    std::vector<std::vector<double>> reward(warm_methods.size(), std::vector<double>(n));
+    ParallelFor(n, threads, [&](std::size_t unit) {
+      const int r = static_cast<int>(unit / config.tasks.test);
+      const int t = static_cast<int>(unit % config.tasks.test);
+      const Task& task = data.tasks[r].test[t];
+      baseline[unit] = ZeroShotReward(config, r, t, task, theta_init);
+      for (std::size_t w = 0; w < warm_methods.size(); ++w)
+        reward[w][unit] = ZeroShotReward(config, r, t, task, zs[warm_methods[w]][r][t].theta);
+    });
+    for (std::size_t w = 0; w < warm_methods.size(); ++w)
+      for (std::size_t unit = 0; unit < n; ++unit)
+        data.zero_shot.push_back({static_cast<int>(unit / config.tasks.test),
+                                  static_cast<int>(unit % config.tasks.test),
+                                  config.methods[warm_methods[w]], reward[w][unit],
+                                  reward[w][unit] - baseline[unit]});
+    timings["zero_shot_seconds"] = seconds_since(t0);
+  }
+
+  // Step 6: PG on the test tasks from each zero-shot policy (pg: theta_init).
+  if (warm_start) {
+    t0 = Clock::now();
+    progress.SetStage("warm starts");
+    const std::size_t per_method = static_cast<std::size_t>(trials) * config.tasks.test;
+    const std::size_t base = data.curves.size();
+    for (std::size_t m : warm_methods) {
+      CurveSet c{"warm_start", config.methods[m], {}};
+      c.values.assign(trials, std::vector<std::vector<double>>(config.tasks.test));
+      data.curves.push_back(std::move(c));
+    }
+    ParallelFor(warm_methods.size() * per_method, threads, [&](std::size_t unit) {
+      const std::size_t w = unit / per_method;
+      const int r = static_cast<int>((unit % per_method) / config.tasks.test);
+      const int t = static_cast<int>(unit % config.tasks.test);
+      data.curves[base + w].values[r][t] =
+          PgCurve(config, r, CurvePhase::kWarmStart, t, data.tasks[r].test[t],
+                  zs[warm_methods[w]][r][t].theta, config.warm_start.iterations, tick);
+    });
+    timings["warm_start_seconds"] = seconds_since(t0);
+  }
   progress.Finish();
+
+  // Saved models of the dictionary learners (docs/results.md).
+  for (std::size_t m = 0; m < config.methods.size(); ++m) {
+    for (int r = 0; r < trials; ++r) {
+      const auto model = learners[m][r]->Model();
+      if (!model) continue;
+      const bool has_zs = !zs[m].empty();
+      data.models.emplace_back(
+          config.methods[m] + "_trial" + std::to_string(r) + ".json",
+          ModelJson(config.methods[m], r, *model, data.streams[r], phis(r, data.tasks[r].train),
+                    test_phi[r], has_zs ? &zs[m][r] : nullptr));
+    }
+  }
   return data;
 }
 
@@ -163,7 +291,6 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
 void RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
   const fs::path dir(options.out_dir);
   fs::create_directories(dir);
-  for (const char* f : kResultFiles) fs::remove(dir / f);
 
   Meta meta;
   meta.path = dir / "meta.json";
@@ -181,17 +308,27 @@ void RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
             {"end_time", nullptr},
             {"wall_seconds", nullptr},
             {"error", nullptr}};
+  // Written first, so an older run's `completed` never outlives this run.
   meta.Write("running");
   try {
+    RemoveStaleResults(dir);
     WriteFileAtomic(dir / "config.yaml", ResolvedYaml(config));
     nlohmann::json timings = nlohmann::json::object();
-    const RunData data = Compute(config, options, timings);
+    const RunData data = Compute(EffectiveConfig(config), options, timings);
     const DomainSpec& spec = GetDomain(config.domain.name).spec();
     WriteFileAtomic(dir / "tasks.csv", TasksCsv(spec, data.tasks));
     WriteFileAtomic(dir / "sessions.csv", SessionsCsv(data.streams));
     WriteFileAtomic(dir / "curves.csv", CurvesCsv(data.curves));
-    WriteFileAtomic(dir / "summary.json",
-                    DumpJson(Summary(config.name, config.domain.name, config.trials, data.curves)));
+    if (Contains(config.experiments, "zero_shot"))
+      WriteFileAtomic(dir / "zero_shot.csv", ZeroShotCsv(data.zero_shot));
+    if (!data.models.empty()) {
+      fs::create_directories(dir / "models");
+      for (const auto& [file, model] : data.models) WriteFileAtomic(dir / "models" / file, DumpJson(model));
+    }
+    nlohmann::json summary = Summary(config.name, config.domain.name, config.trials, data.curves);
+    summary["zero_shot"] = ZeroShotSummary(data.zero_shot);
+    summary["coherence"] = data.coherence;
+    WriteFileAtomic(dir / "summary.json", DumpJson(summary));
     meta.j["timings"] = timings;
     meta.Finish("completed");
   } catch (const std::exception& e) {

@@ -122,6 +122,8 @@ std::string SimulateCsv(const SimulateRequest& req) {
                        return s;
                      }() + ")");
   task.x0 = ToVector(x0);
+  if (domain.Failed(task.x0))
+    throw InputError("--x0 is outside the bounds of domain '" + spec.name + "' (" + spec.failure + ")");
   if (req.theta.empty() == req.actions_file.empty())
     throw InputError("give exactly one of --theta and --actions");
   if (req.sigma < 0) throw InputError("--sigma must be >= 0");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +34,23 @@ struct LearnerContext {
   std::uint64_t seed = 0;   // the learner's own stream root (trial, method)
 };
 
+// A zero-shot policy from a descriptor alone (Alg. 2): the code and theta.
+struct ZeroShotPolicy {
+  Eigen::VectorXd code;
+  Eigen::VectorXd theta;
+};
+
+// What a dictionary learner has learned, for saving and re-computation.
+struct LearnedModel {
+  Eigen::MatrixXd l;                     // d x k
+  Eigen::MatrixXd d;                     // dm x k, empty without descriptors
+  std::map<int, Eigen::VectorXd> codes;  // s(t) of every seen training task
+  std::map<int, double> rhos;            // rho(t) used for D (TaDeLL)
+  double mu = 0;
+  double zero_shot_mu = 0;  // mu of the zero-shot LASSO (TaDeLL)
+  double lambda = 0;
+};
+
 class Learner {
  public:
   virtual ~Learner() = default;
@@ -43,13 +61,18 @@ class Learner {
   // The policy a training task's learning curve starts from.
   virtual Eigen::VectorXd Policy(int task) const = 0;
   // The zero-shot policy for an unseen task's descriptor, where the method has one.
-  virtual std::optional<Eigen::VectorXd> ZeroShot(const Eigen::VectorXd& /*phi*/) const {
+  virtual std::optional<ZeroShotPolicy> ZeroShot(const Eigen::VectorXd& /*phi*/) const {
     return std::nullopt;
   }
+  // The learned bases and codes, where the method has them.
+  virtual std::optional<LearnedModel> Model() const { return std::nullopt; }
 };
 
+struct MethodOptions;  // method_options.h
+
 struct MethodInfo {
-  std::function<std::unique_ptr<Learner>(const LearnerContext&)> make;
+  std::function<std::unique_ptr<Learner>(const LearnerContext&, const MethodOptions&)> make;
+  bool zero_shot = false;  // has a zero-shot policy for unseen descriptors
 };
 
 using MethodRegistry = Registry<MethodInfo>;

@@ -1,5 +1,7 @@
-// The method registry: one line per method.
+// The method registry: one entry per method.
+#include "learners/dictionary.h"
 #include "learners/learner.h"
+#include "learners/method_options.h"
 #include "learners/single_task_pg.h"
 
 namespace tadell {
@@ -8,7 +10,20 @@ const MethodRegistry& Methods() {
   static const MethodRegistry registry = [] {
     MethodRegistry r("method");
     r.Add("pg", "single-task policy gradient from theta_init (no transfer)",
-          {[](const LearnerContext& c) { return std::make_unique<SingleTaskPg>(c); }});
+          {[](const LearnerContext& c, const MethodOptions&) {
+             return std::make_unique<SingleTaskPg>(c);
+           },
+           false});
+    r.Add("pg_ella", "PG-ELLA: online shared basis L, sparse codes (Bou Ammar et al. 2014)",
+          {[](const LearnerContext& c, const MethodOptions& o) {
+             return std::make_unique<LifelongDictionary>(c, o.pg_ella, /*use_descriptors=*/false);
+           },
+           false});
+    r.Add("tadell", "TaDeLL: coupled dictionaries [L; D] over policies and task descriptors (Alg. 1)",
+          {[](const LearnerContext& c, const MethodOptions& o) {
+             return std::make_unique<LifelongDictionary>(c, o.tadell, /*use_descriptors=*/true);
+           },
+           true});
     return r;
   }();
   return registry;

@@ -68,7 +68,9 @@ Eigen::MatrixXd HessianGamma(const RolloutBatch& batch, double sigma, int action
   Eigen::MatrixXd gamma = Eigen::MatrixXd::Zero(d, d);
   for (int j = 0; j < action_dim; ++j) gamma.block(j * ds, j * ds, ds, ds) = block;  // I_da kron W
   gamma = 0.5 * (gamma + gamma.transpose()).eval();
-  if (options.diagonal) gamma = gamma.diagonal().asDiagonal();
+  // Through a copy: assigning gamma.diagonal().asDiagonal() to gamma itself
+  // aliases (Eigen zeroes the destination first, then reads a zero diagonal).
+  if (options.diagonal) gamma = Eigen::MatrixXd(gamma.diagonal().asDiagonal());
   const double mean_diag = gamma.diagonal().mean();
   gamma.diagonal().array() += options.ridge * (mean_diag > 0 ? mean_diag : 1.0);
   return gamma;

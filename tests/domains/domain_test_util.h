@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
@@ -128,6 +130,44 @@ inline void ExpectBatchesNear(const RolloutBatch& actual, const RolloutBatch& ex
   EXPECT_TRUE(MatricesNear(actual.disc_return, expected.disc_return, rel)) << "disc_return";
   EXPECT_TRUE(MatricesNear(actual.psi, expected.psi, rel)) << "psi";
   EXPECT_TRUE(MatricesNear(actual.weighted_xx, expected.weighted_xx, rel)) << "weighted_xx";
+}
+
+// A stabilising gain for any domain, from nothing but its public interface:
+// the discrete LQR (state cost I, action cost r I, as SPEC section 7) of the
+// step map's Jacobian at the origin, by Riccati iteration. Returned as theta
+// in the action-major layout of SPEC section 1 (Theta = -K).
+inline Eigen::VectorXd LqrTheta(const Domain& domain, const Task& task, double r = 0.1) {
+  const int ds = domain.spec().state_dim();
+  const int da = domain.spec().action_dim();
+  const double h = 1e-6;
+  Eigen::MatrixXd a(ds, ds), b(ds, da);
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(ds), u0 = Eigen::VectorXd::Zero(da);
+  for (int i = 0; i < ds; ++i) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(ds);
+    e[i] = h;
+    a.col(i) = (domain.Step(task, x0 + e, u0) - domain.Step(task, x0 - e, u0)) / (2 * h);
+  }
+  for (int j = 0; j < da; ++j) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(da);
+    e[j] = h;
+    b.col(j) = (domain.Step(task, x0, u0 + e) - domain.Step(task, x0, u0 - e)) / (2 * h);
+  }
+  const Eigen::MatrixXd q = Eigen::MatrixXd::Identity(ds, ds);
+  const Eigen::MatrixXd rr = r * Eigen::MatrixXd::Identity(da, da);
+  Eigen::MatrixXd p = q, k(da, ds);
+  for (int it = 0; it < 3000; ++it) {
+    k = (rr + b.transpose() * p * b).ldlt().solve(b.transpose() * p * a);
+    Eigen::MatrixXd next = q + a.transpose() * p * (a - b * k);
+    next = 0.5 * (next + next.transpose()).eval();
+    const bool converged = (next - p).cwiseAbs().maxCoeff() <= 1e-12 * p.cwiseAbs().maxCoeff();
+    p = std::move(next);
+    if (converged) break;
+  }
+  k = (rr + b.transpose() * p * b).ldlt().solve(b.transpose() * p * a);
+  Eigen::VectorXd theta(ds * da);
+  for (int j = 0; j < da; ++j)
+    for (int i = 0; i < ds; ++i) theta[j * ds + i] = -k(j, i);
+  return theta;
 }
 
 inline Task MakeTask(std::vector<double> params, Eigen::VectorXd x0) {

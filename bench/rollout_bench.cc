@@ -1,0 +1,170 @@
+// Micro-benchmarks of the inner loops (docs/performance.md).
+//
+//   BM_Rollouts/<domain>/score:{0,1}  Domain::Rollouts, 20 episodes x 100 steps
+//       (policy, noise, RK4, failure test and reward included); items = simulated
+//       steps, so items_per_second is steps/s on one core. score:1 also
+//       accumulates psi and the x x' sums (a learning batch), score:0 only the
+//       rewards (an evaluation batch).
+//   BM_Enac/<domain>, BM_Reinforce/<domain>, BM_HessianGamma/<domain>
+//       the estimator alone on one fixed 20-episode batch (items = batches).
+//   BM_PgIteration/<domain>  PolicyGradient::Iterate: rollouts + eNAC + step.
+//
+// Every domain is run with the discrete-time LQR gain of its linearisation
+// (SPEC section 7's reference controller, computed here), so the episodes run
+// their full horizon instead of failing early: a failed episode skips its
+// remaining steps and would flatter the steps/s figure. The counter fail_frac
+// reports the fraction of episodes that failed anyway.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "core/rng.h"
+#include "domains/domain.h"
+#include "pg/estimators.h"
+#include "pg/policy_gradient.h"
+
+namespace tadell {
+namespace {
+
+constexpr int kEpisodes = 20;  // SPEC section 3's batch (config `trajectories`)
+constexpr int kHorizon = 100;
+
+// Policy noise per domain, as in SPEC section 2 and the shipped configs.
+double Sigma(const std::string& domain) {
+  static const std::map<std::string, double> sigma = {
+      {"sm", 0.5}, {"cartpole", 1.0}, {"bicycle", 0.5}, {"quadrotor", 0.1}};
+  const auto it = sigma.find(domain);
+  return it == sigma.end() ? 0.5 : it->second;
+}
+
+// Discrete-time LQR for the zero-order-hold discretisation of (A, B) at step
+// dt, state cost I and action cost c_u I, by Riccati iteration. Returns theta
+// (action-major) for a = Theta x.
+Eigen::VectorXd LqrTheta(const Domain& domain, const Task& task, double action_cost) {
+  const Linearization lin = domain.Linearize(task);
+  const int ds = static_cast<int>(lin.A.rows()), da = static_cast<int>(lin.B.cols());
+  const double dt = domain.spec().dt;
+  // ZOH: exp([[A, B], [0, 0]] dt) = [[Ad, Bd], [0, I]].
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(ds + da, ds + da);
+  m.topLeftCorner(ds, ds) = lin.A * dt;
+  m.topRightCorner(ds, da) = lin.B * dt;
+  const Eigen::MatrixXd e = m.exp();
+  const Eigen::MatrixXd ad = e.topLeftCorner(ds, ds), bd = e.topRightCorner(ds, da);
+  const Eigen::MatrixXd q = Eigen::MatrixXd::Identity(ds, ds);
+  const Eigen::MatrixXd r = action_cost * Eigen::MatrixXd::Identity(da, da);
+  Eigen::MatrixXd p = q, k;
+  for (int it = 0; it < 100000; ++it) {
+    k = (r + bd.transpose() * p * bd).ldlt().solve(bd.transpose() * p * ad);
+    const Eigen::MatrixXd next = q + ad.transpose() * p * (ad - bd * k);
+    const double change = (next - p).cwiseAbs().maxCoeff();
+    p = 0.5 * (next + next.transpose());
+    if (change < 1e-10 * p.cwiseAbs().maxCoeff()) break;
+  }
+  Eigen::VectorXd theta(ds * da);  // a = -K x
+  for (int j = 0; j < da; ++j)
+    for (int i = 0; i < ds; ++i) theta[j * ds + i] = -k(j, i);
+  return theta;
+}
+
+struct Setup {
+  const Domain* domain;
+  Task task;
+  Eigen::VectorXd theta;
+  RolloutOptions options;
+};
+
+Setup MakeSetup(const std::string& name, bool score) {
+  Setup s{&GetDomain(name), {}, {}, {}};
+  Rng task_rng(1);
+  s.task = SampleTask(s.domain->spec(), s.domain->spec().start_box, task_rng);
+  s.options.horizon = kHorizon;
+  s.options.sigma = Sigma(name);
+  s.options.accumulate_score = score;
+  s.theta = LqrTheta(*s.domain, s.task, s.options.reward.action_cost);
+  return s;
+}
+
+void BM_Rollouts(benchmark::State& state, const std::string& name, bool score) {
+  const Setup s = MakeSetup(name, score);
+  Rng rng(2);
+  RolloutBatch batch;
+  long failures = 0;
+  for (auto _ : state) {
+    s.domain->Rollouts(s.task, s.theta, s.options, kEpisodes, rng, &batch);
+    benchmark::DoNotOptimize(batch.reward_sum.data());
+    failures += batch.failures;
+  }
+  const double episodes = static_cast<double>(state.iterations()) * kEpisodes;
+  state.SetItemsProcessed(state.iterations() * kEpisodes * kHorizon);
+  state.counters["fail_frac"] = failures / episodes;
+}
+
+RolloutBatch OneBatch(const Setup& s) {
+  Rng rng(3);
+  RolloutBatch batch;
+  s.domain->Rollouts(s.task, s.theta, s.options, kEpisodes, rng, &batch);
+  return batch;
+}
+
+void BM_Enac(benchmark::State& state, const std::string& name) {
+  const RolloutBatch batch = OneBatch(MakeSetup(name, true));
+  for (auto _ : state) benchmark::DoNotOptimize(EnacGradient(batch));
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_Reinforce(benchmark::State& state, const std::string& name) {
+  const RolloutBatch batch = OneBatch(MakeSetup(name, true));
+  for (auto _ : state) benchmark::DoNotOptimize(ReinforceGradient(batch));
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_HessianGamma(benchmark::State& state, const std::string& name) {
+  const Setup s = MakeSetup(name, true);
+  const RolloutBatch batch = OneBatch(s);
+  const int da = s.domain->spec().action_dim();
+  for (auto _ : state) benchmark::DoNotOptimize(HessianGamma(batch, s.options.sigma, da, {}));
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_PgIteration(benchmark::State& state, const std::string& name) {
+  const Setup s = MakeSetup(name, true);
+  PgOptions pg;
+  pg.sigma = s.options.sigma;
+  pg.trajectories = kEpisodes;
+  pg.learning_rate = 1e-6;  // stay near the LQR gain so every batch costs the same
+  const PolicyGradient learner(*s.domain, s.task, pg, s.options);
+  Eigen::VectorXd theta = s.theta;
+  Rng rng(4);
+  for (auto _ : state) benchmark::DoNotOptimize(learner.Iterate(theta, rng));
+  state.SetItemsProcessed(state.iterations() * kEpisodes * kHorizon);
+}
+
+void RegisterAll() {
+  for (const auto& entry : Domains().entries()) {
+    const std::string& name = entry.name;
+    for (bool score : {true, false})
+      benchmark::RegisterBenchmark(
+          ("BM_Rollouts/" + name + (score ? "/score:1" : "/score:0")).c_str(), BM_Rollouts, name,
+          score);
+    benchmark::RegisterBenchmark(("BM_Enac/" + name).c_str(), BM_Enac, name);
+    benchmark::RegisterBenchmark(("BM_Reinforce/" + name).c_str(), BM_Reinforce, name);
+    benchmark::RegisterBenchmark(("BM_HessianGamma/" + name).c_str(), BM_HessianGamma, name);
+    benchmark::RegisterBenchmark(("BM_PgIteration/" + name).c_str(), BM_PgIteration, name);
+  }
+}
+
+}  // namespace
+}  // namespace tadell
+
+int main(int argc, char** argv) {
+  tadell::RegisterAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,100 @@
+// The online coupled-dictionary learners of SPEC section 4: PG-ELLA (Bou
+// Ammar et al. 2014, Eqs. 2-5) and TaDeLL (Alg. 1), which is PG-ELLA with the
+// descriptor basis D coupled to L through the shared codes.
+//
+// On each presentation of task t with alpha(t), Gamma(t) (and phi(m(t))):
+//   s(t) <- LASSO(beta = alpha, K = L, A = Gamma)                    PG-ELLA
+//   s(t) <- LASSO(beta = [alpha; phi], K = [L; D],
+//                 A = blockdiag(Gamma, rho I))                         TaDeLL
+//   L <- online basis update from (s, alpha, Gamma)       (basis.h, Eqs. 3-5)
+//   D <- online basis update from (s, phi, rho I)                      TaDeLL
+// and theta(t) = L s(t) for every seen task. Zero-shot (Alg. 2):
+//   s~ = argmin ||phi - D s||^2 + mu ||s||_1,  theta~ = L s~.
+#pragma once
+
+#include <map>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "config/schema.h"
+#include "core/rng.h"
+#include "learners/learner.h"
+#include "sparse/basis.h"
+#include "sparse/lasso.h"
+
+namespace tadell {
+
+struct DictionaryOptions {
+  int k = 4;                 // number of basis columns (latent components)
+  double mu = 1.0;           // LASSO weight of ||s||_1
+  double lambda = 1e-3;      // ridge on the bases (Eq. 5)
+  double init_scale = 1.0;   // L (and D) start N(0, init_scale^2); zero columns are redrawn so
+  config::AutoNumber rho;    // TaDeLL's descriptor weight: auto = mean(diag(Gamma(t)))
+  // TaDeLL's mu in the zero-shot LASSO (Alg. 2). auto = mu / mean_t rho(t):
+  // the training objective divided by rho is ||phi - D s||^2 + (mu/rho)||s||_1
+  // plus the policy term, so this keeps the trade-off the codes were learned
+  // with. A number fixes it (mu itself is the paper's literal Alg. 2).
+  config::AutoNumber zero_shot_mu;
+  LassoOptions lasso;
+
+  template <class V>
+  void Visit(V& v, bool with_rho) {
+    v("k", k, "basis size (latent components)", config::AtLeast(1));
+    v("mu", mu, "sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)", config::NonNegative());
+    v("lambda", lambda, "ridge lambda on the bases", config::Positive());
+    v("init_scale", init_scale, "std of the random initial bases", config::Positive());
+    if (with_rho) {
+      v("rho", rho, "descriptor weight: auto = mean(diag(Gamma(t))), or a number",
+        config::Positive());
+      v("zero_shot_mu", zero_shot_mu,
+        "mu of the zero-shot LASSO: auto = mu / mean(rho(t)), or a number", config::NonNegative());
+    }
+    v("lasso", lasso, "sparse-coding solver");
+  }
+};
+
+struct PgEllaOptions : DictionaryOptions {
+  template <class V>
+  void Visit(V& v) {
+    DictionaryOptions::Visit(v, /*with_rho=*/false);
+  }
+};
+
+struct TadellOptions : DictionaryOptions {
+  template <class V>
+  void Visit(V& v) {
+    DictionaryOptions::Visit(v, /*with_rho=*/true);
+  }
+};
+
+class LifelongDictionary : public Learner {
+ public:
+  LifelongDictionary(const LearnerContext& ctx, const DictionaryOptions& options,
+                     bool use_descriptors);
+
+  void Observe(const Observation& obs) override;
+  Eigen::VectorXd Policy(int task) const override;
+  std::optional<ZeroShotPolicy> ZeroShot(const Eigen::VectorXd& phi) const override;
+  std::optional<LearnedModel> Model() const override;
+
+  const Eigen::MatrixXd& L() const { return l_; }
+  const Eigen::MatrixXd& D() const { return d_; }
+
+ private:
+  void RedrawZeroColumns();
+  double ZeroShotMu() const;
+
+  DictionaryOptions options_;
+  bool use_descriptors_;
+  Eigen::VectorXd theta_init_;
+  Rng rng_;
+  Eigen::MatrixXd l_;  // d x k
+  Eigen::MatrixXd d_;  // dm x k (TaDeLL only)
+  OnlineBasis l_basis_;
+  std::optional<OnlineBasis> d_basis_;
+  std::map<int, Eigen::VectorXd> codes_;
+  std::map<int, double> rhos_;
+};
+
+}  // namespace tadell
