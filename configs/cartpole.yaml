@@ -23,5 +23,10 @@ pg:
   theta_init: [0, 0, 10, 2]   # action-major (F on x, xdot, th, thdot)
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}
-methods: [pg]
-experiments: [learning]
+warm_start: {iterations: 30}
+# k, mu, lambda chosen on the tuning tasks by scripts/tune_grid.py (docs/results.md,
+# docs/tuning/cartpole_grid.csv).
+pg_ella: {k: 3, mu: 100, lambda: 100}
+tadell: {k: 3, mu: 100, lambda: 100}
+methods: [pg, pg_ella, tadell]
+experiments: [learning, zero_shot, warm_start]

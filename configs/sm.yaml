@@ -13,5 +13,10 @@ pg:
   trajectories: 20
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}
-methods: [pg]
-experiments: [learning]
+warm_start: {iterations: 30}
+# k, mu, lambda chosen on the tuning tasks by scripts/tune_grid.py (docs/results.md,
+# docs/tuning/sm_grid.csv).
+pg_ella: {k: 1, mu: 0.1, lambda: 0.001}
+tadell: {k: 1, mu: 0.1, lambda: 0.001}
+methods: [pg, pg_ella, tadell]
+experiments: [learning, zero_shot, warm_start]

@@ -13,5 +13,7 @@ pg:
   trajectories: 10
 session_iterations: 5
 evaluation: {iterations: 5, episodes: 5}
-methods: [pg]
-experiments: [learning]
+methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
+experiments: [learning, zero_shot, warm_start, runtime]
+runtime: {tasks: [2, 4]}
+warm_start: {iterations: 5}

@@ -156,6 +156,7 @@ def main():
         print("check_models: no models/*.json under %s" % args.results_dir, file=sys.stderr)
         return 1
     bad = 0
+    files = [f for f in files if "L" in json.load(open(f))]  # skip reports without a basis (sinapov)
     for f in files:
         problems, n_train, n_test = check(f, args.tol)
         status = "ok" if not problems else "FAILED"

@@ -1,6 +1,9 @@
 #include "experiment/config.h"
 
+#include <cmath>
+
 #include "config/loader.h"
+#include "core/format.h"
 #include "learners/learner.h"
 
 namespace tadell {
@@ -8,7 +11,8 @@ namespace tadell {
 std::vector<std::pair<std::string, std::string>> ExperimentDescriptions() {
   return {{"learning", "learning curves on the training tasks after the lifelong phase (Figure 1)"},
           {"zero_shot", "zero-shot policies on the test tasks from their descriptors (Figure 3a)"},
-          {"warm_start", "PG on the test tasks from the zero-shot policies (Figures 3b-d, 4)"}};
+          {"warm_start", "PG on the test tasks from the zero-shot policies (Figures 3b-d, 4)"},
+          {"runtime", "per-task wall time of TaDeLL and Sinapov et al. for 5..40 tasks (Figure 2)"}};
 }
 
 std::vector<std::string> ExperimentNames() {
@@ -62,6 +66,10 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
                                            "' is not a task parameter of '" + spec.name +
                                            "'; allowed: " + names);
   }
+  for (double n : c.runtime.tasks)
+    if (n != std::floor(n) || n > c.tasks.train)
+      ctx.Error("runtime.tasks", "'runtime.tasks' entries must be whole numbers <= tasks.train (" +
+                                     std::to_string(c.tasks.train) + "), got " + FormatDouble(n));
   if (c.tuning && c.tasks.tune < 2)
     ctx.Error("tasks.tune", "'tuning: true' needs at least 2 tuning tasks ('tasks.tune')");
   if (c.methods.empty()) ctx.Error("methods", "'methods' must name at least one method");

@@ -72,6 +72,16 @@ struct WarmStartOptions {
   }
 };
 
+struct RuntimeOptions {
+  std::vector<double> tasks = {5, 10, 20, 30, 40};  // numbers of training tasks to time
+
+  template <class V>
+  void Visit(V& v) {
+    v("tasks", tasks, "numbers of training tasks to time (each a whole number <= tasks.train)",
+      config::AtLeast(2));
+  }
+};
+
 struct ExperimentConfig {
   std::string name = "experiment";
   std::uint64_t seed = 1;
@@ -83,6 +93,7 @@ struct ExperimentConfig {
   int session_iterations = 30;  // PG iterations per lifelong presentation
   EvaluationOptions evaluation;
   WarmStartOptions warm_start;
+  RuntimeOptions runtime;
   DescriptorOptions descriptor;
   MethodOptions method_options;  // visited as the top-level sections pg_ella:, tadell:
   std::vector<std::string> methods = {"pg"};
@@ -117,8 +128,12 @@ void ExperimentConfig::Visit(V& v) {
   v("evaluation", evaluation, "learning-curve evaluation");
   v("warm_start", warm_start, "warm starts from zero-shot policies on the test tasks");
   v("descriptor", descriptor, "task descriptor features phi(m)");
+  v("runtime", runtime, "the runtime experiment (Figure 2)");
   v("pg_ella", method_options.pg_ella, "PG-ELLA options");
   v("tadell", method_options.tadell, "TaDeLL options");
+  v("go_mtl", method_options.go_mtl, "GO-MTL options");
+  v("tademtl", method_options.tademtl, "TaDeMTL options");
+  v("sinapov", method_options.sinapov, "Sinapov et al. options");
   v("methods", methods, "methods to compare", config::EachOneOf{Methods().Names()});
   v("experiments", experiments, "experiments to run", config::EachOneOf{ExperimentNames()});
 }

@@ -13,6 +13,7 @@ constexpr std::uint64_t kSessionLabel = StreamLabel("session");
 constexpr std::uint64_t kHessianLabel = StreamLabel("hessian");
 constexpr std::uint64_t kLearningLabel = StreamLabel("learning");
 constexpr std::uint64_t kLearningEvalLabel = StreamLabel("learning-eval");
+constexpr std::uint64_t kProbeLabel = StreamLabel("probe");
 constexpr std::uint64_t kWarmStartLabel = StreamLabel("warm_start");
 constexpr std::uint64_t kWarmStartEvalLabel = StreamLabel("warm_start-eval");
 
@@ -120,6 +121,19 @@ std::vector<double> LearningCurve(const ExperimentConfig& config, int trial, int
                                   const std::function<void(std::uint64_t)>& progress) {
   return PgCurve(config, trial, CurvePhase::kLearning, task_index, task, std::move(theta),
                  config.evaluation.iterations, progress);
+}
+
+double ProbeTask(const ExperimentConfig& config, int trial, int task_index, const Task& task,
+                 Eigen::VectorXd theta, int iterations,
+                 const std::function<void(std::uint64_t)>& progress) {
+  const PolicyGradient pg(GetDomain(config.domain.name), task, config.pg, config.Rollout());
+  double sum = 0;
+  for (int i = 0; i < iterations; ++i) {
+    Rng rng = Rng::ForStream(config.seed, {U(trial), kProbeLabel, U(task_index), U(i)});
+    sum += pg.Iterate(theta, rng);
+  }
+  if (progress) progress(static_cast<std::uint64_t>(iterations));
+  return iterations > 0 ? sum / iterations : 0.0;
 }
 
 double ZeroShotReward(const ExperimentConfig& config, int trial, int task_index, const Task& task,

@@ -83,6 +83,14 @@ std::vector<double> LearningCurve(const ExperimentConfig& config, int trial, int
                                   const Task& task, Eigen::VectorXd theta,
                                   const std::function<void(std::uint64_t)>& progress);
 
+// A transferability probe (Sinapov et al.): `iterations` PG iterations on
+// training task `task_index` from theta; returns the mean of the batches'
+// per-step rewards. Streams {trial, "probe", task, i}: the same for every
+// start policy, so warm and scratch runs on a target share random numbers.
+double ProbeTask(const ExperimentConfig& config, int trial, int task_index, const Task& task,
+                 Eigen::VectorXd theta, int iterations,
+                 const std::function<void(std::uint64_t)>& progress);
+
 // Step 5: the zero-shot reward of `theta` on test task `task_index`: the same
 // measurement as iteration 0 of its warm-start curve (common random numbers
 // across methods).

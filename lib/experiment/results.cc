@@ -211,6 +211,7 @@ nlohmann::json ModelJson(const std::string& method, int trial, const LearnedMode
                       {"L", MatrixJson(model.l)},
                       {"train", train}};
   if (model.d.size() > 0) j["D"] = MatrixJson(model.d);
+  if (!model.objective.empty()) j["objective"] = model.objective;
   if (zero_shot) {
     nlohmann::json test = nlohmann::json::array();
     for (std::size_t t = 0; t < zero_shot->size(); ++t)

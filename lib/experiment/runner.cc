@@ -17,6 +17,7 @@
 #include "experiment/descriptors.h"
 #include "experiment/protocol.h"
 #include "experiment/results.h"
+#include "experiment/runtime.h"
 #include "learners/learner.h"
 
 namespace tadell {
@@ -28,7 +29,8 @@ namespace {
 // Files a run writes; stale copies are removed before a run starts so a
 // failed run never sits beside an older run's results.
 const char* const kResultFiles[] = {"config.yaml", "tasks.csv",     "curves.csv",
-                                    "sessions.csv", "zero_shot.csv", "summary.json"};
+                                    "sessions.csv", "zero_shot.csv", "runtime.csv",
+                                    "summary.json"};
 
 std::string IsoTime(std::chrono::system_clock::time_point t) {
   const std::time_t tt = std::chrono::system_clock::to_time_t(t);
@@ -95,6 +97,7 @@ struct RunData {
   std::vector<std::vector<Presentation>> streams;
   std::vector<CurveSet> curves;
   std::vector<ZeroShotRow> zero_shot;
+  std::vector<RuntimeRow> runtime;
   nlohmann::json coherence = nlohmann::json::object();  // method -> per-trial M(L), M(D), M(K)
   std::vector<std::pair<std::string, nlohmann::json>> models;  // file name -> model
 };
@@ -149,10 +152,24 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
   std::uint64_t total = 0;
   for (const auto& s : data.schedules) total += s.size() * (config.session_iterations + 1ull);
   const std::uint64_t tr = static_cast<std::uint64_t>(trials);
+  std::vector<std::size_t> curve_methods;  // methods with learning-curve rows
+  for (std::size_t m = 0; m < config.methods.size(); ++m) {
+    const MethodInfo& info = Methods().Get(config.methods[m]);
+    if (info.learning_curve) curve_methods.push_back(m);
+    if (info.probes_tasks) {
+      const std::uint64_t n = static_cast<std::uint64_t>(config.tasks.train);
+      total += tr * n * n * static_cast<std::uint64_t>(config.method_options.sinapov.pg_iterations);
+    }
+  }
   if (learning)
-    total += tr * config.methods.size() * config.tasks.train * (config.evaluation.iterations + 1ull);
+    total += tr * curve_methods.size() * config.tasks.train * (config.evaluation.iterations + 1ull);
   if (warm_start)
     total += tr * warm_methods.size() * config.tasks.test * (config.warm_start.iterations + 1ull);
+  if (Contains(config.experiments, "runtime"))
+    for (double n : config.runtime.tasks)
+      total += tr * static_cast<std::uint64_t>(
+                        n * (config.session_iterations + 1) +
+                        n * n * config.method_options.sinapov.pg_iterations);
   Progress progress(config.name, total, options.progress);
   auto tick = [&progress](std::uint64_t n) { progress.Add(n); };
 
@@ -177,6 +194,15 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
       ctx.train_tasks = config.tasks.train;
       ctx.theta_init = theta_init;
       ctx.seed = LearnerSeed(config.seed, r, config.methods[m]);
+      ctx.threads = threads;
+      if (info.probes_tasks) {
+        // PG on a training task; streams {trial, "probe", target, i} do not
+        // depend on the start policy, so warm and scratch runs share them.
+        ctx.transfer_probe = [&config, &data, &tick, r](int target, const Eigen::VectorXd& theta,
+                                                         int iterations) {
+          return ProbeTask(config, r, target, data.tasks[r].train[target], theta, iterations, tick);
+        };
+      }
       auto learner = info.make(ctx, config.method_options);
       const std::vector<Eigen::VectorXd> phi = phis(r, data.tasks[r].train);
       for (const Presentation& p : data.streams[r])
@@ -194,19 +220,19 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
   if (learning) {
     t0 = Clock::now();
     progress.SetStage("learning curves");
-    const std::size_t methods = config.methods.size();
     const std::size_t per_method = static_cast<std::size_t>(trials) * config.tasks.train;
     const std::size_t base = data.curves.size();
-    for (const auto& name : config.methods) {
-      CurveSet c{"learning", name, {}};
+    for (std::size_t m : curve_methods) {
+      CurveSet c{"learning", config.methods[m], {}};
       c.values.assign(trials, std::vector<std::vector<double>>(config.tasks.train));
       data.curves.push_back(std::move(c));
     }
-    ParallelFor(methods * per_method, threads, [&](std::size_t unit) {
-      const std::size_t m = unit / per_method;
+    ParallelFor(curve_methods.size() * per_method, threads, [&](std::size_t unit) {
+      const std::size_t c = unit / per_method;
+      const std::size_t m = curve_methods[c];
       const int r = static_cast<int>((unit % per_method) / config.tasks.train);
       const int t = static_cast<int>(unit % config.tasks.train);
-      data.curves[base + m].values[r][t] = LearningCurve(
+      data.curves[base + c].values[r][t] = LearningCurve(
           config, r, t, data.tasks[r].train[t], learners[m][r]->Policy(t), tick);
     });
     timings["learning_seconds"] = seconds_since(t0);
@@ -269,18 +295,36 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
     });
     timings["warm_start_seconds"] = seconds_since(t0);
   }
+  // Step 7: the runtime study, last and on one thread, so nothing else runs
+  // while it is timed.
+  if (Contains(config.experiments, "runtime")) {
+    t0 = Clock::now();
+    progress.SetStage("runtime (1 thread)");
+    data.runtime = RunRuntime(config, data.tasks, tick);
+    timings["runtime_seconds"] = seconds_since(t0);
+  }
   progress.Finish();
 
   // Saved models of the dictionary learners (docs/results.md).
   for (std::size_t m = 0; m < config.methods.size(); ++m) {
     for (int r = 0; r < trials; ++r) {
-      const auto model = learners[m][r]->Model();
-      if (!model) continue;
+      const std::string file = config.methods[m] + "_trial" + std::to_string(r) + ".json";
       const bool has_zs = !zs[m].empty();
-      data.models.emplace_back(
-          config.methods[m] + "_trial" + std::to_string(r) + ".json",
-          ModelJson(config.methods[m], r, *model, data.streams[r], phis(r, data.tasks[r].train),
-                    test_phi[r], has_zs ? &zs[m][r] : nullptr));
+      if (const auto model = learners[m][r]->Model()) {
+        data.models.emplace_back(
+            file, ModelJson(config.methods[m], r, *model, data.streams[r],
+                            phis(r, data.tasks[r].train), test_phi[r], has_zs ? &zs[m][r] : nullptr));
+      } else if (nlohmann::json report = learners[m][r]->Report(); !report.is_null()) {
+        report["method"] = config.methods[m];
+        report["trial"] = r;
+        if (has_zs) {
+          nlohmann::json test = nlohmann::json::array();
+          for (std::size_t t = 0; t < zs[m][r].size(); ++t)
+            test.push_back({{"task", t}, {"source", zs[m][r][t].source}});
+          report["test"] = test;
+        }
+        data.models.emplace_back(file, report);
+      }
     }
   }
   return data;
@@ -325,9 +369,12 @@ void RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
       fs::create_directories(dir / "models");
       for (const auto& [file, model] : data.models) WriteFileAtomic(dir / "models" / file, DumpJson(model));
     }
+    if (Contains(config.experiments, "runtime"))
+      WriteFileAtomic(dir / "runtime.csv", RuntimeCsv(data.runtime));
     nlohmann::json summary = Summary(config.name, config.domain.name, config.trials, data.curves);
     summary["zero_shot"] = ZeroShotSummary(data.zero_shot);
     summary["coherence"] = data.coherence;
+    if (!data.runtime.empty()) meta.j["runtime"] = RuntimeSummary(data.runtime);
     WriteFileAtomic(dir / "summary.json", DumpJson(summary));
     meta.j["timings"] = timings;
     meta.Finish("completed");

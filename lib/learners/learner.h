@@ -8,11 +8,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "core/registry.h"
 #include "core/rng.h"
+
+#include <nlohmann/json.hpp>
 
 namespace tadell {
 
@@ -32,12 +35,19 @@ struct LearnerContext {
   int train_tasks = 0;      // number of training tasks
   Eigen::VectorXd theta_init;
   std::uint64_t seed = 0;   // the learner's own stream root (trial, method)
+  int threads = 1;          // for learners with parallel inner work (Sinapov)
+  // PG on training task `target` from `theta` for `iterations` iterations;
+  // returns the mean per-step reward of those iterations' batches. Its
+  // random numbers depend on (trial, target, iteration) only. Set by the
+  // runner for methods that probe tasks (Sinapov).
+  std::function<double(int target, const Eigen::VectorXd& theta, int iterations)> transfer_probe;
 };
 
 // A zero-shot policy from a descriptor alone (Alg. 2): the code and theta.
 struct ZeroShotPolicy {
-  Eigen::VectorXd code;
+  Eigen::VectorXd code;   // the sparse code (empty for methods without one)
   Eigen::VectorXd theta;
+  int source = -1;        // Sinapov: the training task whose policy is reused
 };
 
 // What a dictionary learner has learned, for saving and re-computation.
@@ -47,7 +57,8 @@ struct LearnedModel {
   std::map<int, Eigen::VectorXd> codes;  // s(t) of every seen training task
   std::map<int, double> rhos;            // rho(t) used for D (TaDeLL)
   double mu = 0;
-  double zero_shot_mu = 0;  // mu of the zero-shot LASSO (TaDeLL)
+  double zero_shot_mu = 0;  // mu of the zero-shot LASSO (TaDeLL, TaDeMTL)
+  std::vector<double> objective;  // batch learners: J after each alternation
   double lambda = 0;
 };
 
@@ -66,13 +77,17 @@ class Learner {
   }
   // The learned bases and codes, where the method has them.
   virtual std::optional<LearnedModel> Model() const { return std::nullopt; }
+  // What else a method saves (Sinapov: the transferability matrix and fit).
+  virtual nlohmann::json Report() const { return nullptr; }
 };
 
 struct MethodOptions;  // method_options.h
 
 struct MethodInfo {
   std::function<std::unique_ptr<Learner>(const LearnerContext&, const MethodOptions&)> make;
-  bool zero_shot = false;  // has a zero-shot policy for unseen descriptors
+  bool zero_shot = false;       // has a zero-shot policy for unseen descriptors
+  bool learning_curve = true;   // gets learning-curve rows on the training tasks
+  bool probes_tasks = false;    // needs LearnerContext::transfer_probe
 };
 
 using MethodRegistry = Registry<MethodInfo>;

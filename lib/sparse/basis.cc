@@ -1,6 +1,7 @@
 #include "sparse/basis.h"
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
 
@@ -78,14 +79,15 @@ Eigen::MatrixXd OnlineBasis::BatchSolve(const std::map<int, Triple>& triples, in
 }
 
 double MutualCoherence(const Eigen::MatrixXd& q) {
-  double worst = 0.0;
+  double worst = std::numeric_limits<double>::quiet_NaN();  // no pair of columns yet
   for (Eigen::Index i = 0; i < q.cols(); ++i) {
     const double ni = q.col(i).norm();
     if (ni == 0) continue;
     for (Eigen::Index j = i + 1; j < q.cols(); ++j) {
       const double nj = q.col(j).norm();
       if (nj == 0) continue;
-      worst = std::max(worst, std::abs(q.col(i).dot(q.col(j))) / (ni * nj));
+      const double m = std::abs(q.col(i).dot(q.col(j))) / (ni * nj);
+      worst = std::isnan(worst) ? m : std::max(worst, m);
     }
   }
   return worst;

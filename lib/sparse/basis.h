@@ -51,7 +51,7 @@ class OnlineBasis {
 };
 
 // Mutual coherence M(Q) = max_{i != j} |q_i' q_j| / (||q_i|| ||q_j||) of the
-// columns of Q (0 for fewer than two non-zero columns).
+// columns of Q; NaN (null in JSON) for fewer than two non-zero columns.
 double MutualCoherence(const Eigen::MatrixXd& q);
 
 }  // namespace tadell

@@ -86,6 +86,11 @@ TEST(MutualCoherence, KnownValues) {
   parallel << 1, -2,
               1, -2;
   EXPECT_NEAR(MutualCoherence(parallel), 1.0, 1e-15);
+  // Undefined without a pair of non-zero columns (k = 1, or a zero column).
+  EXPECT_TRUE(std::isnan(MutualCoherence(Eigen::MatrixXd::Ones(3, 1))));
+  Eigen::MatrixXd with_zero = Eigen::MatrixXd::Zero(3, 2);
+  with_zero(0, 0) = 1;
+  EXPECT_TRUE(std::isnan(MutualCoherence(with_zero)));
 }
 
 }  // namespace

@@ -1,0 +1,16 @@
+# The runtime study (SPEC section 5, step 7; Figure 2) on the spring-mass-damper:
+# per-task wall time of TaDeLL (sessions plus updates) and of Sinapov et al.
+# (pairwise transferability plus regression) for 5..40 tasks, on one thread.
+# The committed results are in results/runtime/ (docs/results.md).
+name: runtime
+seed: 1
+trials: 7
+domain: {name: sm, horizon: 100}
+tasks: {train: 40, tune: 20, test: 40}
+pg: {learner: enac, sigma: 0.5, learning_rate: 0.5, trajectories: 20}
+session_iterations: 30
+tadell: {k: 1, mu: 0.1, lambda: 0.001}
+sinapov: {pg_iterations: 10}
+runtime: {tasks: [5, 10, 20, 30, 40]}
+methods: [pg]
+experiments: [runtime]

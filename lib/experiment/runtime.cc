@@ -1,0 +1,110 @@
+#include "experiment/runtime.h"
+
+#include <chrono>
+#include <map>
+
+#include "core/format.h"
+#include "experiment/descriptors.h"
+#include "experiment/statistics.h"
+#include "learners/dictionary.h"
+#include "learners/sinapov.h"
+
+namespace tadell {
+
+namespace {
+
+std::uint64_t U(int v) { return static_cast<std::uint64_t>(v); }
+
+double Since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config,
+                                   const std::vector<TrialTasks>& tasks,
+                                   const std::function<void(std::uint64_t)>& progress) {
+  const DomainSpec& spec = GetDomain(config.domain.name).spec();
+  const int d = spec.policy_dim();
+  std::vector<RuntimeRow> rows;
+  for (std::size_t r = 0; r < tasks.size(); ++r) {
+    const int trial = static_cast<int>(r);
+    for (double nd : config.runtime.tasks) {
+      const int n = static_cast<int>(nd);
+      const std::vector<Task> train(tasks[r].train.begin(), tasks[r].train.begin() + n);
+      const DescriptorMap descriptors(spec, config.descriptor, train);
+      // One presentation per task, in a random order (Fisher-Yates).
+      std::vector<int> order(n);
+      for (int i = 0; i < n; ++i) order[i] = i;
+      Rng rng = Rng::ForStream(config.seed, {U(trial), StreamLabel("runtime-order"), U(n)});
+      for (int i = n - 1; i > 0; --i) std::swap(order[i], order[rng.UniformInt(U(i + 1))]);
+
+      LearnerContext ctx;
+      ctx.policy_dim = d;
+      ctx.descriptor_dim = descriptors.dim();
+      ctx.train_tasks = n;
+      ctx.theta_init = config.pg.ThetaInit(d);
+      ctx.seed = Rng::ForStream(config.seed, {U(trial), StreamLabel("runtime-learner"), U(n)}).NextU64();
+      ctx.threads = 1;
+
+      // TaDeLL: the sessions (30 PG iterations and Gamma per task) and the updates.
+      auto t0 = std::chrono::steady_clock::now();
+      const std::vector<Presentation> stream = RunSessions(config, trial, train, order, 1, progress);
+      LifelongDictionary tadell(ctx, config.method_options.tadell, /*use_descriptors=*/true);
+      for (const Presentation& p : stream)
+        tadell.Observe({p.task, p.alpha, p.gamma, descriptors.Phi(train[p.task])});
+      const double tadell_seconds = Since(t0);
+
+      // Sinapov: transferability of every ordered pair, then the regression.
+      ctx.transfer_probe = [&](int target, const Eigen::VectorXd& theta, int iterations) {
+        return ProbeTask(config, trial, target, train[target], theta, iterations, progress);
+      };
+      t0 = std::chrono::steady_clock::now();
+      Sinapov sinapov(ctx, config.method_options.sinapov);
+      for (const Presentation& p : stream)
+        sinapov.Observe({p.task, p.alpha, p.gamma, descriptors.Phi(train[p.task])});
+      sinapov.Finish();
+      const double sinapov_seconds = Since(t0);
+
+      rows.push_back({"tadell", n, trial, tadell_seconds, tadell_seconds / n});
+      rows.push_back({"sinapov", n, trial, sinapov_seconds, sinapov_seconds / n});
+    }
+  }
+  return rows;
+}
+
+std::string RuntimeCsv(const std::vector<RuntimeRow>& rows) {
+  std::string out = "method,n_tasks,trial,seconds_total,seconds_per_task\n";
+  for (const auto& row : rows) {
+    out += row.method + "," + std::to_string(row.n_tasks) + "," + std::to_string(row.trial) + ",";
+    AppendDouble(out, row.seconds_total);
+    out += ",";
+    AppendDouble(out, row.seconds_per_task);
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::json RuntimeSummary(const std::vector<RuntimeRow>& rows) {
+  std::map<std::string, std::map<int, std::vector<double>>> per;
+  for (const auto& row : rows) per[row.method][row.n_tasks].push_back(row.seconds_per_task);
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [method, by_n] : per)
+    for (const auto& [n, v] : by_n) {
+      const MeanSe s = ComputeMeanSe(v);
+      out[method][std::to_string(n)] = {{"seconds_per_task_mean", s.mean},
+                                        {"seconds_per_task_se", std::isfinite(s.se) ? nlohmann::json(s.se) : nlohmann::json()},
+                                        {"trials", s.n}};
+    }
+  if (per.count("tadell") && per.count("sinapov")) {
+    nlohmann::json ratio = nlohmann::json::object();
+    for (const auto& [n, v] : per["tadell"]) {
+      if (!per["sinapov"].count(n)) continue;
+      ratio[std::to_string(n)] = ComputeMeanSe(per["sinapov"][n]).mean / ComputeMeanSe(v).mean;
+    }
+    out["sinapov_over_tadell"] = ratio;
+  }
+  return out;
+}
+
+}  // namespace tadell

@@ -1,0 +1,37 @@
+// The runtime experiment (SPEC section 5, step 7; Figure 2): per-task wall
+// time of TaDeLL (sessions plus updates) and of Sinapov et al. (pairwise
+// transferability plus regression) for growing numbers of tasks, on one
+// thread, with the same code paths as a normal run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/protocol.h"
+
+namespace tadell {
+
+struct RuntimeRow {
+  std::string method;
+  int n_tasks = 0;
+  int trial = 0;
+  double seconds_total = 0;
+  double seconds_per_task = 0;
+};
+
+// Times both methods on the first n training tasks of every trial, for
+// every n of runtime.tasks. Each task is presented once (a random order),
+// so the per-task time measures the algorithm, not the revisits of the
+// coverage schedule (whose presentations per task grow like ln n).
+std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config,
+                                   const std::vector<TrialTasks>& tasks,
+                                   const std::function<void(std::uint64_t)>& progress);
+
+// runtime.csv: method,n_tasks,trial,seconds_total,seconds_per_task.
+std::string RuntimeCsv(const std::vector<RuntimeRow>& rows);
+// Per method and n: mean and s.e. of seconds_per_task; the Sinapov/TaDeLL ratio.
+nlohmann::json RuntimeSummary(const std::vector<RuntimeRow>& rows);
+
+}  // namespace tadell
