@@ -28,5 +28,9 @@ warm_start: {iterations: 30}
 # docs/tuning/cartpole_grid.csv).
 pg_ella: {k: 3, mu: 100, lambda: 100}
 tadell: {k: 3, mu: 100, lambda: 100}
-methods: [pg, pg_ella, tadell]
+# The batch learners use the same values (tuned for the online learners).
+go_mtl: {k: 3, mu: 100, lambda: 100}
+tademtl: {k: 3, mu: 100, lambda: 100}
+sinapov: {pg_iterations: 10}
+methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
 experiments: [learning, zero_shot, warm_start]

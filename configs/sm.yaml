@@ -18,5 +18,9 @@ warm_start: {iterations: 30}
 # docs/tuning/sm_grid.csv).
 pg_ella: {k: 1, mu: 0.1, lambda: 0.001}
 tadell: {k: 1, mu: 0.1, lambda: 0.001}
-methods: [pg, pg_ella, tadell]
+# The batch learners use the same values (tuned for the online learners).
+go_mtl: {k: 1, mu: 0.1, lambda: 0.001}
+tademtl: {k: 1, mu: 0.1, lambda: 0.001}
+sinapov: {pg_iterations: 10}
+methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
 experiments: [learning, zero_shot, warm_start]
