@@ -1,0 +1,509 @@
+// End-to-end tests of the `tadell` binary: what `run` writes, that results
+// do not depend on the thread count or on anything outside the saved
+// config.yaml, and that bad input stops before anything is run or written.
+// Expected counts come from configs/smoke.yaml itself, so the tests follow
+// the smoke config if it changes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/files.h"
+#include "core/version.h"
+#include "experiment/config.h"
+#include "learners/learner.h"
+
+namespace tadell {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kSmoke = std::string(TADELL_SOURCE_DIR) + "/configs/smoke.yaml";
+// The files every run writes; a run may write more (per experiment), which
+// the determinism tests cover through ResultFiles().
+const std::vector<std::string> kResultFiles = {"config.yaml", "meta.json",    "tasks.csv",
+                                               "curves.csv",  "sessions.csv", "summary.json"};
+
+::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << part << "' not in:\n" << text;
+}
+
+// A directory unique to this process and call, removed with the object.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& label) {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() / ("tadell_cli_" + label + "_" + std::to_string(::getpid()) +
+                                         "_" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+std::string Quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
+  }
+  out += '\'';
+  return out;
+}
+
+struct Result {
+  int status = -1;  // exit status, or -1 when the process did not exit normally
+  std::string out;
+  std::string err;
+};
+
+// Runs `tadell <args>` with stdout and stderr captured in `scratch`.
+Result Tadell(const std::vector<std::string>& args, const fs::path& scratch) {
+  static std::atomic<int> counter{0};
+  const std::string id = std::to_string(counter++);
+  const fs::path out = scratch / ("stdout." + id), err = scratch / ("stderr." + id);
+  std::string cmd = Quote(TADELL_BINARY);
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on " " + string.
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += Quote(a);
+  }
+  cmd += " >";
+  cmd += Quote(out.string());
+  cmd += " 2>";
+  cmd += Quote(err.string());
+  const int raw = std::system(cmd.c_str());
+  Result r;
+  r.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = ReadFile(out);
+  r.err = ReadFile(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+std::string Write(const fs::path& path, const std::string& content) {
+  std::ofstream(path) << content;
+  return path.string();
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> Fields(const std::string& csv_line) {
+  std::vector<std::string> fields;
+  std::istringstream in(csv_line);
+  for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+  return fields;
+}
+
+// "YYYY-MM-DDTHH:MM:SSZ". Checked by hand: std::regex trips a false
+// -Wmaybe-uninitialized of GCC 12 in the sanitizer build.
+bool IsIsoUtc(const std::string& t) {
+  const std::string pattern = "dddd-dd-ddTdd:dd:ddZ";
+  if (t.size() != pattern.size()) return false;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const bool ok = pattern[i] == 'd' ? std::isdigit(static_cast<unsigned char>(t[i])) != 0
+                                      : t[i] == pattern[i];
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// The files that hold wall times (meta.json also records the threads), so
+// differ between runs by design (docs/results.md).
+const std::set<std::string> kTimingFiles = {"meta.json", "runtime.csv"};
+
+// Every regular file under `dir` (by path relative to it) with its content,
+// except the timing files.
+std::map<std::string, std::string> ResultFiles(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && !kTimingFiles.count(rel)) files[rel] = ReadFile(e.path());
+  }
+  return files;
+}
+
+// Byte-for-byte equality of two runs' files, naming the first that differs.
+::testing::AssertionResult SameResults(const fs::path& a, const fs::path& b) {
+  const auto fa = ResultFiles(a), fb = ResultFiles(b);
+  for (const auto& [name, content] : fa) {
+    const auto it = fb.find(name);
+    if (it == fb.end()) return ::testing::AssertionFailure() << name << " only in " << a;
+    if (it->second != content)
+      return ::testing::AssertionFailure() << name << " differs between " << a << " and " << b;
+  }
+  for (const auto& [name, content] : fb)
+    if (!fa.count(name)) return ::testing::AssertionFailure() << name << " only in " << b;
+  return ::testing::AssertionSuccess() << fa.size() << " files identical";
+}
+
+// The smoke config, read in-process for the expected counts.
+const ExperimentConfig& SmokeConfig() {
+  static const ExperimentConfig config = LoadExperimentConfig(kSmoke, {});
+  return config;
+}
+
+// The smoke config's methods that have learning curves (some, e.g.
+// Sinapov et al., only warm-start unseen tasks).
+std::vector<std::string> CurveMethods() {
+  std::vector<std::string> out;
+  for (const auto& m : SmokeConfig().methods)
+    if (Methods().Get(m).learning_curve) out.push_back(m);
+  return out;
+}
+
+// One smoke run per thread count, done on first use and shared by the tests
+// of this process (ctest runs each test in its own process, so only the
+// runs a test needs are done).
+struct SmokeRuns {
+  TempDir dir{"smoke"};
+  std::map<int, Result> results;
+};
+
+SmokeRuns& Runs() {
+  static SmokeRuns runs;
+  return runs;
+}
+
+fs::path SmokeDir(int threads) { return Runs().dir / ("threads" + std::to_string(threads)); }
+
+const Result& SmokeResult(int threads) {
+  SmokeRuns& runs = Runs();
+  auto it = runs.results.find(threads);
+  if (it == runs.results.end())
+    it = runs.results
+             .emplace(threads, Tadell({"run", kSmoke, "--out", SmokeDir(threads).string(),
+                                       "--threads", std::to_string(threads)},
+                                      runs.dir.path()))
+             .first;
+  return it->second;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    scratch_ = std::make_unique<TempDir>(info->name());
+  }
+  void TearDown() override { scratch_.reset(); }
+
+  // Writes a config the test expects to be rejected.
+  std::string BadConfig(const std::string& content) {
+    return Write(*scratch_ / "bad.yaml", content);
+  }
+  // Runs a config that must be rejected: status 2, the location and key on
+  // stderr, and no results directory.
+  void ExpectRejected(const std::string& config, const std::string& where, const std::string& key) {
+    const fs::path out = *scratch_ / "out";
+    const Result r = Tadell({"run", config, "--out", out.string()}, scratch_->path());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(Contains(r.err, where));
+    EXPECT_TRUE(Contains(r.err, key));
+    EXPECT_FALSE(fs::exists(out)) << "a rejected config must not create " << out;
+  }
+
+  std::unique_ptr<TempDir> scratch_;
+};
+
+TEST_F(CliTest, RunExitsZeroAndWritesEveryFile) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  for (const auto& f : kResultFiles) {
+    ASSERT_TRUE(fs::is_regular_file(SmokeDir(1) / f)) << f;
+    EXPECT_GT(fs::file_size(SmokeDir(1) / f), 0u) << f;
+  }
+  // No temporary file of the atomic writes is left behind.
+  for (const auto& e : fs::recursive_directory_iterator(SmokeDir(1)))
+    EXPECT_FALSE(Contains(e.path().filename().string(), ".tmp.")) << e.path();
+}
+
+TEST_F(CliTest, RunWritesTheResolvedConfig) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  const std::string saved = ReadFile(SmokeDir(1) / "config.yaml");
+  EXPECT_EQ(saved, ResolvedYaml(SmokeConfig()));
+  // Defaults the smoke file leaves out are written too.
+  const YAML::Node n = YAML::Load(saved);
+  EXPECT_TRUE(n["pg"]["hessian_ridge"]) << saved;
+  EXPECT_TRUE(n["domain"]["start_noise"]) << saved;
+}
+
+TEST_F(CliTest, MetaJsonRecordsTheRun) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  const json meta = json::parse(ReadFile(SmokeDir(1) / "meta.json"));
+  for (const char* key :
+       {"tadell_version", "git_revision", "build_type", "compiler", "host", "command_line", "seed",
+        "start_time", "end_time", "status", "wall_seconds"}) {
+    ASSERT_TRUE(meta.contains(key)) << key << " missing from " << meta.dump(2);
+    EXPECT_FALSE(meta[key].is_null()) << key;
+  }
+  EXPECT_EQ(meta["status"], "completed");
+  EXPECT_TRUE(meta.contains("error") && meta["error"].is_null());
+  EXPECT_EQ(meta["tadell_version"], Version());
+  EXPECT_EQ(meta["git_revision"], GitRevision());
+  EXPECT_EQ(meta["build_type"], BuildType());
+  EXPECT_EQ(meta["seed"].get<std::uint64_t>(), SmokeConfig().seed);
+  EXPECT_EQ(meta["threads"], 1);
+  EXPECT_TRUE(Contains(meta["command_line"].get<std::string>(), "run " + kSmoke));
+  EXPECT_TRUE(IsIsoUtc(meta["start_time"].get<std::string>())) << meta["start_time"];
+  EXPECT_TRUE(IsIsoUtc(meta["end_time"].get<std::string>())) << meta["end_time"];
+  EXPECT_GE(meta["end_time"].get<std::string>(), meta["start_time"].get<std::string>());
+  ASSERT_TRUE(meta["wall_seconds"].is_number());
+  EXPECT_GE(meta["wall_seconds"].get<double>(), 0.0);
+}
+
+TEST_F(CliTest, TasksCsvHasOneRowPerTask) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  const auto lines = Lines(ReadFile(SmokeDir(1) / "tasks.csv"));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0], "trial,split,task,m,d,k,x0_p,x0_v");
+  const ExperimentConfig& c = SmokeConfig();
+  EXPECT_EQ(lines.size() - 1,
+            static_cast<std::size_t>(c.trials * (c.tasks.train + c.tasks.tune + c.tasks.test)));
+  std::map<std::string, int> per_split;
+  for (std::size_t i = 1; i < lines.size(); ++i) ++per_split[Fields(lines[i]).at(1)];
+  EXPECT_EQ(per_split["train"], c.trials * c.tasks.train);
+  EXPECT_EQ(per_split["tune"], c.trials * c.tasks.tune);
+  EXPECT_EQ(per_split["test"], c.trials * c.tasks.test);
+}
+
+TEST_F(CliTest, CurvesCsvHasEveryIterationOfEveryTask) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  const auto lines = Lines(ReadFile(SmokeDir(1) / "curves.csv"));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_TRUE(lines[0].starts_with("phase,method,trial,task,iteration,reward")) << lines[0];
+  const ExperimentConfig& c = SmokeConfig();
+  // Rows of the learning phase per method; other phases (zero-shot, warm
+  // start) have their own counts and are not checked here.
+  std::map<std::string, int> per_method;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto fields = Fields(lines[i]);
+    ASSERT_GE(fields.size(), 6u) << lines[i];
+    if (fields[0] == "learning") ++per_method[fields[1]];
+  }
+  ASSERT_EQ(per_method.size(), CurveMethods().size());
+  for (const auto& m : CurveMethods())
+    EXPECT_EQ(per_method[m], c.trials * c.tasks.train * (c.evaluation.iterations + 1)) << m;
+}
+
+TEST_F(CliTest, SessionsCsvHasItsHeader) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  const auto lines = Lines(ReadFile(SmokeDir(1) / "sessions.csv"));
+  ASSERT_GT(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "trial,presentation,task,visit,reward_first,reward_last");
+}
+
+TEST_F(CliTest, SummaryJsonHasFirstAndLastMeanAndSe) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  const json summary = json::parse(ReadFile(SmokeDir(1) / "summary.json"));
+  EXPECT_EQ(summary["name"], SmokeConfig().name);
+  EXPECT_EQ(summary["trials"], SmokeConfig().trials);
+  ASSERT_FALSE(CurveMethods().empty());
+  for (const auto& m : CurveMethods()) {
+    const json& entry = summary["phases"]["learning"][m];
+    ASSERT_TRUE(entry.is_object()) << summary.dump(2);
+    EXPECT_EQ(entry["iterations"], SmokeConfig().evaluation.iterations);
+    for (const char* at : {"first", "last"})
+      for (const char* stat : {"mean", "se"})
+        EXPECT_TRUE(entry[at][stat].is_number()) << m << " " << at << " " << stat;
+    EXPECT_EQ(entry["first"]["n"], SmokeConfig().trials);
+  }
+}
+
+TEST_F(CliTest, ResultsDoNotDependOnThreadCount) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  ASSERT_EQ(SmokeResult(2).status, 0) << SmokeResult(2).err;
+  // Every result file but the wall times, not only curves.csv: the units draw
+  // from their own streams, so scheduling must not show anywhere.
+  EXPECT_TRUE(SameResults(SmokeDir(1), SmokeDir(2)));
+  EXPECT_EQ(json::parse(ReadFile(SmokeDir(2) / "meta.json"))["threads"], 2);
+}
+
+TEST_F(CliTest, SavedConfigReproducesTheRun) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  const fs::path again = *scratch_ / "again";
+  const Result r = Tadell(
+      {"run", (SmokeDir(1) / "config.yaml").string(), "--out", again.string(), "--threads", "2"},
+      scratch_->path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // config.yaml is a fixed point, and everything computed from it repeats.
+  EXPECT_TRUE(SameResults(SmokeDir(1), again));
+}
+
+TEST_F(CliTest, RerunIntoTheSameDirectoryReplacesTheResults) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  const fs::path out = *scratch_ / "out";
+  ASSERT_EQ(Tadell({"run", kSmoke, "--out", out.string(), "trials=1"}, scratch_->path()).status, 0);
+  const Result r = Tadell({"run", kSmoke, "--out", out.string()}, scratch_->path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(ReadFile(out / "curves.csv"), ReadFile(SmokeDir(1) / "curves.csv"));
+  EXPECT_EQ(json::parse(ReadFile(out / "meta.json"))["status"], "completed");
+}
+
+TEST_F(CliTest, UnknownKeyIsRejectedWithPositionAndKey) {
+  const std::string config = BadConfig(
+      "name: bad\n"
+      "trials: 2\n"
+      "domain:\n"
+      "  name: sm\n"
+      "  horizn: 50\n");
+  ExpectRejected(config, config + ":5:3", "'domain.horizn'");
+}
+
+TEST_F(CliTest, WrongTypeIsRejectedWithPositionAndKey) {
+  const std::string config = BadConfig("name: bad\ntrials: two\n");
+  ExpectRejected(config, config + ":2:1", "'trials' must be an integer");
+}
+
+TEST_F(CliTest, ZeroTrialsIsRejectedWithPositionAndKey) {
+  const std::string config = BadConfig("name: bad\ntrials: 0\n");
+  ExpectRejected(config, config + ":2:1", "'trials' must be >= 1");
+}
+
+TEST_F(CliTest, BadOverrideIsRejectedNamingTheOverride) {
+  const fs::path out = *scratch_ / "out";
+  const Result r = Tadell({"run", kSmoke, "--out", out.string(), "trials=0"}, scratch_->path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(Contains(r.err, "command-line override 'trials=0'"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CliTest, MissingConfigIsAnInputError) {
+  const fs::path out = *scratch_ / "out";
+  const std::string missing = (*scratch_ / "missing.yaml").string();
+  const Result r = Tadell({"run", missing, "--out", out.string()}, scratch_->path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(Contains(r.err, missing));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CliTest, BadCommandLinesExitTwo) {
+  const fs::path out = *scratch_ / "out";
+  EXPECT_EQ(Tadell({"run"}, scratch_->path()).status, 2);
+  EXPECT_EQ(
+      Tadell({"run", kSmoke, "--out", out.string(), "--threads", "0"}, scratch_->path()).status, 2);
+  EXPECT_EQ(Tadell({"frobnicate"}, scratch_->path()).status, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CliTest, ValidatePrintsTheResolvedConfig) {
+  const Result r = Tadell({"validate", kSmoke}, scratch_->path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The same text `run` saves as config.yaml (RunWritesTheResolvedConfig).
+  EXPECT_EQ(r.out, ResolvedYaml(SmokeConfig()));
+  const YAML::Node n = YAML::Load(r.out);
+  EXPECT_EQ(n["name"].as<std::string>(), SmokeConfig().name);
+  // Defaults the smoke file leaves out are filled in.
+  EXPECT_EQ(n["pg"]["hessian"].as<std::string>(), "full");
+  EXPECT_EQ(n["domain"]["action_cost"].as<double>(), 0.1);
+}
+
+TEST_F(CliTest, ValidateAppliesOverrides) {
+  const Result r = Tadell({"validate", kSmoke, "trials=3", "pg.sigma=0.25", "domain.horizon=7"},
+                          scratch_->path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const YAML::Node n = YAML::Load(r.out);
+  EXPECT_EQ(n["trials"].as<int>(), 3);
+  EXPECT_EQ(n["pg"]["sigma"].as<double>(), 0.25);
+  EXPECT_EQ(n["domain"]["horizon"].as<int>(), 7);
+  EXPECT_EQ(n["domain"]["name"].as<std::string>(), "sm");
+}
+
+TEST_F(CliTest, ValidateRejectsBadConfigs) {
+  const std::string config = BadConfig("name: bad\ntrials: 0\n");
+  const Result r = Tadell({"validate", config}, scratch_->path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(Contains(r.err, config + ":2:1"));
+  EXPECT_EQ(r.out, "");
+}
+
+TEST_F(CliTest, ListNamesTheRegistries) {
+  const Result r = Tadell({"list"}, scratch_->path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Entries are indented lines "  <name> <summary>"; collect the names.
+  std::set<std::string> names;
+  for (const auto& line : Lines(r.out)) {
+    if (!line.starts_with("  ")) continue;
+    std::istringstream in(line);
+    std::string name;
+    in >> name;
+    names.insert(name);
+  }
+  for (const char* name : {"sm", "cartpole", "enac", "reinforce", "pg", "learning"})
+    EXPECT_TRUE(names.count(name)) << name << " not listed in:\n" << r.out;
+}
+
+TEST_F(CliTest, VersionPrintsTheVersion) {
+  const Result r = Tadell({"--version"}, scratch_->path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "tadell " + Version()));
+  EXPECT_TRUE(Contains(r.out, GitRevision()));
+}
+
+TEST_F(CliTest, UnwritableOutputDirectoryFails) {
+  // A directory cannot be made under a regular file, even by root (which
+  // ignores permissions, so a read-only directory would not do).
+  const std::string file = Write(*scratch_ / "plain_file", "x");
+  const Result r = Tadell({"run", kSmoke, "--out", file + "/out"}, scratch_->path());
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(Contains(r.err, "tadell: failed"));
+  EXPECT_EQ(ReadFile(file), "x");
+}
+
+TEST_F(CliTest, FailedRunLeavesFailedMetaAndNoSummary) {
+  // An older, completed run in the directory, except that curves.csv is a
+  // non-empty directory the new run can neither remove nor rename over.
+  const fs::path out = *scratch_ / "out";
+  ASSERT_EQ(Tadell({"run", kSmoke, "--out", out.string()}, scratch_->path()).status, 0);
+  ASSERT_EQ(json::parse(ReadFile(out / "meta.json"))["status"], "completed");
+  fs::remove(out / "curves.csv");
+  fs::create_directories(out / "curves.csv");
+  Write(out / "curves.csv" / "keep", "x");
+
+  const Result r = Tadell({"run", kSmoke, "--out", out.string()}, scratch_->path());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(Contains(r.err, "curves.csv"));
+  const json meta = json::parse(ReadFile(out / "meta.json"));
+  EXPECT_EQ(meta["status"], "failed");
+  ASSERT_TRUE(meta["error"].is_string()) << meta.dump(2);
+  EXPECT_TRUE(Contains(meta["error"].get<std::string>(), "curves.csv"));
+  EXPECT_FALSE(meta["end_time"].is_null());
+  // The older run's results are gone rather than passed off as this run's.
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  for (const char* f : {"config.yaml", "tasks.csv", "sessions.csv"})
+    EXPECT_FALSE(fs::exists(out / f)) << f;
+}
+
+}  // namespace
+}  // namespace tadell
