@@ -14,34 +14,16 @@ BatchDictionary::BatchDictionary(const LearnerContext& ctx, const BatchOptions& 
       theta_init_(ctx.theta_init),
       rng_(ctx.seed) {
   TADELL_CHECK_GT(ctx.policy_dim, 0);
-  auto random = [&](int rows) {
-    Eigen::MatrixXd m(rows, options.k);
-    for (int j = 0; j < options.k; ++j)
-      for (int i = 0; i < rows; ++i) m(i, j) = options.init_scale * rng_.Normal();
-    return m;
-  };
-  l_ = random(ctx.policy_dim);
+  l_ = RandomBasis(ctx.policy_dim, options.k, options.init_scale, rng_);
   if (use_descriptors_) {
     TADELL_CHECK_GT(ctx.descriptor_dim, 0);
-    d_ = random(ctx.descriptor_dim);
+    d_ = RandomBasis(ctx.descriptor_dim, options.k, options.init_scale, rng_);
   }
 }
 
 void BatchDictionary::Observe(const Observation& obs) {
-  TaskData t{obs.alpha, obs.phi, obs.gamma, 0.0};
-  if (use_descriptors_)
-    t.rho = options_.rho.is_auto ? obs.gamma.diagonal().mean() : options_.rho.value;
-  tasks_[obs.task] = std::move(t);  // the batch learners use each task's latest session
-}
-
-Eigen::VectorXd BatchDictionary::Code(const TaskData& t) const {
-  Eigen::MatrixXd gram = l_.transpose() * t.gamma * l_;
-  Eigen::VectorXd c = l_.transpose() * (t.gamma * t.alpha);
-  if (use_descriptors_) {
-    gram.noalias() += t.rho * (d_.transpose() * d_);
-    c.noalias() += t.rho * (d_.transpose() * t.phi);
-  }
-  return SolveLassoGram(gram, c, options_.mu, options_.lasso).s;
+  // The batch learners use each task's latest session.
+  tasks_[obs.task] = {obs.alpha, obs.phi, obs.gamma, use_descriptors_ ? Rho(options_, obs.gamma) : 0.0};
 }
 
 double BatchDictionary::Objective() const {
@@ -63,7 +45,8 @@ void BatchDictionary::Finish() {
   const int k = options_.k;
   for (int it = 0; it < options_.max_iterations; ++it) {
     // (i) every code for the current bases.
-    for (const auto& [task, t] : tasks_) codes_[task] = Code(t);
+    for (const auto& [task, t] : tasks_)
+      codes_[task] = CodeTask(l_, d_, t.alpha, t.gamma, t.phi, t.rho, options_);
     // (ii) the bases in closed form for these codes (basis.h).
     std::map<int, OnlineBasis::Triple> l_triples, d_triples;
     for (const auto& [task, t] : tasks_) {
@@ -89,19 +72,15 @@ Eigen::VectorXd BatchDictionary::Policy(int task) const {
   return it == codes_.end() ? theta_init_ : Eigen::VectorXd(l_ * it->second);
 }
 
-double BatchDictionary::ZeroShotMu() const {
-  if (!options_.zero_shot_mu.is_auto) return options_.zero_shot_mu.value;
-  double sum = 0;
-  for (const auto& [task, t] : tasks_) sum += t.rho;
-  return tasks_.empty() ? options_.mu : options_.mu / (sum / static_cast<double>(tasks_.size()));
+std::map<int, double> BatchDictionary::Rhos() const {
+  std::map<int, double> rhos;
+  for (const auto& [task, t] : tasks_) rhos[task] = t.rho;
+  return rhos;
 }
 
 std::optional<ZeroShotPolicy> BatchDictionary::ZeroShot(const Eigen::VectorXd& phi) const {
   if (!use_descriptors_) return std::nullopt;
-  ZeroShotPolicy z;
-  z.code = SolveLassoGram(d_.transpose() * d_, d_.transpose() * phi, ZeroShotMu(), options_.lasso).s;
-  z.theta = l_ * z.code;
-  return z;
+  return ZeroShotFromBases(l_, d_, phi, ZeroShotMu(options_, Rhos()), options_.lasso);
 }
 
 std::optional<LearnedModel> BatchDictionary::Model() const {
@@ -109,11 +88,11 @@ std::optional<LearnedModel> BatchDictionary::Model() const {
   m.l = l_;
   if (use_descriptors_) {
     m.d = d_;
-    for (const auto& [task, t] : tasks_) m.rhos[task] = t.rho;
+    m.rhos = Rhos();
   }
   m.codes = codes_;
   m.mu = options_.mu;
-  m.zero_shot_mu = use_descriptors_ ? ZeroShotMu() : 0.0;
+  m.zero_shot_mu = use_descriptors_ ? ZeroShotMu(options_, m.rhos) : 0.0;
   m.lambda = options_.lambda;
   m.objective = history_;
   return m;

@@ -68,8 +68,7 @@ class BatchDictionary final : public Learner {
     Eigen::MatrixXd gamma;
     double rho = 0;
   };
-  Eigen::VectorXd Code(const TaskData& t) const;
-  double ZeroShotMu() const;
+  std::map<int, double> Rhos() const;
 
   BatchOptions options_;
   bool use_descriptors_;

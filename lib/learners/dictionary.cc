@@ -4,14 +4,48 @@
 
 namespace tadell {
 
-namespace {
-Eigen::MatrixXd RandomMatrix(int rows, int cols, double scale, Rng& rng) {
-  Eigen::MatrixXd m(rows, cols);
-  for (int j = 0; j < cols; ++j)
+Eigen::MatrixXd RandomBasis(int rows, int k, double scale, Rng& rng) {
+  Eigen::MatrixXd m(rows, k);
+  for (int j = 0; j < k; ++j)
     for (int i = 0; i < rows; ++i) m(i, j) = scale * rng.Normal();
   return m;
 }
-}  // namespace
+
+Eigen::VectorXd CodeTask(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
+                         const Eigen::VectorXd& alpha, const Eigen::MatrixXd& gamma,
+                         const Eigen::VectorXd& phi, double rho, const DictionaryOptions& options) {
+  TADELL_CHECK_EQ(alpha.size(), l.rows());
+  // Gram matrix and linear term of the LASSO (lasso.h): G = K'AK, c = K'A beta.
+  Eigen::MatrixXd gram = l.transpose() * gamma * l;
+  Eigen::VectorXd c = l.transpose() * (gamma * alpha);
+  if (d.size() > 0) {
+    TADELL_CHECK_EQ(phi.size(), d.rows());
+    gram.noalias() += rho * (d.transpose() * d);
+    c.noalias() += rho * (d.transpose() * phi);
+  }
+  return SolveLassoGram(gram, c, options.mu, options.lasso).s;
+}
+
+double Rho(const DictionaryOptions& options, const Eigen::MatrixXd& gamma) {
+  return options.rho.is_auto ? gamma.diagonal().mean() : options.rho.value;
+}
+
+double ZeroShotMu(const DictionaryOptions& options, const std::map<int, double>& rhos) {
+  if (!options.zero_shot_mu.is_auto) return options.zero_shot_mu.value;
+  if (rhos.empty()) return options.mu;
+  double sum = 0;
+  for (const auto& [task, rho] : rhos) sum += rho;
+  return options.mu / (sum / static_cast<double>(rhos.size()));
+}
+
+ZeroShotPolicy ZeroShotFromBases(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
+                                 const Eigen::VectorXd& phi, double mu0, const LassoOptions& lasso) {
+  TADELL_CHECK_EQ(phi.size(), d.rows());
+  ZeroShotPolicy z;
+  z.code = SolveLassoGram(d.transpose() * d, d.transpose() * phi, mu0, lasso).s;
+  z.theta = l * z.code;
+  return z;
+}
 
 LifelongDictionary::LifelongDictionary(const LearnerContext& ctx, const DictionaryOptions& options,
                                        bool use_descriptors)
@@ -21,10 +55,10 @@ LifelongDictionary::LifelongDictionary(const LearnerContext& ctx, const Dictiona
       rng_(ctx.seed),
       l_basis_(ctx.policy_dim, options.k, options.lambda) {
   TADELL_CHECK_GT(ctx.policy_dim, 0);
-  l_ = RandomMatrix(ctx.policy_dim, options.k, options.init_scale, rng_);
+  l_ = RandomBasis(ctx.policy_dim, options.k, options.init_scale, rng_);
   if (use_descriptors_) {
     TADELL_CHECK_GT(ctx.descriptor_dim, 0);
-    d_ = RandomMatrix(ctx.descriptor_dim, options.k, options.init_scale, rng_);
+    d_ = RandomBasis(ctx.descriptor_dim, options.k, options.init_scale, rng_);
     d_basis_.emplace(ctx.descriptor_dim, options.k, options.lambda);
   }
 }
@@ -44,18 +78,8 @@ void LifelongDictionary::RedrawZeroColumns() {
 void LifelongDictionary::Observe(const Observation& obs) {
   TADELL_CHECK_EQ(obs.alpha.size(), l_.rows());
   RedrawZeroColumns();
-  // Gram matrix and linear term of the LASSO (lasso.h): G = K'AK, c = K'A beta.
-  Eigen::MatrixXd gram = l_.transpose() * obs.gamma * l_;
-  Eigen::VectorXd c = l_.transpose() * (obs.gamma * obs.alpha);
-  double rho = 0.0;
-  if (use_descriptors_) {
-    TADELL_CHECK_EQ(obs.phi.size(), d_.rows());
-    // rho: auto = mean(diag(Gamma(t))), the paper's choice (SPEC section 4).
-    rho = options_.rho.is_auto ? obs.gamma.diagonal().mean() : options_.rho.value;
-    gram.noalias() += rho * (d_.transpose() * d_);
-    c.noalias() += rho * (d_.transpose() * obs.phi);
-  }
-  const Eigen::VectorXd s = SolveLassoGram(gram, c, options_.mu, options_.lasso).s;
+  const double rho = use_descriptors_ ? Rho(options_, obs.gamma) : 0.0;
+  const Eigen::VectorXd s = CodeTask(l_, d_, obs.alpha, obs.gamma, obs.phi, rho, options_);
   codes_[obs.task] = s;
   l_basis_.SetContribution(obs.task, s, obs.alpha, obs.gamma);
   l_ = l_basis_.Solve();
@@ -75,21 +99,7 @@ Eigen::VectorXd LifelongDictionary::Policy(int task) const {
 
 std::optional<ZeroShotPolicy> LifelongDictionary::ZeroShot(const Eigen::VectorXd& phi) const {
   if (!use_descriptors_) return std::nullopt;
-  TADELL_CHECK_EQ(phi.size(), d_.rows());
-  // Alg. 2: s~ = argmin ||phi - D s||_2^2 + mu ||s||_1 (A = I).
-  const Eigen::MatrixXd gram = d_.transpose() * d_;
-  const Eigen::VectorXd c = d_.transpose() * phi;
-  ZeroShotPolicy z;
-  z.code = SolveLassoGram(gram, c, ZeroShotMu(), options_.lasso).s;
-  z.theta = l_ * z.code;
-  return z;
-}
-
-double LifelongDictionary::ZeroShotMu() const {
-  if (!options_.zero_shot_mu.is_auto) return options_.zero_shot_mu.value;
-  double sum = 0;
-  for (const auto& [task, rho] : rhos_) sum += rho;
-  return rhos_.empty() ? options_.mu : options_.mu / (sum / static_cast<double>(rhos_.size()));
+  return ZeroShotFromBases(l_, d_, phi, ZeroShotMu(options_, rhos_), options_.lasso);
 }
 
 std::optional<LearnedModel> LifelongDictionary::Model() const {
@@ -99,7 +109,7 @@ std::optional<LearnedModel> LifelongDictionary::Model() const {
   m.codes = codes_;
   m.rhos = rhos_;
   m.mu = options_.mu;
-  m.zero_shot_mu = use_descriptors_ ? ZeroShotMu() : 0.0;
+  m.zero_shot_mu = use_descriptors_ ? ZeroShotMu(options_, rhos_) : 0.0;
   m.lambda = options_.lambda;
   return m;
 }

@@ -68,6 +68,22 @@ struct TadellOptions : DictionaryOptions {
   }
 };
 
+// Pieces shared by the online (this file) and batch (batch_dictionary.h) learners.
+// A basis with entries N(0, scale^2).
+Eigen::MatrixXd RandomBasis(int rows, int k, double scale, Rng& rng);
+// The code of one task: LASSO with G = L' Gamma L (+ rho D'D) and
+// c = L' Gamma alpha (+ rho D' phi); `d` empty for PG-ELLA / GO-MTL.
+Eigen::VectorXd CodeTask(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
+                         const Eigen::VectorXd& alpha, const Eigen::MatrixXd& gamma,
+                         const Eigen::VectorXd& phi, double rho, const DictionaryOptions& options);
+// rho(t): auto = mean(diag(Gamma(t))) (the paper's choice), or the fixed value.
+double Rho(const DictionaryOptions& options, const Eigen::MatrixXd& gamma);
+// mu of the zero-shot LASSO: auto = mu / mean rho(t) over `rhos`.
+double ZeroShotMu(const DictionaryOptions& options, const std::map<int, double>& rhos);
+// Alg. 2: s~ = argmin ||phi - D s||^2 + mu0 ||s||_1, theta~ = L s~.
+ZeroShotPolicy ZeroShotFromBases(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
+                                 const Eigen::VectorXd& phi, double mu0, const LassoOptions& lasso);
+
 class LifelongDictionary : public Learner {
  public:
   LifelongDictionary(const LearnerContext& ctx, const DictionaryOptions& options,
@@ -83,7 +99,6 @@ class LifelongDictionary : public Learner {
 
  private:
   void RedrawZeroColumns();
-  double ZeroShotMu() const;
 
   DictionaryOptions options_;
   bool use_descriptors_;
