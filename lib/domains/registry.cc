@@ -1,7 +1,9 @@
 // The domain registry: one line per domain.
 #include "core/check.h"
+#include "domains/bicycle.h"
 #include "domains/cartpole.h"
 #include "domains/domain_impl.h"
+#include "domains/quadrotor.h"
 #include "domains/sm.h"
 
 namespace tadell {
@@ -16,6 +18,8 @@ const DomainRegistry& Domains() {
     };
     add(std::make_shared<DomainImpl<SpringMassDamper>>());
     add(std::make_shared<DomainImpl<CartPole>>());
+    add(std::make_shared<DomainImpl<Bicycle>>());
+    add(std::make_shared<DomainImpl<Quadrotor>>());
     return r;
   }();
   return registry;

@@ -103,6 +103,8 @@ bool SameBits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 TEST(DomainContractTest, TheSpecDomainsAreRegistered) {
   EXPECT_TRUE(Domains().Contains("sm"));
   EXPECT_TRUE(Domains().Contains("cartpole"));
+  EXPECT_TRUE(Domains().Contains("bicycle"));
+  EXPECT_TRUE(Domains().Contains("quadrotor"));
   EXPECT_THROW(GetDomain("no-such-domain"), InputError);
 }
 
@@ -235,18 +237,21 @@ TEST(DomainContractTest, LinearizeMatchesFiniteDifferences) {
 // The LQR of the linearisation must balance every task from its own start
 // state: a check that Linearize-like data (the step map's Jacobian), the
 // nonlinear dynamics and the start box fit together, and that each domain has
-// policies that survive the horizon (so learning is possible at all).
+// policies that survive the horizon (so learning is possible at all). The
+// settling time is fixed in seconds (10 s: 200 steps at dt = 0.05, 1000 at
+// dt = 0.01), since the LQR's closed-loop rates do not scale with dt.
 TEST(DomainContractTest, LqrOfTheLinearisationStabilisesFromTheStartBox) {
   for (const auto& entry : Domains().entries()) {
     SCOPED_TRACE(entry.name);
     const Domain& domain = *entry.value;
+    const int steps = static_cast<int>(std::lround(10.0 / domain.spec().dt));
     Rng rng(89);
     for (int n = 0; n < 5; ++n) {
       const Task t = SampleTask(domain.spec(), domain.spec().start_box, rng);
       const Eigen::VectorXd theta = domain_test::LqrTheta(domain, t);
-      const Trajectory traj = domain.SimulatePolicy(t, t.x0, theta, 0.0, 200, RewardOptions{}, rng);
+      const Trajectory traj = domain.SimulatePolicy(t, t.x0, theta, 0.0, steps, RewardOptions{}, rng);
       EXPECT_EQ(traj.failed_at, -1) << "theta " << theta.transpose();
-      EXPECT_LT(traj.states.row(199).norm(), 0.05 * t.x0.norm() + 1e-9);
+      EXPECT_LT(traj.states.row(steps - 1).norm(), 0.05 * t.x0.norm() + 1e-9);
     }
   }
 }

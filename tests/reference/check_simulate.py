@@ -3,11 +3,13 @@
 
 Usage: check_simulate.py TADELL_BINARY
 
-Runs `tadell simulate` on several random tasks of `sm` and `cartpole` with
-deterministic policies (`--theta`, `--sigma 0`) and with action files
-(`--actions`), including trajectories that fail partway and on the first
-step, and compares every number of the CSV with the reference to 1e-9
-(absolute + relative). With `--sigma > 0` the noise cannot be reproduced
+Runs `tadell simulate` on several random tasks of each of SPEC's four domains
+(`sm`, `cartpole`, `bicycle`, `quadrotor`) with deterministic policies
+(`--theta`, `--sigma 0`) and with action files (`--actions`), including
+trajectories that fail partway and on the first step (and, for the quadrotor,
+actions beyond what hovering rotors can deliver, so that the clip of W_i^2 at
+0 is exercised), and compares every number of the CSV with the reference to
+1e-9 (absolute + relative). With `--sigma > 0` the noise cannot be reproduced
 here, so the states and rewards are checked against the reference driven by
 the actions tadell printed, and the seed is checked to be what decides the
 noise. Also checks that bad task parameters exit with status 2 and name the
@@ -29,6 +31,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import domains_ref as ref  # noqa: E402
 
 TOL = 1e-9
+DOMAINS = ("sm", "cartpole", "bicycle", "quadrotor")
+# A typical action size per domain: the quadrotor's torques act on inertias
+# of ~5e-3 kg m^2, so an action of 1 would throw it out within a few steps.
+ACTION_SCALE = {"sm": 1.0, "cartpole": 1.0, "bicycle": 0.5, "quadrotor": 0.02}
 
 
 class Checker:
@@ -118,18 +124,18 @@ def task_arg(par):
 def check_theta(ch, rng, domain, cases):
     """--theta with --sigma 0: the policy a = Theta x is deterministic."""
     spec = ref.DOMAINS[domain]
-    ds = len(spec["state_names"])
+    d = len(spec["state_names"]) * len(spec["action_names"])
     for n in range(cases):
         par, x0 = random_task(rng, domain)
         kind = ["lqr", "zero", "gentle", "violent", "lqr-long"][n % 5]
         if kind.startswith("lqr"):
             theta = ref.lqr_theta(domain, par)
         elif kind == "zero":
-            theta = [0.0] * ds
+            theta = [0.0] * d
         elif kind == "gentle":
-            theta = [rng.gauss(0, 0.5) for _ in range(ds)]
-        else:  # positive feedback: sm runs away, cart-pole is thrown off
-            theta = [abs(rng.gauss(0, 20)) + 5 for _ in range(ds)]
+            theta = [rng.gauss(0, 0.5) for _ in range(d)]
+        else:  # positive feedback: sm runs away, the others are thrown off
+            theta = [abs(rng.gauss(0, 20)) + 5 for _ in range(d)]
         steps = 150 if kind == "lqr-long" else rng.choice([None, 37, 100])
         action_cost = rng.choice([0.1, 0.1, 1.0, 0.0])
         fail_reward = rng.choice([-10.0, -10.0, -3.25])
@@ -149,19 +155,33 @@ def check_theta(ch, rng, domain, cases):
 
 def check_actions(ch, rng, domain, cases, tmp):
     """--actions FILE: the actions come from a file (header and comments allowed)."""
+    da = len(ref.DOMAINS[domain]["action_names"])
+    scale = ACTION_SCALE[domain]
+    kinds = ["random", "ramp", "huge", "random-truncated", "lqr"]
+    if domain == "quadrotor":
+        kinds.append("clip")
     for n in range(cases):
         par, x0 = random_task(rng, domain)
-        kind = ["random", "ramp", "huge", "random-truncated", "lqr"][n % 5]
+        kind = kinds[n % len(kinds)]
         rows = 60
         if kind == "lqr":  # the actions of a balancing policy, from the reference
             traj, _ = ref.simulate(domain, par, x0, ref.linear_policy(domain, ref.lqr_theta(domain, par)), rows)
             actions = [a for _, _, a, _ in traj]
         elif kind.startswith("random"):
-            actions = [[rng.gauss(0, 1.0)] for _ in range(rows)]
-        elif kind == "ramp":  # a force that grows until the system is thrown out
-            actions = [[0.0 if h < 10 else 2.0 * (h - 10) * (1 if n % 8 < 4 else -1)] for h in range(rows)]
+            actions = [[rng.gauss(0, scale) for _ in range(da)] for _ in range(rows)]
+        elif kind == "ramp":  # a first action that grows until the system is thrown out
+            sign = 1 if n % 8 < 4 else -1
+            actions = [[0.0 if h < 10 else 2.0 * scale * (h - 10) * sign] + [0.0] * (da - 1)
+                       for h in range(rows)]
+        elif kind == "clip":
+            # A yaw torque past what the rotors give at hover (u_yaw > 4 d_t
+            # U1 / (4 b_t) = 0.153) clips W1^2 and W3^2 at 0 and makes Wr
+            # large; small roll and pitch torques give the gyroscopic term
+            # rates to act on. Yaw itself is unbounded.
+            yaw = 0.3 if n % 2 else -0.3
+            actions = [[rng.gauss(0, scale), rng.gauss(0, scale), yaw] for _ in range(rows)]
         else:
-            actions = [[1e6]] * rows
+            actions = [[1e6] * da] * rows
         path = os.path.join(tmp, f"{domain}_{n}.csv")
         with open(path, "w") as f:
             f.write("# actions for check_simulate.py\n")
@@ -206,9 +226,11 @@ def check_noisy(ch, rng, domain):
     header, body = rows[0], rows[1:]
     da = len(spec["action_names"])
     actions = [[float(v) for v in r[1 + ds:1 + ds + da]] for r in body]
-    # The noise must be there: the actions are not Theta x.
+    # The noise must be there: the actions are not Theta x (NaN rows, after a
+    # failure, do not count).
     deterministic = ref.linear_policy(domain, theta)
-    if all(abs(a[0] - deterministic(0, [float(v) for v in r[1:1 + ds]])[0]) < 1e-12 for a, r in zip(actions, body)):
+    if all(not abs(a[0] - deterministic(0, [float(v) for v in r[1:1 + ds]])[0]) >= 1e-12
+           for a, r in zip(actions, body)):
         ch.error(f"{domain} noisy: --sigma 0.3 gave noise-free actions")
     expected, fail_step = ref.simulate(domain, par, x0, ref.action_list_policy(actions), len(body))
     ch.outcome(domain, "noisy", fail_step)
@@ -222,11 +244,17 @@ def check_bad_input(ch):
         ("sm", "m=1,k=2", "d", "missing"),
         ("cartpole", "m_c=1,l=0.5,d=0.05", "m_p", "missing"),
         ("cartpole", "m_c=1,m_p=0.1,l=0.5,d=0.05,mass=3", "mass", "unknown"),
+        ("bicycle", "m=12,a=0.4,h=0.6,b=2,c=0.07", "lambda", "missing"),
+        ("bicycle", "m=12,a=0.4,h=0.6,b=2,c=0.07,lambda=70,V=20", "V", "unknown"),
+        ("quadrotor", "Ixx=5e-3,Iyy=4.5e-3,l=0.28", "Izz", "missing"),
+        # Jr is a constant of SPEC's model, not a task parameter.
+        ("quadrotor", "Ixx=5e-3,Iyy=4.5e-3,Izz=1.8e-2,l=0.28,Jr=6.5e-5", "Jr", "unknown"),
     ]
     for domain, task, name, kind in cases:
         ds = len(ref.DOMAINS[domain]["state_names"])
+        d = ds * len(ref.DOMAINS[domain]["action_names"])
         proc = ch.run([f"--domain={domain}", f"--task={task}", f"--x0={fmt([0.1] * ds)}",
-                       f"--theta={fmt([0.0] * ds)}"])
+                       f"--theta={fmt([0.0] * d)}"])
         label = f"{domain} {kind} parameter '{name}'"
         if proc.returncode != 2:
             ch.error(f"{label}: exit status {proc.returncode}, expected 2")
@@ -243,14 +271,14 @@ def main():
     ch = Checker(sys.argv[1])
     rng = random.Random(20160709)
     with tempfile.TemporaryDirectory() as tmp:
-        for domain in ("sm", "cartpole"):
+        for domain in DOMAINS:
             check_theta(ch, rng, domain, 15)
             check_actions(ch, rng, domain, 10, tmp)
             check_noisy(ch, rng, domain)
     check_bad_input(ch)
 
     # The check only means something if it saw both outcomes in each mode.
-    for domain in ("sm", "cartpole"):
+    for domain in DOMAINS:
         for mode in ("theta", "actions"):
             counts = ch.outcomes.get((domain, mode), {})
             if not counts.get("survived") or not counts.get("partway"):

@@ -1,4 +1,5 @@
-"""Independent reference implementation of SPEC section 2 for `sm` and `cartpole`.
+"""Independent reference implementation of SPEC section 2 for all four domains:
+`sm`, `cartpole`, `bicycle` and `quadrotor`.
 
 Written from the SPEC text (not from the C++), in plain Python 3 with the
 standard library only, so that `tadell simulate` can be checked against a
@@ -18,7 +19,7 @@ x_{f+1}, a NaN action (none was applied) and r_fail.
 
 import math
 
-G = 9.81  # SPEC section 2, cart-pole
+G = 9.81  # SPEC section 2: cart-pole, bicycle and quadrotor
 
 
 def _sm_derivative(par, x, u):
@@ -56,6 +57,66 @@ def _cartpole_failed(x):
     return abs(x[0]) > 5.0 or abs(x[2]) > math.pi / 2
 
 
+def _bicycle_derivative(par, x, u):
+    # SPEC 2, the linear balance model: V = 20 m/s, Dm = m a h, J = m h^2,
+    # Q = V^2 sin(lambda) - b g cos(lambda); lambda is given in degrees.
+    phi, phidot = x
+    torque, torque_rate = u
+    m, a, h, b, c = par["m"], par["a"], par["h"], par["b"], par["c"]
+    lam = math.radians(par["lambda"])
+    v = 20.0
+    dm = m * a * h
+    j = m * h * h
+    q = v * v * math.sin(lam) - b * G * math.cos(lam)
+    a21 = -m * G * G * (b * h * math.cos(lam) - a * c * math.sin(lam)) / (j * q)
+    a22 = -dm * v * G / (j * q)
+    b21 = b * (v * v * h - a * c * G) / (j * a * c * q)
+    b22 = dm * v * b / (j * a * c * m * q)
+    return [phidot, a21 * phi + a22 * phidot + b21 * torque + b22 * torque_rate]
+
+
+def _bicycle_failed(x):
+    return abs(x[0]) > math.pi / 2
+
+
+# SPEC 2, quadrotor constants.
+QUAD_MASS = 0.65
+QUAD_BT = 3.13e-5  # thrust factor b_t
+QUAD_DT = 7.5e-7  # drag factor d_t
+QUAD_JR = 6.5e-5  # rotor inertia Jr
+
+
+def quadrotor_wr(u):
+    """SPEC 2: rotor speeds from the inverse mixing on top of hover thrust
+    U1 = mass g, each W_i^2 clipped at 0; Wr = -W1 + W2 - W3 + W4."""
+    u_roll, u_pitch, u_yaw = u
+    u1 = QUAD_MASS * G
+    sq = [
+        u1 / (4 * QUAD_BT) + u_pitch / (2 * QUAD_BT) - u_yaw / (4 * QUAD_DT),
+        u1 / (4 * QUAD_BT) - u_roll / (2 * QUAD_BT) + u_yaw / (4 * QUAD_DT),
+        u1 / (4 * QUAD_BT) - u_pitch / (2 * QUAD_BT) - u_yaw / (4 * QUAD_DT),
+        u1 / (4 * QUAD_BT) + u_roll / (2 * QUAD_BT) + u_yaw / (4 * QUAD_DT),
+    ]
+    w = [math.sqrt(v) if v > 0 else (v if math.isnan(v) else 0.0) for v in sq]
+    return -w[0] + w[1] - w[2] + w[3]
+
+
+def _quadrotor_derivative(par, x, u):
+    # SPEC 2 (Bouabdallah & Siegwart 2005); the angles' rates are the rates.
+    _, _, _, rolld, pitchd, yawd = x
+    u_roll, u_pitch, u_yaw = u
+    ixx, iyy, izz, l = par["Ixx"], par["Iyy"], par["Izz"], par["l"]
+    wr = quadrotor_wr(u)
+    rolldd = pitchd * yawd * (iyy - izz) / ixx - (QUAD_JR / ixx) * pitchd * wr + (l / ixx) * u_roll
+    pitchdd = rolld * yawd * (izz - ixx) / iyy + (QUAD_JR / iyy) * rolld * wr + (l / iyy) * u_pitch
+    yawdd = rolld * pitchd * (ixx - iyy) / izz + u_yaw / izz
+    return [rolld, pitchd, yawd, rolldd, pitchdd, yawdd]
+
+
+def _quadrotor_failed(x):
+    return abs(x[0]) > math.pi / 2 or abs(x[1]) > math.pi / 2
+
+
 DOMAINS = {
     "sm": {
         "state_names": ["p", "v"],
@@ -74,6 +135,27 @@ DOMAINS = {
         "start_box": [(0.0, math.pi / 6)] * 4,
         "derivative": _cartpole_derivative,
         "out_of_bounds": _cartpole_failed,
+    },
+    "bicycle": {
+        "state_names": ["phi", "phidot"],
+        "action_names": ["T", "Tdot"],
+        # lambda in degrees, as in SPEC's table.
+        "params": [("m", 10.0, 14.0), ("a", 0.2, 0.6), ("h", 0.4, 0.8), ("b", 1.0, 3.0),
+                   ("c", 0.05, 0.1), ("lambda", 60.0, 80.0)],
+        "dt": 0.01,
+        "start_box": [(0.0, 1.0)] * 2,
+        "derivative": _bicycle_derivative,
+        "out_of_bounds": _bicycle_failed,
+    },
+    "quadrotor": {
+        "state_names": ["roll", "pitch", "yaw", "rolldot", "pitchdot", "yawdot"],
+        "action_names": ["u_roll", "u_pitch", "u_yaw"],
+        "params": [("Ixx", 4.5e-3, 6.5e-3), ("Iyy", 4.2e-3, 5.2e-3), ("Izz", 1.5e-2, 2.1e-2),
+                   ("l", 0.27, 0.30)],
+        "dt": 0.01,
+        "start_box": [(-0.5, 0.5)] * 3 + [(-1.0, 1.0)] * 3,
+        "derivative": _quadrotor_derivative,
+        "out_of_bounds": _quadrotor_failed,
     },
 }
 
@@ -173,23 +255,46 @@ def _transpose(p):
     return [list(r) for r in zip(*p)]
 
 
-def lqr_theta(domain, par, action_cost=0.1, iterations=400):
-    """A stabilising gain for single-input domains: the discrete LQR (state cost
-    I, action cost c_u, SPEC section 7) of the step map's Jacobian, by Riccati
-    iteration (400 iterations reach a fixed point on these domains).
+def _solve(m, rhs):
+    """m^-1 rhs for a small square m, by Gaussian elimination with partial pivoting."""
+    n = len(m)
+    aug = [list(m[i]) + list(rhs[i]) for i in range(n)]
+    for col in range(n):
+        piv = max(range(col, n), key=lambda r: abs(aug[r][col]))
+        aug[col], aug[piv] = aug[piv], aug[col]
+        for r in range(n):
+            if r != col:
+                f = aug[r][col] / aug[col][col]
+                aug[r] = [vr - f * vc for vr, vc in zip(aug[r], aug[col])]
+    return [[v / aug[i][i] for v in aug[i][n:]] for i in range(n)]
+
+
+def lqr_theta(domain, par, action_cost=0.1, iterations=5000, tol=1e-12):
+    """A stabilising gain: the discrete LQR (state cost I, action cost c_u I,
+    SPEC section 7) of the step map's Jacobian, by Riccati iteration until P
+    stops changing (at most `iterations` times).
     Returns theta = vec(-K), action-major."""
     a, b = step_jacobians(domain, par)
-    ds = len(a)
-    assert len(b[0]) == 1, "scalar-input LQR only"
+    ds, da = len(a), len(b[0])
     q = [[1.0 if i == j else 0.0 for j in range(ds)] for i in range(ds)]
     p = [row[:] for row in q]
     at, bt = _transpose(a), _transpose(b)
-    k = [[0.0] * ds]
+
+    def gain(p):
+        s = _matmul(bt, _matmul(p, b))
+        s = [[s[i][j] + (action_cost if i == j else 0.0) for j in range(da)] for i in range(da)]
+        return _solve(s, _matmul(bt, _matmul(p, a)))
+
     for _ in range(iterations):
-        pa = _matmul(p, a)
-        s = action_cost + _matmul(bt, _matmul(p, b))[0][0]
-        k = [[v / s for v in _matmul(bt, pa)[0]]]
-        closed = [[a[i][j] - b[i][0] * k[0][j] for j in range(ds)] for i in range(ds)]
-        p = _matmul(at, _matmul(p, closed))
-        p = [[q[i][j] + 0.5 * (p[i][j] + p[j][i]) for j in range(ds)] for i in range(ds)]
-    return [-v for v in k[0]]
+        k = gain(p)
+        closed = _matmul(b, k)
+        closed = [[a[i][j] - closed[i][j] for j in range(ds)] for i in range(ds)]
+        nxt = _matmul(at, _matmul(p, closed))
+        nxt = [[q[i][j] + 0.5 * (nxt[i][j] + nxt[j][i]) for j in range(ds)] for i in range(ds)]
+        change = max(abs(nxt[i][j] - p[i][j]) for i in range(ds) for j in range(ds))
+        scale = max(abs(v) for row in p for v in row)
+        p = nxt
+        if change <= tol * scale:
+            break
+    k = gain(p)
+    return [-k[j][i] for j in range(da) for i in range(ds)]

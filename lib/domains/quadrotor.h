@@ -1,0 +1,95 @@
+// Quadrotor attitude (SPEC section 2, after Bouabdallah & Siegwart 2005).
+// State (roll, pitch, yaw, rolldot, pitchdot, yawdot); the angles' rates are
+// the body rates (the model's small-angle simplification). The actions are
+// the differential thrusts and the yaw torque on top of hover thrust
+// U1 = mass g:
+//
+//   u_roll = b_t (W4^2 - W2^2), u_pitch = b_t (W1^2 - W3^2),
+//   u_yaw = d_t (-W1^2 + W2^2 - W3^2 + W4^2),
+//
+// inverted for the rotor speeds W_i (each W_i^2 clipped at 0), whose signed
+// sum Wr = -W1 + W2 - W3 + W4 drives the rotors' gyroscopic torque:
+//
+//   rolldd  = pitchd yawd (Iyy - Izz)/Ixx - (Jr/Ixx) pitchd Wr + (l/Ixx) u_roll
+//   pitchdd = rolld yawd (Izz - Ixx)/Iyy + (Jr/Iyy) rolld Wr + (l/Iyy) u_pitch
+//   yawdd   = rolld pitchd (Ixx - Iyy)/Izz + u_yaw/Izz
+//
+// As SPEC writes it, the torques use the actions themselves; the clip only
+// changes Wr (when an action exceeds what hovering rotors can deliver).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "domains/domain.h"
+
+namespace tadell {
+
+struct Quadrotor {
+  static constexpr int kStateDim = 6;   // (roll, pitch, yaw, rolldot, pitchdot, yawdot)
+  static constexpr int kActionDim = 3;  // (u_roll, u_pitch, u_yaw)
+  static constexpr double kDt = 0.01;
+  static constexpr double kGravity = 9.81;
+  static constexpr double kMass = 0.65;              // kg
+  static constexpr double kThrustFactor = 3.13e-5;   // b_t
+  static constexpr double kDragFactor = 7.5e-7;      // d_t
+  static constexpr double kRotorInertia = 6.5e-5;    // Jr
+  static constexpr double kHoverThrust = kMass * kGravity;  // U1
+  static constexpr double kAngleBound = std::numbers::pi / 2;  // |roll|, |pitch| > pi/2 fail
+
+  struct Params {
+    double Ixx;  // [4.5e-3, 6.5e-3]
+    double Iyy;  // [4.2e-3, 5.2e-3]
+    double Izz;  // [1.5e-2, 2.1e-2]
+    double l;    // arm length, [0.27, 0.30]
+    // Not a task parameter (SPEC fixes it); a field so that tests can switch
+    // the gyroscopic term off.
+    double Jr = kRotorInertia;
+  };
+
+  static DomainSpec Spec();
+  static Params FromVector(const std::vector<double>& v);
+  static Linearization Linearize(const Params& p);
+
+  // Wr = -W1 + W2 - W3 + W4 from SPEC's inverse mixing, each W_i^2 clipped
+  // at 0. Exactly 0 at zero action: the four W_i^2 are then the same number.
+  static double RotorSpeedSum(double u_roll, double u_pitch, double u_yaw) {
+    const double hover = kHoverThrust / (4 * kThrustFactor);
+    const double roll = u_roll / (2 * kThrustFactor);
+    const double pitch = u_pitch / (2 * kThrustFactor);
+    const double yaw = u_yaw / (4 * kDragFactor);
+    auto speed = [](double w2) { return std::sqrt(std::max(w2, 0.0)); };
+    const double w1 = speed(hover + pitch - yaw);
+    const double w2 = speed(hover - roll + yaw);
+    const double w3 = speed(hover - pitch - yaw);
+    const double w4 = speed(hover + roll + yaw);
+    // NaN actions must reach the state (and so the failure rule), which
+    // std::max(NaN, 0) guarantees by returning its first argument.
+    return -w1 + w2 - w3 + w4;
+  }
+
+  template <class S, class A>
+  static S Derivative(const Params& p, const S& x, const A& u) {
+    const double rolld = x[3], pitchd = x[4], yawd = x[5];
+    const double wr = RotorSpeedSum(u[0], u[1], u[2]);
+    S dx;
+    dx[0] = rolld;
+    dx[1] = pitchd;
+    dx[2] = yawd;
+    dx[3] = pitchd * yawd * (p.Iyy - p.Izz) / p.Ixx - (p.Jr / p.Ixx) * pitchd * wr +
+            (p.l / p.Ixx) * u[0];
+    dx[4] = rolld * yawd * (p.Izz - p.Ixx) / p.Iyy + (p.Jr / p.Iyy) * rolld * wr +
+            (p.l / p.Iyy) * u[1];
+    dx[5] = rolld * pitchd * (p.Ixx - p.Iyy) / p.Izz + u[2] / p.Izz;
+    return dx;
+  }
+
+  template <class S>
+  static bool OutOfBounds(const S& x) {
+    return std::abs(x[0]) > kAngleBound || std::abs(x[1]) > kAngleBound;
+  }
+};
+
+}  // namespace tadell
