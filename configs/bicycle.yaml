@@ -1,0 +1,28 @@
+# Bicycle (SPEC section 2), the paper's protocol at full scale.
+#
+# PG settings are SPEC's suggested starting points (eNAC, sigma 0.5, eta 0.5,
+# 20 trajectories of 100 steps), not yet tuned; single-task PG only, for now.
+name: bicycle
+seed: 1
+trials: 7
+domain:
+  name: bicycle
+  horizon: 100
+tasks: {train: 40, tune: 20, test: 40}
+pg:
+  learner: enac
+  sigma: 0.5
+  learning_rate: 0.5
+  trajectories: 20
+session_iterations: 30
+evaluation: {iterations: 30, episodes: 20}
+warm_start: {iterations: 30}
+# k, mu, lambda chosen on the tuning tasks by scripts/tune_grid.py with trials=3
+# (docs/results.md, docs/tuning/bicycle_grid.csv); the batch learners use the same.
+pg_ella: {k: 1, mu: 1, lambda: 0.1}
+tadell: {k: 1, mu: 1, lambda: 0.1}
+go_mtl: {k: 1, mu: 1, lambda: 0.1}
+tademtl: {k: 1, mu: 1, lambda: 0.1}
+sinapov: {pg_iterations: 10}
+methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
+experiments: [learning, zero_shot, warm_start]

@@ -1,0 +1,29 @@
+# Quadrotor attitude (SPEC section 2), the paper's protocol at full scale.
+#
+# PG settings are SPEC's suggested starting points (REINFORCE, as the paper
+# uses for this domain; sigma 0.1, eta 0.3, 20 trajectories of 100 steps),
+# not yet tuned; single-task PG only, for now.
+name: quadrotor
+seed: 1
+trials: 7
+domain:
+  name: quadrotor
+  horizon: 100
+tasks: {train: 40, tune: 20, test: 40}
+pg:
+  learner: reinforce
+  sigma: 0.1
+  learning_rate: 0.3
+  trajectories: 20
+session_iterations: 30
+evaluation: {iterations: 30, episodes: 20}
+warm_start: {iterations: 100}
+# k, mu, lambda chosen on the tuning tasks by scripts/tune_grid.py with trials=3
+# (docs/results.md, docs/tuning/quadrotor_grid.csv); the batch learners use the same.
+pg_ella: {k: 2, mu: 1, lambda: 10}
+tadell: {k: 2, mu: 1, lambda: 10}
+go_mtl: {k: 2, mu: 1, lambda: 10}
+tademtl: {k: 2, mu: 1, lambda: 10}
+sinapov: {pg_iterations: 10}
+methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
+experiments: [learning, zero_shot, warm_start]
