@@ -116,13 +116,6 @@ std::vector<double> PgCurve(const ExperimentConfig& config, int trial, CurvePhas
   return curve;
 }
 
-std::vector<double> LearningCurve(const ExperimentConfig& config, int trial, int task_index,
-                                  const Task& task, Eigen::VectorXd theta,
-                                  const std::function<void(std::uint64_t)>& progress) {
-  return PgCurve(config, trial, CurvePhase::kLearning, task_index, task, std::move(theta),
-                 config.evaluation.iterations, progress);
-}
-
 double ProbeTask(const ExperimentConfig& config, int trial, int task_index, const Task& task,
                  Eigen::VectorXd theta, int iterations,
                  const std::function<void(std::uint64_t)>& progress) {

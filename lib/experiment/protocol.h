@@ -67,7 +67,8 @@ std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
                                       const std::function<void(std::uint64_t)>& progress);
 
 // Which tasks a PG curve runs on: the training tasks after the lifelong
-// phase (step 4) or the test tasks from a zero-shot policy (step 6).
+// phase (step 4, the learning curves) or the test tasks from a zero-shot
+// policy (step 6, the warm starts).
 enum class CurvePhase { kLearning, kWarmStart };
 
 // A PG curve of one task from `theta`: the mean per-step reward on
@@ -77,11 +78,6 @@ enum class CurvePhase { kLearning, kWarmStart };
 std::vector<double> PgCurve(const ExperimentConfig& config, int trial, CurvePhase phase,
                             int task_index, const Task& task, Eigen::VectorXd theta,
                             int iterations, const std::function<void(std::uint64_t)>& progress);
-
-// Step 4: the learning curve of training task `task_index`.
-std::vector<double> LearningCurve(const ExperimentConfig& config, int trial, int task_index,
-                                  const Task& task, Eigen::VectorXd theta,
-                                  const std::function<void(std::uint64_t)>& progress);
 
 // A transferability probe (Sinapov et al.): `iterations` PG iterations on
 // training task `task_index` from theta; returns the mean of the batches'

@@ -102,6 +102,34 @@ struct RunData {
   std::vector<std::pair<std::string, nlohmann::json>> models;  // file name -> model
 };
 
+// The PG curves of one phase (training tasks for kLearning, test tasks for
+// kWarmStart) for `methods`, one unit per (method, trial, task), appended to
+// `curves` in method order; start(m, r, t) is the starting policy.
+void RunCurves(const ExperimentConfig& config, CurvePhase phase,
+               const std::vector<std::size_t>& methods, const std::vector<TrialTasks>& tasks,
+               int iterations, int threads,
+               const std::function<Eigen::VectorXd(std::size_t, int, int)>& start,
+               const std::function<void(std::uint64_t)>& tick, std::vector<CurveSet>* curves) {
+  const bool learning = phase == CurvePhase::kLearning;
+  const int trials = static_cast<int>(tasks.size());
+  const int n = learning ? config.tasks.train : config.tasks.test;
+  const std::size_t per_method = static_cast<std::size_t>(trials) * n;
+  const std::size_t base = curves->size();
+  for (std::size_t m : methods) {
+    CurveSet c{learning ? "learning" : "warm_start", config.methods[m], {}};
+    c.values.assign(trials, std::vector<std::vector<double>>(n));
+    curves->push_back(std::move(c));
+  }
+  ParallelFor(methods.size() * per_method, threads, [&](std::size_t unit) {
+    const std::size_t c = unit / per_method;
+    const int r = static_cast<int>((unit % per_method) / n);
+    const int t = static_cast<int>(unit % n);
+    const Task& task = learning ? tasks[r].train[t] : tasks[r].test[t];
+    (*curves)[base + c].values[r][t] =
+        PgCurve(config, r, phase, t, task, start(methods[c], r, t), iterations, tick);
+  });
+}
+
 // The stream root of a learner: its own, so its random draws (initial bases,
 // column redraws) depend on nothing else.
 std::uint64_t LearnerSeed(std::uint64_t seed, int trial, const std::string& method) {
@@ -220,21 +248,10 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
   if (learning) {
     t0 = Clock::now();
     progress.SetStage("learning curves");
-    const std::size_t per_method = static_cast<std::size_t>(trials) * config.tasks.train;
-    const std::size_t base = data.curves.size();
-    for (std::size_t m : curve_methods) {
-      CurveSet c{"learning", config.methods[m], {}};
-      c.values.assign(trials, std::vector<std::vector<double>>(config.tasks.train));
-      data.curves.push_back(std::move(c));
-    }
-    ParallelFor(curve_methods.size() * per_method, threads, [&](std::size_t unit) {
-      const std::size_t c = unit / per_method;
-      const std::size_t m = curve_methods[c];
-      const int r = static_cast<int>((unit % per_method) / config.tasks.train);
-      const int t = static_cast<int>(unit % config.tasks.train);
-      data.curves[base + c].values[r][t] = LearningCurve(
-          config, r, t, data.tasks[r].train[t], learners[m][r]->Policy(t), tick);
-    });
+    RunCurves(config, CurvePhase::kLearning, curve_methods, data.tasks,
+              config.evaluation.iterations, threads,
+              [&](std::size_t m, int r, int t) { return learners[m][r]->Policy(t); }, tick,
+              &data.curves);
     timings["learning_seconds"] = seconds_since(t0);
   }
 
@@ -278,21 +295,9 @@ RunData Compute(const ExperimentConfig& config, const RunOptions& options, nlohm
   if (warm_start) {
     t0 = Clock::now();
     progress.SetStage("warm starts");
-    const std::size_t per_method = static_cast<std::size_t>(trials) * config.tasks.test;
-    const std::size_t base = data.curves.size();
-    for (std::size_t m : warm_methods) {
-      CurveSet c{"warm_start", config.methods[m], {}};
-      c.values.assign(trials, std::vector<std::vector<double>>(config.tasks.test));
-      data.curves.push_back(std::move(c));
-    }
-    ParallelFor(warm_methods.size() * per_method, threads, [&](std::size_t unit) {
-      const std::size_t w = unit / per_method;
-      const int r = static_cast<int>((unit % per_method) / config.tasks.test);
-      const int t = static_cast<int>(unit % config.tasks.test);
-      data.curves[base + w].values[r][t] =
-          PgCurve(config, r, CurvePhase::kWarmStart, t, data.tasks[r].test[t],
-                  zs[warm_methods[w]][r][t].theta, config.warm_start.iterations, tick);
-    });
+    RunCurves(config, CurvePhase::kWarmStart, warm_methods, data.tasks,
+              config.warm_start.iterations, threads,
+              [&](std::size_t m, int r, int t) { return zs[m][r][t].theta; }, tick, &data.curves);
     timings["warm_start_seconds"] = seconds_since(t0);
   }
   // Step 7: the runtime study, last and on one thread, so nothing else runs
