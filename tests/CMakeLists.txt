@@ -22,3 +22,11 @@ add_test(NAME check_models_smoke
     '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
     '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run")
 set_tests_properties(check_models_smoke PROPERTIES TIMEOUT 120)
+
+# scripts/plot.py draws every figure a smoke run has data for.
+add_test(NAME plot_smoke
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
+    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
+    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' $d/run; \
+    for f in learning warm_start zero_shot runtime; do test -s $d/run/plots/$f.png; done")
+set_tests_properties(plot_smoke PROPERTIES TIMEOUT 120)
