@@ -9,11 +9,13 @@
 
 #include "config/loader.h"
 #include "core/check.h"
+#include "core/interrupt.h"
 #include "core/version.h"
 #include "domains/domain.h"
 #include "experiment/config.h"
 #include "experiment/runner.h"
 #include "experiment/simulate.h"
+#include "experiment/tune.h"
 #include "learners/learner.h"
 #include "pg/estimators.h"
 
@@ -50,6 +52,28 @@ int main(int argc, char** argv) {
   run->add_option("overrides", overrides, "key.path=value overrides (e.g. trials=2)");
   run->add_option("--out", out_dir, "results directory (default results/<name>/)");
   run->add_option("--threads", threads, "worker threads (results do not depend on it)")
+      ->check(CLI::PositiveNumber);
+  std::string shard, resume_dir;
+  run->add_option("--shard", shard,
+                  "I/N: run only the units (trials) whose index modulo N is I; combine the shards "
+                  "with `tadell merge`");
+  run->add_option("--resume", resume_dir,
+                  "results directory of an interrupted run: keep its complete units, run the rest");
+
+  std::vector<std::string> merge_dirs;
+  auto* merge = app.add_subcommand("merge", "combine the units of sharded runs into the result files");
+  merge->add_option("dirs", merge_dirs, "run directories holding units/ (the same config)")->required();
+  merge->add_option("--out", out_dir, "results directory (default: the first DIR)");
+
+  auto* units = app.add_subcommand("units", "print the number of units (trials) of a config");
+  units->add_option("config", config_file, "experiment YAML file")->required();
+  units->add_option("overrides", overrides, "key.path=value overrides");
+
+  auto* tune = app.add_subcommand("tune", "grid over k, mu, lambda on the tuning tasks (docs/tuning.md)");
+  tune->add_option("config", config_file, "experiment YAML file")->required();
+  tune->add_option("overrides", overrides, "key.path=value overrides (e.g. 'tune.k=[1,2]')");
+  tune->add_option("--out", out_dir, "tuning directory (default results/<name>-tune/)");
+  tune->add_option("--threads", threads, "worker threads (results do not depend on it)")
       ->check(CLI::PositiveNumber);
 
   auto* validate = app.add_subcommand("validate", "check a config and print it resolved");
@@ -88,12 +112,63 @@ int main(int argc, char** argv) {
       const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
       tadell::RunOptions options;
       options.out_dir = out_dir.empty() ? "results/" + config.name : out_dir;
+      if (!resume_dir.empty()) {
+        if (!out_dir.empty() && out_dir != resume_dir)
+          throw tadell::InputError("--resume DIR and --out name different directories (" + resume_dir +
+                                   ", " + out_dir + "); --resume is the output directory");
+        options.out_dir = resume_dir;
+        options.resume = true;
+      }
+      if (!shard.empty()) {
+        const auto slash = shard.find('/');
+        std::size_t end_i = 0, end_n = 0;
+        try {
+          if (slash == std::string::npos) throw std::invalid_argument("no /");
+          options.shard_index = std::stoi(shard.substr(0, slash), &end_i);
+          options.shard_count = std::stoi(shard.substr(slash + 1), &end_n);
+        } catch (const std::exception&) {
+          throw tadell::InputError("--shard '" + shard + "': expected I/N with whole numbers, e.g. 0/4");
+        }
+        if (end_i != slash || end_n != shard.size() - slash - 1 || options.shard_count < 1 ||
+            options.shard_index < 0 || options.shard_index >= options.shard_count)
+          throw tadell::InputError("--shard '" + shard + "': expected I/N with 0 <= I < N, e.g. 0/4");
+      }
       options.threads = threads;
       options.command_line = command_line;
-      spdlog::info("running {} ({} trials, domain {}) into {}", config.name, config.trials,
-                   config.domain.name, options.out_dir);
+      spdlog::info("running {} ({} trials, domain {}{}) into {}", config.name, config.trials,
+                   config.domain.name,
+                   options.shard_count > 1 ? ", shard " + shard : std::string(), options.out_dir);
+      tadell::InstallInterruptHandlers();
       tadell::RunExperiment(config, options);
-      spdlog::info("done: {}", options.out_dir);
+      if (options.shard_count > 1)
+        spdlog::info("shard done: {} (merge with `tadell merge`)", options.out_dir);
+      else
+        spdlog::info("done: {}", options.out_dir);
+      return 0;
+    }
+    if (*merge) {
+      tadell::RunOptions options;
+      options.command_line = command_line;
+      tadell::MergeRuns(merge_dirs, out_dir, options);
+      spdlog::info("merged: {}", out_dir.empty() ? merge_dirs[0] : out_dir);
+      return 0;
+    }
+    if (*units) {
+      const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
+      std::printf("%d\n", tadell::CountUnits(config));
+      return 0;
+    }
+    if (*tune) {
+      const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
+      tadell::RunOptions options;
+      options.out_dir = out_dir.empty() ? "results/" + config.name + "-tune" : out_dir;
+      options.threads = threads;
+      options.command_line = command_line;
+      spdlog::info("tuning {} ({} grid points) into {}", config.name,
+                   tadell::ExpandGrid(config.tune).size(), options.out_dir);
+      const tadell::TuneResult result = tadell::RunTune(config, options);
+      std::cout << tadell::TuneReport(result.rows, config);
+      spdlog::info("done: {}/tune.csv, {}/best.yaml", options.out_dir, options.out_dir);
       return 0;
     }
     if (*validate) {
@@ -116,6 +191,9 @@ int main(int argc, char** argv) {
     }
     std::cout << app.help();
     return 0;
+  } catch (const tadell::Interrupted& e) {
+    std::fprintf(stderr, "tadell: %s; the finished units are kept: rerun with --resume\n", e.what());
+    return 128 + e.signal_number();
   } catch (const tadell::InputError& e) {
     std::fprintf(stderr, "tadell: error: %s\n", e.what());
     return kInputErrorStatus;

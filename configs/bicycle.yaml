@@ -1,7 +1,7 @@
 # Bicycle (SPEC section 2), the paper's protocol at full scale.
 #
 # PG settings are SPEC's suggested starting points (eNAC, sigma 0.5, eta 0.5,
-# 20 trajectories of 100 steps), not yet tuned; single-task PG only, for now.
+# 20 trajectories of 100 steps), used unchanged; every method is compared.
 name: bicycle
 seed: 1
 trials: 7
@@ -25,4 +25,12 @@ go_mtl: {k: 1, mu: 1, lambda: 0.1}
 tademtl: {k: 1, mu: 1, lambda: 0.1}
 sinapov: {pg_iterations: 10}
 methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
-experiments: [learning, zero_shot, warm_start]
+experiments: [learning, zero_shot, warm_start, train_tasks, policies]
+# The grid `tadell tune configs/bicycle.yaml` searches (docs/tuning.md); the values
+# above are its best point (docs/tuning/bicycle_grid.csv).
+tune:
+  k: [1, 2, 3]
+  mu: [1, 100]
+  lambda: [0.1, 10]
+  methods: [pg_ella, tadell, go_mtl, tademtl]
+  trials: 3

@@ -33,4 +33,12 @@ go_mtl: {k: 3, mu: 100, lambda: 100}
 tademtl: {k: 3, mu: 100, lambda: 100}
 sinapov: {pg_iterations: 10}
 methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
-experiments: [learning, zero_shot, warm_start]
+experiments: [learning, zero_shot, warm_start, train_tasks, policies]
+# The grid `tadell tune configs/cartpole.yaml` searches (docs/tuning.md); the values
+# above are its best point (docs/tuning/cartpole_grid.csv).
+tune:
+  k: [1, 2, 3, 4]
+  mu: [1, 100, 1000]
+  lambda: [0.1, 10, 100]
+  methods: [pg_ella, tadell, go_mtl, tademtl]
+  trials: 3

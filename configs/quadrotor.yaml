@@ -2,7 +2,7 @@
 #
 # PG settings are SPEC's suggested starting points (REINFORCE, as the paper
 # uses for this domain; sigma 0.1, eta 0.3, 20 trajectories of 100 steps),
-# not yet tuned; single-task PG only, for now.
+# used unchanged; every method is compared.
 name: quadrotor
 seed: 1
 trials: 7
@@ -26,4 +26,12 @@ go_mtl: {k: 2, mu: 1, lambda: 10}
 tademtl: {k: 2, mu: 1, lambda: 10}
 sinapov: {pg_iterations: 10}
 methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
-experiments: [learning, zero_shot, warm_start]
+experiments: [learning, zero_shot, warm_start, train_tasks, policies]
+# The grid `tadell tune configs/quadrotor.yaml` searches (docs/tuning.md); the values
+# above are its best point (docs/tuning/quadrotor_grid.csv).
+tune:
+  k: [2, 4, 6]
+  mu: [1, 100]
+  lambda: [0.1, 10]
+  methods: [pg_ella, tadell, go_mtl, tademtl]
+  trials: 3

@@ -23,4 +23,12 @@ go_mtl: {k: 1, mu: 0.1, lambda: 0.001}
 tademtl: {k: 1, mu: 0.1, lambda: 0.001}
 sinapov: {pg_iterations: 10}
 methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
-experiments: [learning, zero_shot, warm_start]
+experiments: [learning, zero_shot, warm_start, feature_subsets, train_tasks, policies]
+# The grid `tadell tune configs/sm.yaml` searches (docs/tuning.md); the values
+# above are its best point (docs/tuning/sm_grid.csv).
+tune:
+  k: [1, 2, 3, 4]
+  mu: [0.1, 1, 10, 100, 1000]
+  lambda: [0.001, 0.1, 10]
+  methods: [pg_ella, tadell, go_mtl, tademtl]
+  trials: 0

@@ -14,6 +14,7 @@ pg:
 session_iterations: 5
 evaluation: {iterations: 5, episodes: 5}
 methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
-experiments: [learning, zero_shot, warm_start, runtime]
+experiments: [learning, zero_shot, warm_start, runtime, feature_subsets, train_tasks, policies]
 runtime: {tasks: [2, 4]}
+studies: {train_tasks: [2, 4]}
 warm_start: {iterations: 5}

@@ -23,10 +23,42 @@ add_test(NAME check_models_smoke
     '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run")
 set_tests_properties(check_models_smoke PROPERTIES TIMEOUT 120)
 
-# scripts/plot.py draws every figure a smoke run has data for.
+# scripts/plot.py draws every figure a smoke run has data for; then, on a
+# directory of two runs (sm and cart-pole), each run's figures and the
+# paper's combined ones.
 add_test(NAME plot_smoke
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
     '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
     '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' $d/run; \
-    for f in learning warm_start zero_shot runtime; do test -s $d/run/plots/$f.png; done")
+    for f in learning warm_start zero_shot runtime feature_subsets train_tasks policies; do \
+      test -s $d/run/plots/$f.png; done; \
+    mkdir $d/multi; ln -s $d/run $d/multi/sm; \
+    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' domain.name=cartpole name=smoke_cartpole \
+      'experiments=[learning,zero_shot,warm_start,train_tasks,policies]' --out $d/multi/cartpole --threads 2 2>/dev/null; \
+    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' $d/multi; \
+    for f in sm/learning sm/feature_subsets cartpole/learning cartpole/policies fig1_learning fig2_runtime \
+      fig3a_zero_shot fig3_warm_start fig5_feature_subsets fig6_train_tasks fig7_policies; do \
+      test -s $d/multi/plots/$f.png; done")
 set_tests_properties(plot_smoke PROPERTIES TIMEOUT 120)
+
+# summary.json re-computed independently (scripts/check_summary.py, pure
+# Python): means, s.e., bootstrap intervals (same streams) and paired tests
+# from curves.csv and zero_shot.csv.
+add_test(NAME check_summary_smoke
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
+    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_summary.py' $d/run")
+set_tests_properties(check_summary_smoke PROPERTIES TIMEOUT 120)
+
+# SIGKILL at unit boundaries and at random moments, then --resume: the
+# resumed files equal an uninterrupted run's (issue 7).
+add_test(NAME kill_resume
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale/kill_resume.py $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
+set_tests_properties(kill_resume PROPERTIES TIMEOUT 300)
+
+# scripts/slurm/submit.sh on a real one-node Slurm cluster started for the
+# test (Debian's slurm-wlm and munge, installed when missing): 2 array shards
+# and the dependent merge job give the same files as a plain run.
+add_test(NAME slurm_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_array PROPERTIES TIMEOUT 600)

@@ -1,5 +1,6 @@
 #include "experiment/config.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "config/loader.h"
@@ -12,7 +13,10 @@ std::vector<std::pair<std::string, std::string>> ExperimentDescriptions() {
   return {{"learning", "learning curves on the training tasks after the lifelong phase (Figure 1)"},
           {"zero_shot", "zero-shot policies on the test tasks from their descriptors (Figure 3a)"},
           {"warm_start", "PG on the test tasks from the zero-shot policies (Figures 3b-d, 4)"},
-          {"runtime", "per-task wall time of TaDeLL and Sinapov et al. for 5..40 tasks (Figure 2)"}};
+          {"runtime", "per-task wall time of TaDeLL and Sinapov et al. for 5..40 tasks (Figure 2)"},
+          {"feature_subsets", "zero-shot reward with every subset of the descriptor features (Figure 5)"},
+          {"train_tasks", "zero-shot reward against the number of training tasks (Figure 6)"},
+          {"policies", "every learned policy, for the scatter of its first two parameters (Figure 7)"}};
 }
 
 std::vector<std::string> ExperimentNames() {
@@ -70,6 +74,14 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
     if (n != std::floor(n) || n > c.tasks.train)
       ctx.Error("runtime.tasks", "'runtime.tasks' entries must be whole numbers <= tasks.train (" +
                                      std::to_string(c.tasks.train) + "), got " + FormatDouble(n));
+  const bool train_tasks_study =
+      std::find(c.experiments.begin(), c.experiments.end(), "train_tasks") != c.experiments.end();
+  for (double n : c.studies.train_tasks)
+    if (n != std::floor(n) || (train_tasks_study && n > EffectiveConfig(c).tasks.train))
+      ctx.Error("studies.train_tasks",
+                "'studies.train_tasks' entries must be whole numbers <= the training tasks (" +
+                    std::to_string(EffectiveConfig(c).tasks.train) + "), got " + FormatDouble(n));
+  if (std::string e; !c.tune.IsValid(&e)) ctx.Error("tune", e);
   if (c.tuning && c.tasks.tune < 2)
     ctx.Error("tasks.tune", "'tuning: true' needs at least 2 tuning tasks ('tasks.tune')");
   if (c.methods.empty()) ctx.Error("methods", "'methods' must name at least one method");

@@ -9,6 +9,7 @@
 #include "config/schema.h"
 #include "domains/domain.h"
 #include "experiment/descriptors.h"
+#include "experiment/tune.h"
 #include "learners/learner.h"
 #include "learners/method_options.h"
 #include "pg/policy_gradient.h"
@@ -82,6 +83,22 @@ struct RuntimeOptions {
   }
 };
 
+// The appendix studies (SPEC section 5, step 8; experiments feature_subsets
+// and train_tasks).
+struct StudyOptions {
+  std::vector<std::string> methods = {"tadell", "tademtl"};  // learners studied
+  std::vector<double> train_tasks = {10, 20, 30, 40};         // n of the train_tasks study
+
+  template <class V>
+  void Visit(V& v) {
+    v("methods", methods, "zero-shot learners of the appendix studies",
+      config::EachOneOf{{"tadell", "tademtl"}});
+    v("train_tasks", train_tasks,
+      "numbers of training tasks of the train_tasks study (whole numbers <= tasks.train)",
+      config::AtLeast(1));
+  }
+};
+
 struct ExperimentConfig {
   std::string name = "experiment";
   std::uint64_t seed = 1;
@@ -96,6 +113,9 @@ struct ExperimentConfig {
   RuntimeOptions runtime;
   DescriptorOptions descriptor;
   MethodOptions method_options;  // visited as the top-level sections pg_ella:, tadell:
+  TuneOptions tune;  // the grid of `tadell tune` (experiment/tune.h)
+  bool lqr = true;  // evaluate the model-based LQR reference (SPEC section 7) as method lqr
+  StudyOptions studies;
   std::vector<std::string> methods = {"pg"};
   std::vector<std::string> experiments = {"learning"};
 
@@ -134,7 +154,12 @@ void ExperimentConfig::Visit(V& v) {
   v("go_mtl", method_options.go_mtl, "GO-MTL options");
   v("tademtl", method_options.tademtl, "TaDeMTL options");
   v("sinapov", method_options.sinapov, "Sinapov et al. options");
+  v("tune", tune, "the k, mu, lambda grid of `tadell tune` (docs/tuning.md)");
   v("methods", methods, "methods to compare", config::EachOneOf{Methods().Names()});
+  v("lqr", lqr,
+    "also evaluate the discrete LQR controller of each task's linearisation (method lqr: "
+    "iteration 0 rows of curves.csv, zero_shot.csv rows; a reference, not a learner)");
+  v("studies", studies, "the appendix studies (experiments feature_subsets, train_tasks)");
   v("experiments", experiments, "experiments to run", config::EachOneOf{ExperimentNames()});
 }
 

@@ -20,6 +20,11 @@ constexpr std::uint64_t kWarmStartEvalLabel = StreamLabel("warm_start-eval");
 std::uint64_t U(int v) { return static_cast<std::uint64_t>(v); }
 }  // namespace
 
+std::uint64_t LearnerSeed(std::uint64_t seed, int trial, const std::string& method) {
+  return Rng::ForStream(seed, {static_cast<std::uint64_t>(trial), StreamLabel("method"), StreamLabel(method)})
+      .NextU64();
+}
+
 TrialTasks SampleTrialTasks(const ExperimentConfig& config, int trial) {
   const DomainSpec& spec = GetDomain(config.domain.name).spec();
   const std::vector<Interval> box = config.StartBox();

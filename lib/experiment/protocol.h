@@ -12,6 +12,7 @@
 //                                   measurement {trial, "learning-eval", t, i}
 //   warm start, test task t, iter i: {trial, "warm_start", t, i} and
 //                                   {trial, "warm_start-eval", t, i}
+//   learner of a method:           {trial, "method", method} (LearnerSeed)
 // Streams never include the method, so every method sees the same random
 // numbers for the same experience (common random numbers, SPEC section 4).
 #pragma once
@@ -38,6 +39,10 @@ struct TrialTasks {
     return s == Split::kTrain ? train : s == Split::kTune ? tune : test;
   }
 };
+
+// The stream root of a learner, {trial, "method", method}: its own, so its
+// random draws (initial bases, column redraws) depend on nothing else.
+std::uint64_t LearnerSeed(std::uint64_t seed, int trial, const std::string& method);
 
 // Step 1: the trial's task sets (with `tuning`, from EffectiveConfig, the
 // training and test sets are the two halves of the tuning set).

@@ -1,6 +1,7 @@
 // The result files of a run (docs/results.md documents every column).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -28,11 +29,32 @@ std::string CurvesCsv(const std::vector<CurveSet>& curves);
 // sessions.csv: trial,presentation,task,visit,reward_first,reward_last.
 std::string SessionsCsv(const std::vector<std::vector<Presentation>>& streams);
 
-// summary.json: per phase and method, the across-trial mean and standard
-// error of the per-trial task-mean reward, at the first and last iteration
-// and at every iteration.
+// The bootstrap intervals of summary.json (SPEC section 5, "Statistics"):
+// BootstrapMeanInterval (experiment/statistics.h) with this many resamples
+// at this level. The resamples of a cell (phase, method, iteration; or
+// zero-shot method and statistic) draw from their own stream, so no number
+// depends on the order of anything:
+//   curves:    Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel(phase),
+//                                    StreamLabel(method), iteration})
+//   zero-shot: Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel("zero_shot"),
+//                                    StreamLabel(method), StreamLabel("reward" or "jumpstart")})
+// and the Monte Carlo sign-flip tests (more than kSignFlipExactMaxN trials) from
+//   Rng::ForStream(seed, {StreamLabel("sign_flip"), StreamLabel(phase),
+//                         StreamLabel(statistic), StreamLabel(a), StreamLabel(b)}).
+inline constexpr int kSummaryBootstrapResamples = 2000;
+inline constexpr double kSummaryBootstrapLevel = 0.95;
+
+struct ZeroShotRow;
+
+// summary.json (docs/results.md): per phase and method, the across-trial
+// mean, standard error (ddof = 1) and bootstrap interval of the per-trial
+// task-mean reward at every iteration; `comparisons`, the paired tests
+// (PairedCompare) between every two methods of a phase at the first and last
+// iteration and on the mean over iterations ("auc"), and of the zero-shot
+// rewards; `zero_shot` (ZeroShotSummary). `seed` is the run's root seed.
 nlohmann::json Summary(const std::string& name, const std::string& domain, int trials,
-                       const std::vector<CurveSet>& curves);
+                       const std::vector<CurveSet>& curves, const std::vector<ZeroShotRow>& zero_shot,
+                       std::uint64_t seed);
 
 // One row of zero_shot.csv: the reward of a method's zero-shot policy on a
 // test task and its jumpstart over theta_init (SPEC section 5, step 5).
@@ -47,8 +69,9 @@ struct ZeroShotRow {
 // zero_shot.csv: trial,task,method,reward,jumpstart.
 std::string ZeroShotCsv(const std::vector<ZeroShotRow>& rows);
 
-// Per method: across-trial mean and s.e. of the per-trial task-mean reward and jumpstart.
-nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows);
+// Per method: across-trial mean, s.e. and bootstrap interval (streams above)
+// of the per-trial task-mean reward and jumpstart; `seed` is the run's root seed.
+nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows, std::uint64_t seed);
 
 // {"trial", "L", "D", "K"}: the mutual coherence of L, D and K = [L; D].
 nlohmann::json Coherence(const LearnedModel& model, int trial);

@@ -1,5 +1,6 @@
-// `tadell run`: the whole experiment of a config, written atomically into a
-// results directory (docs/results.md).
+// `tadell run` and `tadell merge`: the whole experiment of a config, as a
+// set of units (one per trial, experiment/units.h) that any number of
+// processes can share, merged into the result files (docs/results.md).
 #pragma once
 
 #include <string>
@@ -14,11 +15,30 @@ struct RunOptions {
   int threads = 1;            // worker threads; results do not depend on it
   std::string command_line;   // recorded in meta.json
   bool progress = true;       // progress display / log lines on stderr
+  // --shard I/N: compute only the units whose index modulo N is I, and leave
+  // the merge to `tadell merge`. N = 1 is a whole run.
+  int shard_index = 0;
+  int shard_count = 1;
+  // --resume: keep the units of `out_dir` that are complete and belong to
+  // this config; compute only the others.
+  bool resume = false;
 };
 
-// Runs every method and experiment of `config`. meta.json says `running`
-// while it works, then `completed`, or `failed` with the error (which is
-// rethrown).
+// The number of units of a config (its trials).
+int CountUnits(const ExperimentConfig& config);
+
+// Runs the units of `config` that `options` selects, each written to
+// out_dir/units/ as soon as it is done. A whole run (no shard) then merges
+// them into the result files; meta.json says `running` while it works, then
+// `completed`, `interrupted` (SIGINT/SIGTERM; Interrupted is rethrown) or
+// `failed` with the error (rethrown). A shard records its state in
+// out_dir/shards/<I>-of-<N>.json instead.
 void RunExperiment(const ExperimentConfig& config, const RunOptions& options);
+
+// Merges the units found in `dirs` (each a run directory holding the same
+// config.yaml) into the result files of `out_dir` (default: dirs[0]); throws
+// InputError naming what is missing or inconsistent, before writing anything.
+void MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
+               const RunOptions& options);
 
 }  // namespace tadell

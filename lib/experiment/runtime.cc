@@ -21,17 +21,16 @@ double Since(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
-std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config,
-                                   const std::vector<TrialTasks>& tasks,
+std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config, int trial,
+                                   const TrialTasks& tasks,
                                    const std::function<void(std::uint64_t)>& progress) {
   const DomainSpec& spec = GetDomain(config.domain.name).spec();
   const int d = spec.policy_dim();
   std::vector<RuntimeRow> rows;
-  for (std::size_t r = 0; r < tasks.size(); ++r) {
-    const int trial = static_cast<int>(r);
+  {
     for (double nd : config.runtime.tasks) {
       const int n = static_cast<int>(nd);
-      const std::vector<Task> train(tasks[r].train.begin(), tasks[r].train.begin() + n);
+      const std::vector<Task> train(tasks.train.begin(), tasks.train.begin() + n);
       const DescriptorMap descriptors(spec, config.descriptor, train);
       // One presentation per task, in a random order (Fisher-Yates).
       std::vector<int> order(n);

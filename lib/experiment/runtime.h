@@ -21,12 +21,12 @@ struct RuntimeRow {
   double seconds_per_task = 0;
 };
 
-// Times both methods on the first n training tasks of every trial, for
+// Times both methods on the first n training tasks of trial `trial`, for
 // every n of runtime.tasks. Each task is presented once (a random order),
 // so the per-task time measures the algorithm, not the revisits of the
 // coverage schedule (whose presentations per task grow like ln n).
-std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config,
-                                   const std::vector<TrialTasks>& tasks,
+std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config, int trial,
+                                   const TrialTasks& tasks,
                                    const std::function<void(std::uint64_t)>& progress);
 
 // runtime.csv: method,n_tasks,trial,seconds_total,seconds_per_task.

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/files.h"
+#include "cli_util.h"
 #include "core/version.h"
 #include "experiment/config.h"
 #include "learners/learner.h"
@@ -31,144 +32,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using namespace testing_cli;
 
-const std::string kSmoke = std::string(TADELL_SOURCE_DIR) + "/configs/smoke.yaml";
 // The files every run writes; a run may write more (per experiment), which
 // the determinism tests cover through ResultFiles().
 const std::vector<std::string> kResultFiles = {"config.yaml", "meta.json",    "tasks.csv",
                                                "curves.csv",  "sessions.csv", "summary.json"};
-
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << part << "' not in:\n" << text;
-}
-
-// A directory unique to this process and call, removed with the object.
-class TempDir {
- public:
-  explicit TempDir(const std::string& label) {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() / ("tadell_cli_" + label + "_" + std::to_string(::getpid()) +
-                                         "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-std::string Quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'')
-      out += "'\\''";
-    else
-      out += c;
-  }
-  out += '\'';
-  return out;
-}
-
-struct Result {
-  int status = -1;  // exit status, or -1 when the process did not exit normally
-  std::string out;
-  std::string err;
-};
-
-// Runs `tadell <args>` with stdout and stderr captured in `scratch`.
-Result Tadell(const std::vector<std::string>& args, const fs::path& scratch) {
-  static std::atomic<int> counter{0};
-  const std::string id = std::to_string(counter++);
-  const fs::path out = scratch / ("stdout." + id), err = scratch / ("stderr." + id);
-  std::string cmd = Quote(TADELL_BINARY);
-  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on " " + string.
-  for (const auto& a : args) {
-    cmd += ' ';
-    cmd += Quote(a);
-  }
-  cmd += " >";
-  cmd += Quote(out.string());
-  cmd += " 2>";
-  cmd += Quote(err.string());
-  const int raw = std::system(cmd.c_str());
-  Result r;
-  r.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = ReadFile(out);
-  r.err = ReadFile(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-std::string Write(const fs::path& path, const std::string& content) {
-  std::ofstream(path) << content;
-  return path.string();
-}
-
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-std::vector<std::string> Fields(const std::string& csv_line) {
-  std::vector<std::string> fields;
-  std::istringstream in(csv_line);
-  for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
-  return fields;
-}
-
-// "YYYY-MM-DDTHH:MM:SSZ". Checked by hand: std::regex trips a false
-// -Wmaybe-uninitialized of GCC 12 in the sanitizer build.
-bool IsIsoUtc(const std::string& t) {
-  const std::string pattern = "dddd-dd-ddTdd:dd:ddZ";
-  if (t.size() != pattern.size()) return false;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const bool ok = pattern[i] == 'd' ? std::isdigit(static_cast<unsigned char>(t[i])) != 0
-                                      : t[i] == pattern[i];
-    if (!ok) return false;
-  }
-  return true;
-}
-
-// The files that hold wall times (meta.json also records the threads), so
-// differ between runs by design (docs/results.md).
-const std::set<std::string> kTimingFiles = {"meta.json", "runtime.csv"};
-
-// Every regular file under `dir` (by path relative to it) with its content,
-// except the timing files.
-std::map<std::string, std::string> ResultFiles(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const std::string rel = fs::relative(e.path(), dir).string();
-    if (e.is_regular_file() && !kTimingFiles.count(rel)) files[rel] = ReadFile(e.path());
-  }
-  return files;
-}
-
-// Byte-for-byte equality of two runs' files, naming the first that differs.
-::testing::AssertionResult SameResults(const fs::path& a, const fs::path& b) {
-  const auto fa = ResultFiles(a), fb = ResultFiles(b);
-  for (const auto& [name, content] : fa) {
-    const auto it = fb.find(name);
-    if (it == fb.end()) return ::testing::AssertionFailure() << name << " only in " << a;
-    if (it->second != content)
-      return ::testing::AssertionFailure() << name << " differs between " << a << " and " << b;
-  }
-  for (const auto& [name, content] : fb)
-    if (!fa.count(name)) return ::testing::AssertionFailure() << name << " only in " << b;
-  return ::testing::AssertionSuccess() << fa.size() << " files identical";
-}
 
 // The smoke config, read in-process for the expected counts.
 const ExperimentConfig& SmokeConfig() {
@@ -312,9 +181,13 @@ TEST_F(CliTest, CurvesCsvHasEveryIterationOfEveryTask) {
     ASSERT_GE(fields.size(), 6u) << lines[i];
     if (fields[0] == "learning") ++per_method[fields[1]];
   }
-  ASSERT_EQ(per_method.size(), CurveMethods().size());
+  ASSERT_EQ(per_method.size(), CurveMethods().size() + (c.lqr ? 1 : 0));
   for (const auto& m : CurveMethods())
     EXPECT_EQ(per_method[m], c.trials * c.tasks.train * (c.evaluation.iterations + 1)) << m;
+  // The LQR reference is a fixed controller: one row (iteration 0) per task.
+  if (c.lqr) {
+    EXPECT_EQ(per_method["lqr"], c.trials * c.tasks.train);
+  }
 }
 
 TEST_F(CliTest, SessionsCsvHasItsHeader) {
@@ -503,6 +376,76 @@ TEST_F(CliTest, FailedRunLeavesFailedMetaAndNoSummary) {
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   for (const char* f : {"config.yaml", "tasks.csv", "sessions.csv"})
     EXPECT_FALSE(fs::exists(out / f)) << f;
+}
+
+}  // namespace
+}  // namespace tadell
+
+namespace tadell {
+namespace {
+
+using namespace testing_cli;
+
+// Rows of a CSV as maps from header to field.
+std::vector<std::map<std::string, std::string>> CsvRows(const fs::path& path) {
+  const auto lines = Lines(ReadFile(path));
+  std::vector<std::map<std::string, std::string>> rows;
+  if (lines.empty()) return rows;
+  const auto header = Fields(lines[0]);
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto f = Fields(lines[i]);
+    std::map<std::string, std::string> row;
+    for (std::size_t c = 0; c < header.size() && c < f.size(); ++c) row[header[c]] = f[c];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The appendix studies vary one thing and keep the learner's own stream, so
+// their full setting (every feature; every training task) is the zero-shot
+// experiment itself, to the last bit; every other variant has its rows.
+TEST(AppendixStudies, FullSettingReproducesTheZeroShotExperiment) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  const ExperimentConfig& c = SmokeConfig();
+  std::map<std::string, std::string> zero_shot;  // trial/task/method -> reward
+  for (const auto& r : CsvRows(SmokeDir(1) / "zero_shot.csv"))
+    zero_shot[r.at("trial") + "/" + r.at("task") + "/" + r.at("method")] = r.at("reward");
+  std::map<std::string, int> per_variant;
+  int full = 0;
+  for (const auto& r : CsvRows(SmokeDir(1) / "studies.csv")) {
+    ++per_variant[r.at("study") + " " + r.at("variant") + " " + r.at("method")];
+    const bool is_full = (r.at("study") == "feature_subsets" && r.at("variant") == "m+d+k") ||
+                         (r.at("study") == "train_tasks" && r.at("variant") == std::to_string(c.tasks.train));
+    if (!is_full) continue;
+    ++full;
+    EXPECT_EQ(r.at("reward"), zero_shot.at(r.at("trial") + "/" + r.at("task") + "/" + r.at("method")));
+  }
+  EXPECT_EQ(full, 2 * c.trials * c.tasks.test * static_cast<int>(c.studies.methods.size()));
+  // 7 feature subsets of {m, d, k} and every n of studies.train_tasks, per method.
+  EXPECT_EQ(per_variant.size(), (7 + c.studies.train_tasks.size()) * c.studies.methods.size());
+  for (const auto& [variant, rows] : per_variant) EXPECT_EQ(rows, c.trials * c.tasks.test) << variant;
+}
+
+// policies.csv holds the same policies as the saved models: theta = L s of
+// every training task and the zero-shot theta of every test task.
+TEST(AppendixStudies, PoliciesAreTheModelsPolicies) {
+  ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
+  int checked = 0;
+  for (const auto& r : CsvRows(SmokeDir(1) / "policies.csv")) {
+    if (r.at("method") != "tadell") continue;
+    const json model = json::parse(ReadFile(SmokeDir(1) / "models" / ("tadell_trial" + r.at("trial") + ".json")));
+    const int task = std::stoi(r.at("task"));
+    const json& entry = model.at(r.at("split")).at(task);
+    ASSERT_EQ(entry.at("task").get<int>(), task);
+    const std::vector<double> theta = entry.at("theta");
+    for (std::size_t i = 0; i < theta.size(); ++i) {
+      const std::string col = "theta_F_" + std::string(i == 0 ? "p" : "v");
+      EXPECT_EQ(std::stod(r.at(col)), theta[i]) << col;
+    }
+    ++checked;
+  }
+  const ExperimentConfig& c = SmokeConfig();
+  EXPECT_EQ(checked, c.trials * (c.tasks.train + c.tasks.test));
 }
 
 }  // namespace

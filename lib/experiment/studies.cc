@@ -1,0 +1,194 @@
+#include "experiment/studies.h"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "core/format.h"
+#include "core/parallel.h"
+#include "core/rng.h"
+#include "experiment/descriptors.h"
+#include "experiment/statistics.h"
+#include "learners/learner.h"
+
+namespace tadell {
+
+namespace {
+
+
+// Trains `method` on `stream` (tasks < n_train only) with descriptor
+// `options` fitted on the first n_train tasks; returns its zero-shot
+// policies of the test tasks.
+std::vector<Eigen::VectorXd> ZeroShotPolicies(const ExperimentConfig& config, int trial,
+                                              const TrialTasks& tasks,
+                                              const std::vector<Presentation>& stream,
+                                              const std::string& method,
+                                              const DescriptorOptions& options, int n_train) {
+  const DomainSpec& spec = GetDomain(config.domain.name).spec();
+  const std::vector<Task> train(tasks.train.begin(), tasks.train.begin() + n_train);
+  const DescriptorMap descriptors(spec, options, train);
+  LearnerContext ctx;
+  ctx.policy_dim = spec.policy_dim();
+  ctx.descriptor_dim = descriptors.dim();
+  ctx.train_tasks = n_train;
+  ctx.theta_init = config.pg.ThetaInit(ctx.policy_dim);
+  // The learner's own stream, the same as in the main run: variants differ
+  // only in what the study varies (common random numbers), and the full
+  // setting reproduces the zero-shot experiment exactly.
+  ctx.seed = LearnerSeed(config.seed, trial, method);
+  ctx.threads = 1;
+  auto learner = Methods().Get(method).make(ctx, config.method_options);
+  std::vector<Eigen::VectorXd> phi;
+  for (const Task& t : train) phi.push_back(descriptors.Phi(t));
+  for (const Presentation& p : stream)
+    if (p.task < n_train) learner->Observe({p.task, p.alpha, p.gamma, phi[p.task]});
+  learner->Finish();
+  std::vector<Eigen::VectorXd> out;
+  for (const Task& t : tasks.test) {
+    const auto z = learner->ZeroShot(descriptors.Phi(t));
+    out.push_back(z ? z->theta : ctx.theta_init);
+  }
+  return out;
+}
+
+struct Variant {
+  std::string study, variant, method;
+  DescriptorOptions descriptor;
+  int n_train = 0;
+};
+
+// Trains every variant (in parallel: each is independent) and measures its
+// zero-shot policies with the zero-shot experiment's streams.
+std::vector<StudyRow> RunVariants(const ExperimentConfig& config, int trial, const TrialTasks& tasks,
+                                  const std::vector<Presentation>& stream,
+                                  const std::vector<double>& baseline,
+                                  const std::vector<Variant>& variants, int threads) {
+  const int n_test = static_cast<int>(tasks.test.size());
+  std::vector<std::vector<Eigen::VectorXd>> policies(variants.size());
+  ParallelFor(variants.size(), threads, [&](std::size_t v) {
+    const Variant& x = variants[v];
+    policies[v] = ZeroShotPolicies(config, trial, tasks, stream, x.method, x.descriptor, x.n_train);
+  });
+  std::vector<double> reward(variants.size() * n_test);
+  ParallelFor(reward.size(), threads, [&](std::size_t i) {
+    const std::size_t v = i / n_test;
+    const int t = static_cast<int>(i % n_test);
+    reward[i] = ZeroShotReward(config, trial, t, tasks.test[t], policies[v][t]);
+  });
+  std::vector<StudyRow> rows;
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    for (int t = 0; t < n_test; ++t) {
+      const double r = reward[v * n_test + t];
+      rows.push_back({variants[v].study, variants[v].variant, variants[v].method, trial, t, r,
+                      r - baseline[t]});
+    }
+  return rows;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string>> FeatureSubsets(const ExperimentConfig& config) {
+  std::vector<std::string> features = config.descriptor.features;
+  if (features.empty())
+    for (const auto& p : GetDomain(config.domain.name).spec().params) features.push_back(p.name);
+  std::vector<std::vector<std::string>> out;
+  const unsigned n = static_cast<unsigned>(features.size());
+  for (unsigned mask = 1; mask < (1u << n); ++mask) {
+    std::vector<std::string> subset;
+    for (unsigned i = 0; i < n; ++i)
+      if (mask & (1u << i)) subset.push_back(features[i]);
+    out.push_back(subset);
+  }
+  return out;
+}
+
+std::vector<StudyRow> FeatureSubsetStudy(const ExperimentConfig& config, int trial,
+                                         const TrialTasks& tasks,
+                                         const std::vector<Presentation>& stream,
+                                         const std::vector<double>& baseline, int threads) {
+  std::vector<Variant> variants;
+  for (const auto& subset : FeatureSubsets(config)) {
+    std::string name;
+    for (const auto& f : subset) name += (name.empty() ? "" : "+") + f;
+    for (const auto& method : config.studies.methods) {
+      DescriptorOptions d = config.descriptor;
+      d.features = subset;
+      variants.push_back({"feature_subsets", name, method, d, config.tasks.train});
+    }
+  }
+  return RunVariants(config, trial, tasks, stream, baseline, variants, threads);
+}
+
+std::vector<StudyRow> TrainTasksStudy(const ExperimentConfig& config, int trial,
+                                      const TrialTasks& tasks,
+                                      const std::vector<Presentation>& stream,
+                                      const std::vector<double>& baseline, int threads) {
+  std::vector<Variant> variants;
+  for (double nd : config.studies.train_tasks) {
+    const int n = static_cast<int>(nd);
+    for (const auto& method : config.studies.methods)
+      variants.push_back({"train_tasks", std::to_string(n), method, config.descriptor, n});
+  }
+  return RunVariants(config, trial, tasks, stream, baseline, variants, threads);
+}
+
+std::string StudiesCsv(const std::vector<StudyRow>& rows) {
+  std::string out = "study,variant,method,trial,task,reward,jumpstart\n";
+  for (const auto& r : rows) {
+    out += r.study + "," + r.variant + "," + r.method + "," + std::to_string(r.trial) + "," +
+           std::to_string(r.task) + ",";
+    AppendDouble(out, r.reward);
+    out += ",";
+    AppendDouble(out, r.jumpstart);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string PoliciesCsv(const DomainSpec& spec, const std::vector<PolicyRow>& rows) {
+  std::string out = "trial,split,task,method";
+  for (const auto& a : spec.action_names)
+    for (const auto& x : spec.state_names) out += ",theta_" + a + "_" + x;
+  out += "\n";
+  for (const auto& r : rows) {
+    out += std::to_string(r.trial) + "," + r.split + "," + std::to_string(r.task) + "," + r.method;
+    for (double v : r.theta) {
+      out += ",";
+      AppendDouble(out, v);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::json StudiesSummary(const std::vector<StudyRow>& rows) {
+  // (study, variant, method) -> trial -> (sum reward, sum jumpstart, count)
+  std::map<std::string, std::map<std::string, std::map<std::string, std::map<int, std::array<double, 3>>>>> acc;
+  for (const auto& r : rows) {
+    auto& a = acc[r.study][r.variant][r.method][r.trial];
+    a[0] += r.reward;
+    a[1] += r.jumpstart;
+    a[2] += 1;
+  }
+  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [study, variants] : acc)
+    for (const auto& [variant, methods] : variants)
+      for (const auto& [method, trials] : methods) {
+        std::vector<double> reward, jump;
+        for (const auto& [trial, a] : trials) {
+          reward.push_back(a[0] / a[2]);
+          jump.push_back(a[1] / a[2]);
+        }
+        const MeanSe rs = ComputeMeanSe(reward), js = ComputeMeanSe(jump);
+        out[study][variant][method] = {
+            {"reward", {{"mean", number(rs.mean)}, {"se", number(rs.se)}, {"n", rs.n}}},
+            {"jumpstart", {{"mean", number(js.mean)}, {"se", number(js.se)}, {"n", js.n}}}};
+      }
+  return out;
+}
+
+}  // namespace tadell

@@ -1,0 +1,487 @@
+#!/usr/bin/env python3
+"""Re-computation of summary.json of a tadell run from its long-format files.
+
+From curves.csv and zero_shot.csv of RESULTS_DIR, with its own copy of the
+random streams (xoshiro256**, SplitMix64, Rng::ForStream, StreamLabel and
+UniformInt of lib/core/rng.h) and of the rules of
+lib/experiment/statistics.h and results.h, it recomputes:
+  * per phase, method and iteration: the across-trial mean and standard
+    error (ddof = 1) of the per-trial task-mean reward (to 1e-12 relative)
+    and the 95% percentile-bootstrap interval (the same draws: bit-identical
+    or to 1e-12), and `first` / `last`;
+  * per zero-shot method: the same for the per-trial mean reward and
+    jumpstart;
+  * every paired comparison: n, wins, losses (exactly), mean, se, t (1e-12),
+    the sign-flip p-value (exactly: the same enumeration or the same Monte
+    Carlo draws), and the Student-t p-value against the closed form of
+    Abramowitz & Stegun 26.7.3-4 for integer df (1e-9 absolute), an
+    independent route to the C++ continued fraction.
+Pure Python 3 standard library. Exits non-zero on any mismatch.
+
+usage: check_summary.py RESULTS_DIR
+"""
+import csv
+import gzip
+import io
+import json
+import math
+import os
+import sys
+
+MASK = (1 << 64) - 1
+GOLDEN = 0x9E3779B97F4A7C15
+
+# --- lib/core/rng.h ---------------------------------------------------------
+
+
+def splitmix64_mix(state):
+    """SplitMix64 of `state` already advanced by GOLDEN: the output."""
+    z = state
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & MASK
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & MASK
+    return z ^ (z >> 31)
+
+
+def stream_label(label):
+    """FNV-1a of the label's bytes."""
+    h = 0xCBF29CE484222325
+    for c in label.encode():
+        h ^= c
+        h = (h * 0x100000001B3) & MASK
+    return h
+
+
+class Rng:
+    def __init__(self, seed):
+        s = seed & MASK
+        self.s = []
+        for _ in range(4):
+            s = (s + GOLDEN) & MASK
+            self.s.append(splitmix64_mix(s))
+
+    @staticmethod
+    def for_stream(root, path):
+        h = (root ^ 0x6A09E667F3BCC909) & MASK
+        h = splitmix64_mix((h + GOLDEN) & MASK)
+        for p in path:
+            tmp = h ^ ((p + GOLDEN + ((h << 6) & MASK) + (h >> 2)) & MASK)
+            h = splitmix64_mix((tmp + GOLDEN) & MASK)
+        return Rng(h)
+
+    def next_u64(self):
+        s0, s1, s2, s3 = self.s
+        x = (s1 * 5) & MASK
+        result = ((((x << 7) | (x >> 57)) & MASK) * 9) & MASK
+        t = (s1 << 17) & MASK
+        s2 ^= s0
+        s3 ^= s1
+        s1 ^= s2
+        s0 ^= s3
+        s2 ^= t
+        s3 = ((s3 << 45) | (s3 >> 19)) & MASK
+        self.s = [s0, s1, s2, s3]
+        return result
+
+    def uniform_int(self, n):
+        limit = MASK - MASK % n
+        x = self.next_u64()
+        while x >= limit:
+            x = self.next_u64()
+        return x % n
+
+
+# --- lib/experiment/statistics.h -------------------------------------------
+
+
+def fsum_seq(xs):
+    """Left-to-right sum from 0.0, as the C++ does (not sum(): Python 3.12's
+    sum() of floats is compensated)."""
+    s = 0.0
+    for x in xs:
+        s += x
+    return s
+
+
+def mean_se(v):
+    n = len(v)
+    if n == 0:
+        return math.nan, math.nan
+    mean = fsum_seq(v) / n
+    if n < 2:
+        return mean, math.nan
+    ss = fsum_seq((x - mean) * (x - mean) for x in v)
+    return mean, math.sqrt(ss / (n - 1)) / math.sqrt(n)
+
+
+def bootstrap(v, rng, resamples, level):
+    if len(v) < 2 or not all(math.isfinite(x) for x in v):
+        return math.nan, math.nan
+    n = len(v)
+    means = []
+    draw = rng.uniform_int
+    for _ in range(resamples):
+        s = 0.0
+        for _ in range(n):
+            s += v[draw(n)]
+        means.append(s / n)
+    means.sort()
+    k = math.floor(float(resamples - 1) * (1.0 - level) / 2.0 + 1e-9)
+    return means[k], means[resamples - 1 - k]
+
+
+SIGN_FLIP_EXACT_MAX_N = 20
+SIGN_FLIP_SAMPLES = 10000
+SIGN_FLIP_TOL = 1e-12
+
+
+def half_sums(d):
+    out = []
+    for pattern in range(1 << len(d)):
+        s = 0.0
+        for i, x in enumerate(d):
+            s += -x if (pattern >> i) & 1 else x
+        out.append(s)
+    return out
+
+
+def first_index(xs, pred):
+    """Smallest i with pred(xs[i]) true (pred false then true along xs)."""
+    lo, hi = 0, len(xs)
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if pred(xs[mid]):
+            hi = mid
+        else:
+            lo = mid + 1
+    return lo
+
+
+def sign_flip_exact(d, thr):
+    n = len(d)
+    h = n // 2
+    left = half_sums(d[:h])
+    right = sorted(half_sums(d[h:]))
+    count = 0
+    for a in left:
+        count += len(right) - first_index(right, lambda b: (a + b) / n >= thr)
+        count += first_index(right, lambda b: (a + b) / n > -thr)
+    return count
+
+
+def sign_flip_brute(d, thr):
+    """All 2^n patterns summed directly (a cross-check for small n)."""
+    n = len(d)
+    return sum(1 for s in half_sums(d) if abs(s / n) >= thr)
+
+
+def sign_flip_monte_carlo(d, thr, rng):
+    n = len(d)
+    words = (n + 63) // 64
+    count = 0
+    for _ in range(SIGN_FLIP_SAMPLES):
+        w = [rng.next_u64() for _ in range(words)]
+        s = 0.0
+        for i, x in enumerate(d):
+            s += -x if (w[i // 64] >> (i % 64)) & 1 else x
+        if abs(s / n) >= thr:
+            count += 1
+    return count
+
+
+def student_t_two_sided(t, df):
+    """P(|T| >= |t|) = 1 - A(t|df), A from Abramowitz & Stegun 26.7.3 (odd df)
+    and 26.7.4 (even df)."""
+    th = math.atan(abs(t) / math.sqrt(df))
+    c2 = math.cos(th) ** 2
+    if df % 2 == 1:
+        a = th
+        if df > 1:
+            term, acc = 1.0, 1.0
+            for j in range(1, (df - 3) // 2 + 1):
+                term *= c2 * (2 * j) / (2 * j + 1)
+                acc += term
+            a += math.sin(th) * math.cos(th) * acc
+        a *= 2 / math.pi
+    else:
+        term, acc = 1.0, 1.0
+        for j in range(1, (df - 2) // 2 + 1):
+            term *= c2 * (2 * j - 1) / (2 * j)
+            acc += term
+        a = math.sin(th) * acc
+    return 1.0 - a
+
+
+def paired(a, b, rng):
+    d = [x - y for x, y in zip(a, b)]
+    n = len(d)
+    mean, se = mean_se(d)
+    out = {"n": n, "mean": mean, "se": se, "t": math.nan, "t_p": math.nan,
+           "wins": sum(1 for x in d if x > 0), "losses": sum(1 for x in d if x < 0),
+           "sign_flip_p": math.nan, "sign_flip": "exact", "sign_flip_patterns": 0}
+    if math.isfinite(se) and se > 0:
+        out["t"] = mean / se
+        out["t_p"] = student_t_two_sided(out["t"], n - 1)
+    if n == 0 or not math.isfinite(mean):
+        return out
+    thr = abs(mean) - SIGN_FLIP_TOL
+    if n <= SIGN_FLIP_EXACT_MAX_N:
+        total = 1 << n
+        count = total if thr <= 0 else sign_flip_exact(d, thr)
+        if n <= 10 and thr > 0 and count != sign_flip_brute(d, thr):
+            raise AssertionError("sign-flip half-sum count differs from the brute force")
+        out["sign_flip_p"] = count / total
+        out["sign_flip_patterns"] = total
+    else:
+        count = SIGN_FLIP_SAMPLES if thr <= 0 else sign_flip_monte_carlo(d, thr, rng)
+        out["sign_flip_p"] = (1 + count) / (SIGN_FLIP_SAMPLES + 1)
+        out["sign_flip"] = "monte_carlo"
+        out["sign_flip_patterns"] = SIGN_FLIP_SAMPLES
+    return out
+
+
+# --- the check --------------------------------------------------------------
+
+
+class Checker:
+    def __init__(self):
+        self.errors = []
+        self.numbers = 0
+        self.bounds = 0
+        self.bounds_identical = 0
+
+    def fail(self, where, msg):
+        self.errors.append(f"{where}: {msg}")
+
+    def close(self, where, got, want, rel=1e-12, absolute=0.0):
+        """got from summary.json (None = null), want recomputed."""
+        self.numbers += 1
+        if got is None or want is None or not math.isfinite(want):
+            if not (got is None and (want is None or not math.isfinite(want))):
+                self.fail(where, f"summary.json has {got}, recomputed {want}")
+            return
+        if got == want:
+            return
+        if abs(got - want) > max(rel * max(abs(got), abs(want)), absolute):
+            self.fail(where, f"summary.json has {got!r}, recomputed {want!r}")
+
+    def bound(self, where, got, want):
+        self.bounds += 1
+        if got is not None and got == want:
+            self.bounds_identical += 1
+        self.close(where, got, want)
+
+    def equal(self, where, got, want):
+        self.numbers += 1
+        if got != want:
+            self.fail(where, f"summary.json has {got!r}, expected {want!r}")
+
+
+def open_text(path):
+    """PATH, or PATH.gz (a committed reproduction keeps large CSVs compressed)."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        return io.TextIOWrapper(gzip.open(path + ".gz"), newline="")
+    return open(path, newline="")
+
+
+def read_curves(path):
+    """(phase, method) in order of appearance -> trial -> task -> [rewards]."""
+    curves = {}
+    with open_text(path) as f:
+        for row in csv.DictReader(f):
+            key = (row["phase"], row["method"])
+            task = curves.setdefault(key, {}).setdefault(int(row["trial"]), {}).setdefault(int(row["task"]), {})
+            task[int(row["iteration"])] = float(row["reward"])
+    out = {}
+    for key, trials in curves.items():
+        out[key] = {}
+        for r, tasks in trials.items():
+            out[key][r] = [[it[i] for i in sorted(it)] for _, it in sorted(tasks.items())]
+    return out
+
+
+def task_mean(tasks, i):
+    return fsum_seq(task[i] for task in tasks) / len(tasks)
+
+
+def per_trial(trials, length, at):
+    """Trial -> per-trial statistic: the task-mean at iteration `at`, or the
+    mean over iterations of it (at None: "auc")."""
+    out = {}
+    for r in sorted(trials):
+        tasks = trials[r]
+        if at is not None:
+            out[r] = task_mean(tasks, at)
+        else:
+            out[r] = fsum_seq(task_mean(tasks, i) for i in range(length)) / length
+    return out
+
+
+def check_cell(ck, where, got, values, rng, resamples, level):
+    mean, se = mean_se(values)
+    ck.close(where + ".mean", got.get("mean"), mean)
+    ck.close(where + ".se", got.get("se"), se)
+    ck.equal(where + ".n", got.get("n"), len(values))
+    lo, hi = bootstrap(values, rng, resamples, level)
+    ci = got.get("ci") or [None, None]
+    ck.bound(where + ".ci[0]", ci[0], lo)
+    ck.bound(where + ".ci[1]", ci[1], hi)
+
+
+def comparison_entry(phase, statistic, iteration, a, b, va, vb, seed):
+    trials = [r for r in sorted(va) if r in vb]
+    rng = Rng.for_stream(seed, [stream_label("sign_flip"), stream_label(phase), stream_label(statistic),
+                                stream_label(a), stream_label(b)])
+    e = paired([va[r] for r in trials], [vb[r] for r in trials], rng)
+    e.update({"phase": phase, "statistic": statistic, "iteration": iteration, "a": a, "b": b})
+    return e
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__.strip().splitlines()[-1])
+        return 2
+    d = sys.argv[1]
+    summary = json.load(open(os.path.join(d, "summary.json")))
+    ck = Checker()
+    boot = summary.get("bootstrap")
+    if not boot:
+        print(f"{d}/summary.json has no `bootstrap` section (written by an older tadell?)")
+        return 1
+    resamples, level, seed = boot["resamples"], boot["level"], boot["seed"]
+    provisional = bool(boot.get("seed_provisional"))
+    if provisional:
+        print(f"WARNING: summary.json was written with the provisional seed {seed} (the runner does not pass "
+              "its seed yet); no zero-shot comparisons expected")
+    elif os.path.exists(os.path.join(d, "meta.json")):
+        meta_seed = json.load(open(os.path.join(d, "meta.json"))).get("seed")
+        ck.equal("bootstrap.seed (against meta.json)", seed, meta_seed)
+
+    # Curves.
+    curves = read_curves(os.path.join(d, "curves.csv"))
+    phases = summary.get("phases", {})
+    cells = 0
+    order = {}  # phase -> methods in order of appearance
+    lengths = {}
+    for (phase, method), trials in curves.items():
+        order.setdefault(phase, []).append(method)
+        where = f"phases.{phase}.{method}"
+        entry = phases.get(phase, {}).get(method)
+        if entry is None:
+            ck.fail(where, "missing from summary.json")
+            continue
+        length = max(len(task) for tasks in trials.values() for task in tasks)
+        lengths[(phase, method)] = length
+        ck.equal(where + ".iterations", entry.get("iterations"), length - 1)
+        curve = entry.get("curve", {})
+        bad = [key for key in ("mean", "se", "ci_lo", "ci_hi") if len(curve.get(key, [])) != length]
+        for key in bad:
+            ck.fail(f"{where}.curve.{key}", f"has {len(curve.get(key, []))} values, expected {length}")
+        if bad:
+            continue
+        for i in range(length):
+            values = [task_mean(trials[r], i) for r in sorted(trials)]
+            rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label(phase), stream_label(method), i])
+            cell = {"mean": curve["mean"][i], "se": curve["se"][i], "n": len(values),
+                    "ci": [curve["ci_lo"][i], curve["ci_hi"][i]]}
+            check_cell(ck, f"{where}.curve[{i}]", cell, values, rng, resamples, level)
+            cells += 1
+            for name, at in (("first", 0), ("last", length - 1)):
+                if i == at:
+                    rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label(phase),
+                                                stream_label(method), i])
+                    check_cell(ck, f"{where}.{name}", entry.get(name, {}), values, rng, resamples, level)
+    for phase, methods in phases.items():
+        for method, entry in methods.items():
+            if (phase, method) not in curves and entry.get("iterations") != 0:
+                ck.fail(f"phases.{phase}.{method}", "not in curves.csv")
+
+    # Zero-shot.
+    expected = []
+    for phase, methods in order.items():
+        for i, a in enumerate(methods):
+            for b in methods[i + 1:]:
+                length = lengths.get((phase, a))
+                if length is None or lengths.get((phase, b)) != length:
+                    continue
+                for statistic, at in (("first", 0), ("last", length - 1), ("auc", None)):
+                    expected.append(comparison_entry(phase, statistic, at, a, b,
+                                                     per_trial(curves[(phase, a)], length, at),
+                                                     per_trial(curves[(phase, b)], length, at), seed))
+    zs_path = os.path.join(d, "zero_shot.csv")
+    zs_cells = 0
+    if os.path.exists(zs_path):
+        acc, zorder = {}, []
+        with open(zs_path, newline="") as f:
+            for row in csv.DictReader(f):
+                m = row["method"]
+                if m not in acc:
+                    zorder.append(m)
+                    acc[m] = {}
+                a = acc[m].setdefault(int(row["trial"]), [0.0, 0.0, 0])
+                a[0] += float(row["reward"])
+                a[1] += float(row["jumpstart"])
+                a[2] += 1
+        reward = {m: {r: a[0] / a[2] for r, a in acc[m].items()} for m in zorder}
+        jump = {m: {r: a[1] / a[2] for r, a in acc[m].items()} for m in zorder}
+        zs = summary.get("zero_shot")
+        if zs is None:
+            ck.fail("zero_shot", "missing from summary.json")
+        else:
+            for m in zorder:
+                for stat, per in (("reward", reward), ("jumpstart", jump)):
+                    where = f"zero_shot.{m}.{stat}"
+                    got = zs.get(m, {}).get(stat)
+                    if got is None:
+                        ck.fail(where, "missing")
+                        continue
+                    rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label("zero_shot"),
+                                                stream_label(m), stream_label(stat)])
+                    check_cell(ck, where, got, [per[m][r] for r in sorted(per[m])], rng, resamples, level)
+                    zs_cells += 1
+            for m in zs:
+                if m not in acc:
+                    ck.fail(f"zero_shot.{m}", "not in zero_shot.csv")
+        if not provisional:
+            for i, a in enumerate(zorder):
+                for b in zorder[i + 1:]:
+                    expected.append(comparison_entry("zero_shot", "reward", None, a, b, reward[a], reward[b], seed))
+
+    # Comparisons.
+    got_list = summary.get("comparisons", [])
+    if len(got_list) != len(expected):
+        ck.fail("comparisons", f"{len(got_list)} entries, expected {len(expected)}")
+    exact_p = 0
+    for k, (got, want) in enumerate(zip(got_list, expected)):
+        where = f"comparisons[{k}] ({want['phase']} {want['statistic']} {want['a']} - {want['b']})"
+        for key in ("phase", "statistic", "iteration", "a", "b", "n", "wins", "losses", "sign_flip",
+                    "sign_flip_patterns"):
+            ck.equal(f"{where}.{key}", got.get(key), want[key])
+        for key in ("mean", "se", "t"):
+            ck.close(f"{where}.{key}", got.get(key), want[key])
+        ck.close(f"{where}.t_p", got.get("t_p"), want["t_p"], rel=0.0, absolute=1e-9)
+        ck.equal(f"{where}.sign_flip_p", got.get("sign_flip_p"),
+                 None if not math.isfinite(want["sign_flip_p"]) else want["sign_flip_p"])
+        exact_p += want["sign_flip"] == "exact"
+
+    print(f"check_summary: {d}/summary.json against curves.csv" +
+          (" and zero_shot.csv" if zs_cells else "") + f" (bootstrap B = {resamples}, level {level}, seed {seed})")
+    print(f"  curves: {len(curves)} phase/method cells, {cells} iterations: mean, se and n; first and last")
+    print(f"  zero-shot: {zs_cells} method/statistic cells")
+    print(f"  bootstrap bounds: {ck.bounds} checked, {ck.bounds_identical} bit-identical "
+          f"({ck.bounds - ck.bounds_identical} null or within 1e-12)")
+    print(f"  comparisons: {len(expected)} paired tests ({exact_p} exact sign-flip, "
+          f"{len(expected) - exact_p} Monte Carlo); Student-t p against A&S 26.7.3-4")
+    print(f"  {ck.numbers} values compared")
+    if ck.errors:
+        print(f"FAILED: {len(ck.errors)} mismatches", file=sys.stderr)
+        for e in ck.errors[:30]:
+            print("  " + e, file=sys.stderr)
+        if len(ck.errors) > 30:
+            print(f"  ... and {len(ck.errors) - 30} more", file=sys.stderr)
+        return 1
+    print("OK")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
