@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages tadell needs, only those that are missing.
+# With --test, also those only the tests need (the one-node Slurm cluster of
+# tests/slurm/slurm_test.sh).
 # Needs root (apt-get); otherwise prints the command to run and fails.
 set -euo pipefail
 
@@ -9,6 +11,10 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
 )
+TEST_PACKAGES=(slurm-wlm munge)
+if [ "${1:-}" = --test ]; then
+  PACKAGES+=("${TEST_PACKAGES[@]}")
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

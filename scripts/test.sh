@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 JOBS=${JOBS:-$(nproc)}
 
-scripts/install-deps.sh
+scripts/install-deps.sh --test
 
 echo "== Release build, warnings as errors"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTADELL_WERROR=ON
