@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Reruns the paper: every domain config (Figures 1, 3, 4 and the appendix
+# studies, Figures 5-7) and the runtime study (Figure 2) at the paper's scale
+# (7 trials, 40 training, 20 tuning and 40 test tasks), then draws every
+# figure. Installs what is missing and builds (Release) first.
+#
+#   scripts/reproduce.sh [--out DIR] [--threads N] [--only "sm cartpole ..."]
+#
+# Results go to DIR/<domain>/ and DIR/runtime/ (default results/paper/),
+# figures to DIR/plots/. Each run is resumable: if one is interrupted, rerun
+# this script with --resume to keep the units already finished. Large CSVs
+# are then gzip-compressed (curves.csv.gz, studies.csv.gz), which
+# scripts/plot.py and scripts/check_summary.py read as they are, and the
+# intermediate units/ are removed, so the directory is small enough to commit.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+OUT=results/paper
+THREADS=$(nproc)
+ONLY="sm cartpole bicycle quadrotor runtime"
+RESUME=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) OUT=$2; shift 2 ;;
+    --threads) THREADS=$2; shift 2 ;;
+    --only) ONLY=$2; shift 2 ;;
+    --resume) RESUME=1; shift ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    *) echo "reproduce.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+# Measured on a 2-core machine, 2 threads (docs/reproduction.md); the runtime
+# study runs on one thread by design.
+declare -A MINUTES=([sm]=1 [cartpole]=1 [bicycle]=1.5 [quadrotor]=4 [runtime]=1.5)
+total=0
+for d in $ONLY; do
+  [ -n "${MINUTES[$d]:-}" ] || { echo "reproduce.sh: unknown run '$d'" >&2; exit 2; }
+  total=$(awk -v a="$total" -v b="${MINUTES[$d]}" 'BEGIN { print a + b }')
+done
+scale=$(awk -v t="$THREADS" 'BEGIN { print (t >= 2 ? 1 : 2) }')
+echo "reproduce.sh: runs: $ONLY"
+echo "reproduce.sh: expected run time about $(awk -v a="$total" -v s="$scale" 'BEGIN { print a * s }') min" \
+     "on 2 cores with --threads $THREADS (plus the build, a few minutes the first time)"
+
+scripts/install-deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)" --target tadell
+
+start=$(date +%s)
+for d in $ONLY; do
+  dir=$OUT/$d
+  threads=$THREADS
+  [ "$d" = runtime ] && threads=1
+  echo "reproduce.sh: $d -> $dir"
+  t0=$(date +%s)
+  if [ "$RESUME" = 1 ] && [ -d "$dir/units" ]; then
+    build/tadell run "configs/$d.yaml" --resume "$dir" --threads "$threads"
+  else
+    build/tadell run "configs/$d.yaml" --out "$dir" --threads "$threads"
+  fi
+  echo "reproduce.sh: $d took $(( $(date +%s) - t0 )) s"
+  # Keep the directory small: compress the large CSVs, drop the intermediate units.
+  for f in curves.csv studies.csv; do
+    if [ -f "$dir/$f" ]; then gzip -9 -n -f "$dir/$f"; fi
+  done
+  rm -rf "$dir/units" "$dir/shards"
+done
+echo "reproduce.sh: all runs took $(( $(date +%s) - start )) s"
+
+scripts/plot.py "$OUT"
+if python3 scripts/check_summary.py --help >/dev/null 2>&1; then
+  for d in $ONLY; do python3 scripts/check_summary.py "$OUT/$d"; done
+fi
+echo "reproduce.sh: done; see $OUT/plots/ and docs/reproduction.md"
