@@ -7,9 +7,10 @@ RESULTS_DIR/runtime/runtime.csv, the numbers the report shows: across-trial
 mean ± standard error (ddof = 1) of per-trial task means, and for every
 difference a paired test across trials (the exact two-sided sign-flip
 p-value, all 2^n sign patterns). A claim "holds" when the difference has the
-claimed sign and p < 0.05; "not shown" when it has the claimed sign but
-p >= 0.05; "does not hold" when it has the opposite sign (the criteria of the
-two "about as good / close" claims are stated in their rows).
+claimed sign and p < 0.05 ("negligible" when it is below 1% of the compared
+quantity); "not shown" when it has the claimed sign but p >= 0.05; "does not
+hold" when it has the opposite sign (the criteria of the two "about as good /
+close" claims are stated in their rows).
 
   claims.py RESULTS_DIR              print the markdown table
   claims.py RESULTS_DIR --check DOC  exit 1 unless DOC contains the table
@@ -71,8 +72,12 @@ def fmt_p(p):
     return "p = %.3f" % p if p >= 0.001 else "p < 0.001"
 
 
-def verdict(diff, p):
+def verdict(diff, p, ref=None):
+    """`ref`: the size of the compared quantity; a significant difference
+    below 1% of it is reported as negligible."""
     if diff > 0 and p < ALPHA:
+        if ref is not None and abs(diff) < 0.01 * abs(ref):
+            return "holds, but negligible (< 1%)"
         return "holds"
     if diff > 0:
         return "not shown"
@@ -152,7 +157,7 @@ def rows(results):
         t, e, p = run.auc("learning", "tadell"), run.auc("learning", "pg_ella"), run.auc("learning", "pg")
         m1, _, p1, s1 = diff_cell(t, e)
         m2, _, p2, s2 = diff_cell(e, p)
-        v1, v2 = verdict(m1, p1), verdict(m2, p2)
+        v1, v2 = verdict(m1, p1, mean(e)), verdict(m2, p2, mean(p))
         add(c1, "1", d, "mean reward over iterations 0-30: TaDeLL %s, PG-ELLA %s, PG %s; TaDeLL − PG-ELLA %s; "
             "PG-ELLA − PG %s" % (fmt(mean(t), se(t)), fmt(mean(e), se(e)), fmt(mean(p), se(p)), s1, s2),
             "TaDeLL > PG-ELLA: %s; PG-ELLA > PG: %s" % (v1, v2))
@@ -165,7 +170,7 @@ def rows(results):
         m, s, p, cell = diff_cell(t, b)
         close = abs(m) <= 0.05 * abs(mean(b))
         add(c2, "1", d, "TaDeLL %s, TaDeMTL %s; TaDeLL − TaDeMTL %s" % (fmt(mean(t), se(t)), fmt(mean(b), se(b)), cell),
-            ("holds" if close else "does not hold") + " (criterion: |difference| ≤ 5% of TaDeMTL's)")
+            ("holds" if close else "does not hold") + " (criterion: the difference is at most 5% of TaDeMTL's value)")
 
     c3 = "TaDeLL's zero-shot policies beat theta_init and Sinapov et al. (most clearly on cart-pole)"
     for d, run in runs.items():
@@ -174,12 +179,12 @@ def rows(results):
         t, p0 = run.zero_shot("tadell"), run.zero_shot("pg")
         m1, _, p1, s1 = diff_cell(t, p0)
         text = "zero-shot reward: TaDeLL %s, theta_init %s" % (fmt(mean(t), se(t)), fmt(mean(p0), se(p0)))
-        holds = "vs theta_init: %s" % verdict(m1, p1)
+        holds = "vs theta_init: %s" % verdict(m1, p1, mean(p0))
         if "sinapov" in run.zs:
             s = run.zero_shot("sinapov")
             m2, _, p2, s2 = diff_cell(t, s)
             text += ", Sinapov %s; TaDeLL − theta_init %s; TaDeLL − Sinapov %s" % (fmt(mean(s), se(s)), s1, s2)
-            holds += "; vs Sinapov: %s" % verdict(m2, p2)
+            holds += "; vs Sinapov: %s" % verdict(m2, p2, mean(s))
         else:
             text += "; TaDeLL − theta_init %s" % s1
         add(c3, "3a", d, text, holds)
@@ -194,7 +199,7 @@ def rows(results):
         _, _, _, cell_last = diff_cell(tl, pl)
         add(c4, "3b-d, 4", d, "mean warm-start reward over iterations: TaDeLL %s, PG %s; TaDeLL − PG %s; "
             "at the last iteration TaDeLL − PG %s" % (fmt(mean(t), se(t)), fmt(mean(p), se(p)), cell, cell_last),
-            verdict(m, pp))
+            verdict(m, pp, mean(p)))
 
     c5 = "On the quadrotor, TaDeLL's zero-shot policy is about as good as PG trained on the task"
     if "quadrotor" in runs and "tadell" in runs["quadrotor"].zs and runs["quadrotor"].has("warm_start", "pg"):
@@ -242,7 +247,7 @@ def rows(results):
         for v in by_size[sizes[0]]:
             m, _, p, cell = diff_cell(fv, run.study("feature_subsets", v, "tadell"))
             parts.append("%s − %s %s" % (full, v, cell))
-            verdicts.append(verdict(m, p))
+            verdicts.append(verdict(m, p, mean(run.study("feature_subsets", v, "tadell"))))
         monotone = all(means[a] < means[b] for a, b in zip(sizes, sizes[1:]))
         add(c7, "5", d, "TaDeLL zero-shot reward, mean over subsets of 1, 2, 3 features: %s; %s" % (
             ", ".join("%.3f" % means[k] for k in sizes), "; ".join(parts)),
@@ -261,7 +266,7 @@ def rows(results):
         if all(("train_tasks", str(n), "tademtl") in run.studies for n in ns):
             tm = {n: run.study("train_tasks", str(n), "tademtl") for n in ns}
             text += "; TaDeMTL: %s" % ", ".join("%.3f" % mean(tm[n]) for n in ns)
-        add(c8, "6", d, text, verdict(m, p))
+        add(c8, "6", d, text, verdict(m, p, mean(vals[ns[0]])))
 
     # Not a claim of the paper: how far the learners are from the model-based reference.
     for d, run in runs.items():

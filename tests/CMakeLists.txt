@@ -62,3 +62,15 @@ set_tests_properties(kill_resume PROPERTIES TIMEOUT 300)
 add_test(NAME slurm_array
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_array PROPERTIES TIMEOUT 600)
+
+# docs/reproduction.md's claim table is what scripts/claims.py computes from
+# the committed results/paper/, and every figure regenerates from those files.
+add_test(NAME reproduction_claims
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/claims.py ${CMAKE_SOURCE_DIR}/results/paper
+    --check ${CMAKE_SOURCE_DIR}/docs/reproduction.md)
+add_test(NAME reproduction_plots
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
+    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' '${CMAKE_SOURCE_DIR}/results/paper' --out $d/plots >/dev/null; \
+    for f in fig1_learning fig2_runtime fig3a_zero_shot fig3_warm_start fig4_quadrotor_warm_start \
+             fig5_feature_subsets fig6_train_tasks fig7_policies; do test -s $d/plots/$f.png; done")
+set_tests_properties(reproduction_plots PROPERTIES TIMEOUT 300)

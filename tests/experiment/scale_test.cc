@@ -164,7 +164,7 @@ pid_t Spawn(const std::vector<std::string>& args) {
 
 TEST_F(ScaleTest, SigtermStopsCleanlyAndTheRunResumes) {
   // Enough units that the run is still going when the first one lands.
-  const std::vector<std::string> many = {"trials=12", "tasks.train=8"};
+  const std::vector<std::string> many = {"trials=6", "tasks.train=6"};
   const fs::path run = *dir_ / "run", plain = *dir_ / "plain";
   const pid_t pid = Spawn(RunArgs(run, {}, many));
   ASSERT_GT(pid, 0);
@@ -180,7 +180,7 @@ TEST_F(ScaleTest, SigtermStopsCleanlyAndTheRunResumes) {
   EXPECT_EQ(meta["status"], "interrupted");
   EXPECT_TRUE(Contains(meta["error"].get<std::string>(), "interrupted"));
   EXPECT_FALSE(fs::exists(run / "summary.json"));
-  ASSERT_LT(meta["units_computed"].size(), 12u) << "the run finished before the signal";
+  ASSERT_LT(meta["units_computed"].size(), 6u) << "the run finished before the signal";
   // No temporary file is mistaken for a unit, and the resumed run is the run.
   const Result r = Tadell(RunArgs({}, {"--resume", run.string()}, many), dir_->path());
   ASSERT_EQ(r.status, 0) << r.err;

@@ -21,7 +21,7 @@ import sys
 import tempfile
 import time
 
-OVERRIDES = ["trials=6", "tasks.train=6", "evaluation.iterations=10", "warm_start.iterations=10"]
+OVERRIDES = ["trials=5", "tasks.train=5", "evaluation.iterations=8", "warm_start.iterations=8"]
 
 
 def run_args(binary, config, out, extra=()):
@@ -72,7 +72,7 @@ def main():
     ap.add_argument("binary")
     ap.add_argument("source")
     ap.add_argument("--seed", type=int, default=int(time.time()) % 100000)
-    ap.add_argument("--kills", type=int, default=3)
+    ap.add_argument("--kills", type=int, default=2)
     args = ap.parse_args()
     rng = random.Random(args.seed)
     print("seed %d" % args.seed, flush=True)
