@@ -9,7 +9,7 @@
 # Results go to DIR/<domain>/ and DIR/runtime/ (default results/paper/),
 # figures to DIR/plots/. Each run is resumable: if one is interrupted, rerun
 # this script with --resume to keep the units already finished. Large CSVs
-# are then gzip-compressed (curves.csv.gz, studies.csv.gz), which
+# are then gzip-compressed (curves, studies and policies .csv.gz), which
 # scripts/plot.py and scripts/check_summary.py read as they are, and the
 # intermediate units/ are removed, so the directory is small enough to commit.
 set -euo pipefail
@@ -30,9 +30,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-# Measured on a 2-core machine, 2 threads (docs/reproduction.md); the runtime
-# study runs on one thread by design.
-declare -A MINUTES=([sm]=1 [cartpole]=1 [bicycle]=1.5 [quadrotor]=4 [runtime]=1.5)
+# Measured on an idle 2-core machine, 2 threads: 190 s in all
+# (docs/reproduction.md); the runtime study runs on one thread by design.
+declare -A MINUTES=([sm]=0.5 [cartpole]=0.75 [bicycle]=0.5 [quadrotor]=1.75 [runtime]=0.75)
 total=0
 for d in $ONLY; do
   [ -n "${MINUTES[$d]:-}" ] || { echo "reproduce.sh: unknown run '$d'" >&2; exit 2; }
@@ -61,7 +61,7 @@ for d in $ONLY; do
   fi
   echo "reproduce.sh: $d took $(( $(date +%s) - t0 )) s"
   # Keep the directory small: compress the large CSVs, drop the intermediate units.
-  for f in curves.csv studies.csv; do
+  for f in curves.csv studies.csv policies.csv; do
     if [ -f "$dir/$f" ]; then gzip -9 -n -f "$dir/$f"; fi
   done
   rm -rf "$dir/units" "$dir/shards"
@@ -69,7 +69,6 @@ done
 echo "reproduce.sh: all runs took $(( $(date +%s) - start )) s"
 
 scripts/plot.py "$OUT"
-if python3 scripts/check_summary.py --help >/dev/null 2>&1; then
-  for d in $ONLY; do python3 scripts/check_summary.py "$OUT/$d"; done
-fi
+# summary.json recomputed independently from the long-format files.
+for d in $ONLY; do python3 scripts/check_summary.py "$OUT/$d" | tail -1; done
 echo "reproduce.sh: done; see $OUT/plots/ and docs/reproduction.md"
