@@ -32,20 +32,6 @@ struct BatchOptions : DictionaryOptions {
   }
 };
 
-struct GoMtlOptions : BatchOptions {
-  template <class V>
-  void Visit(V& v) {
-    BatchOptions::Visit(v, /*with_rho=*/false);
-  }
-};
-
-struct TadeMtlOptions : BatchOptions {
-  template <class V>
-  void Visit(V& v) {
-    BatchOptions::Visit(v, /*with_rho=*/true);
-  }
-};
-
 class BatchDictionary final : public Learner {
  public:
   BatchDictionary(const LearnerContext& ctx, const BatchOptions& options, bool use_descriptors);

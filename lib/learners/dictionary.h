@@ -54,20 +54,6 @@ struct DictionaryOptions {
   }
 };
 
-struct PgEllaOptions : DictionaryOptions {
-  template <class V>
-  void Visit(V& v) {
-    DictionaryOptions::Visit(v, /*with_rho=*/false);
-  }
-};
-
-struct TadellOptions : DictionaryOptions {
-  template <class V>
-  void Visit(V& v) {
-    DictionaryOptions::Visit(v, /*with_rho=*/true);
-  }
-};
-
 // Pieces shared by the online (this file) and batch (batch_dictionary.h) learners.
 // A basis with entries N(0, scale^2).
 Eigen::MatrixXd RandomBasis(int rows, int k, double scale, Rng& rng);

@@ -81,16 +81,31 @@ class Learner {
   virtual nlohmann::json Report() const { return nullptr; }
 };
 
-struct MethodOptions;  // method_options.h
+struct MethodOptions;      // method_options.h
+struct DictionaryOptions;  // dictionary.h
 
+// A method's registry entry (learners/<method>.cc registers it): how to build
+// it and what it is, so that no code elsewhere switches on method names.
 struct MethodInfo {
   std::function<std::unique_ptr<Learner>(const LearnerContext&, const MethodOptions&)> make;
-  bool zero_shot = false;       // has a zero-shot policy for unseen descriptors
-  bool learning_curve = true;   // gets learning-curve rows on the training tasks
-  bool probes_tasks = false;    // needs LearnerContext::transfer_probe
+  bool zero_shot = false;         // has a zero-shot policy for unseen descriptors
+  bool learning_curve = true;     // gets learning-curve rows on the training tasks
+  bool probes_tasks = false;      // needs LearnerContext::transfer_probe
+  bool uses_descriptors = false;  // learns from the descriptor features phi
+  bool studied = false;           // may be studied by the appendix studies (studies.methods)
+  std::string options_section;    // the config section of its options; "" = none
+  // The k, mu, lambda that `tadell tune` sets; empty for a method that has
+  // none (not tunable).
+  std::function<DictionaryOptions*(MethodOptions&)> tuned_options;
+
+  bool tunable() const { return static_cast<bool>(tuned_options); }
 };
 
 using MethodRegistry = Registry<MethodInfo>;
 const MethodRegistry& Methods();
+
+// The names of the registered methods with a property, in registry order,
+// e.g. MethodNames([](const MethodInfo& m) { return m.tunable(); }).
+std::vector<std::string> MethodNames(bool (*has)(const MethodInfo&));
 
 }  // namespace tadell

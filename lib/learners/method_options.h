@@ -1,10 +1,13 @@
 // The options of every configurable method, one section each at the top
-// level of a config (`pg_ella:`, `tadell:`, `go_mtl:`, `tademtl:`, `sinapov:`).
+// level of a config (`pg_ella:`, `tadell:`, `go_mtl:`, `tademtl:`,
+// `sinapov:`; a method's registry entry names its section).
 #pragma once
 
-#include "learners/batch_dictionary.h"
-#include "learners/dictionary.h"
+#include "learners/go_mtl.h"
+#include "learners/pg_ella.h"
 #include "learners/sinapov.h"
+#include "learners/tadell.h"
+#include "learners/tademtl.h"
 
 namespace tadell {
 
@@ -14,6 +17,16 @@ struct MethodOptions {
   GoMtlOptions go_mtl;
   TadeMtlOptions tademtl;
   SinapovOptions sinapov;
+
+  // The sections, visited at the top level of ExperimentConfig.
+  template <class V>
+  void Visit(V& v) {
+    v("pg_ella", pg_ella, "PG-ELLA options");
+    v("tadell", tadell, "TaDeLL options");
+    v("go_mtl", go_mtl, "GO-MTL options");
+    v("tademtl", tademtl, "TaDeMTL options");
+    v("sinapov", sinapov, "Sinapov et al. options");
+  }
 };
 
 }  // namespace tadell

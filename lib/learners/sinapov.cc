@@ -7,6 +7,7 @@
 
 #include "core/check.h"
 #include "core/parallel.h"
+#include "learners/method_options.h"
 
 namespace tadell {
 
@@ -136,6 +137,19 @@ nlohmann::json Sinapov::Report() const {
           {"ridge", options_.ridge},
           {"heldout_pairs", heldout_pairs_},
           {"r2_heldout", number(r2_heldout_)}};
+}
+
+void RegisterSinapov(MethodRegistry& registry) {
+  MethodInfo info;
+  info.make = [](const LearnerContext& c, const MethodOptions& o) -> std::unique_ptr<Learner> {
+    return std::make_unique<Sinapov>(c, o.sinapov);
+  };
+  info.zero_shot = true;
+  info.learning_curve = false;
+  info.probes_tasks = true;
+  info.uses_descriptors = true;
+  info.options_section = "sinapov";
+  registry.Add("sinapov", "Sinapov et al. 2015: learned transferability, warm start from the best source", info);
 }
 
 }  // namespace tadell

@@ -64,4 +64,6 @@ class Sinapov final : public Learner {
   int heldout_pairs_ = 0;
 };
 
+void RegisterSinapov(MethodRegistry& registry);
+
 }  // namespace tadell

@@ -16,4 +16,6 @@ class SingleTaskPg final : public Learner {
   Eigen::VectorXd theta_init_;
 };
 
+void RegisterSingleTaskPg(MethodRegistry& registry);
+
 }  // namespace tadell

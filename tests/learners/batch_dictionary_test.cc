@@ -2,6 +2,7 @@
 // increases its objective, on random problems and on a real lifelong stream,
 // and its result is a fixed point of both blocks.
 #include "learners/batch_dictionary.h"
+#include "learners/tademtl.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
