@@ -13,6 +13,7 @@
 #include "core/version.h"
 #include "domains/domain.h"
 #include "experiment/config.h"
+#include "experiment/experiment.h"
 #include "experiment/runner.h"
 #include "experiment/simulate.h"
 #include "experiment/tune.h"
@@ -180,9 +181,9 @@ int main(int argc, char** argv) {
       PrintRegistry("domains", tadell::Domains());
       PrintRegistry("base learners", tadell::BaseLearners());
       PrintRegistry("methods", tadell::Methods());
-      std::printf("experiments:\n");
-      for (const auto& e : tadell::ExperimentDescriptions())
-        std::printf("  %-12s %s\n", e.first.c_str(), e.second.c_str());
+      std::printf("experiments (in the order a trial runs them):\n");
+      for (const auto* e : tadell::ExperimentsInRunOrder())
+        std::printf("  %-16s %s\n", e->name.c_str(), e->summary.c_str());
       return 0;
     }
     if (*simulate) {

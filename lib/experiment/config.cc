@@ -5,23 +5,14 @@
 
 #include "config/loader.h"
 #include "core/format.h"
+#include "experiment/experiment.h"
 #include "learners/learner.h"
 
 namespace tadell {
 
-std::vector<std::pair<std::string, std::string>> ExperimentDescriptions() {
-  return {{"learning", "learning curves on the training tasks after the lifelong phase (Figure 1)"},
-          {"zero_shot", "zero-shot policies on the test tasks from their descriptors (Figure 3a)"},
-          {"warm_start", "PG on the test tasks from the zero-shot policies (Figures 3b-d, 4)"},
-          {"runtime", "per-task wall time of TaDeLL and Sinapov et al. for 5..40 tasks (Figure 2)"},
-          {"feature_subsets", "zero-shot reward with every subset of the descriptor features (Figure 5)"},
-          {"train_tasks", "zero-shot reward against the number of training tasks (Figure 6)"},
-          {"policies", "every learned policy, for the scatter of its first two parameters (Figure 7)"}};
-}
-
 std::vector<std::string> ExperimentNames() {
   std::vector<std::string> names;
-  for (const auto& e : ExperimentDescriptions()) names.push_back(e.first);
+  for (const auto* e : ExperimentsInRunOrder()) names.push_back(e->name);
   return names;
 }
 

@@ -9,7 +9,7 @@
 #include "config/schema.h"
 #include "domains/domain.h"
 #include "experiment/descriptors.h"
-#include "experiment/tune.h"
+#include "experiment/tune_options.h"
 #include "learners/learner.h"
 #include "learners/method_options.h"
 #include "pg/policy_gradient.h"
@@ -92,7 +92,7 @@ struct StudyOptions {
   template <class V>
   void Visit(V& v) {
     v("methods", methods, "zero-shot learners of the appendix studies",
-      config::EachOneOf{{"tadell", "tademtl"}});
+      config::EachOneOf{MethodNames([](const MethodInfo& m) { return m.studied; })});
     v("train_tasks", train_tasks,
       "numbers of training tasks of the train_tasks study (whole numbers <= tasks.train)",
       config::AtLeast(1));
@@ -113,7 +113,7 @@ struct ExperimentConfig {
   RuntimeOptions runtime;
   DescriptorOptions descriptor;
   MethodOptions method_options;  // visited as the top-level sections pg_ella:, tadell:
-  TuneOptions tune;  // the grid of `tadell tune` (experiment/tune.h)
+  TuneOptions tune;  // the grid of `tadell tune` (experiment/tune_options.h)
   bool lqr = true;  // evaluate the model-based LQR reference (SPEC section 7) as method lqr
   StudyOptions studies;
   std::vector<std::string> methods = {"pg"};
@@ -128,8 +128,8 @@ struct ExperimentConfig {
   RolloutOptions Rollout() const;
 };
 
-// The experiments a config can name, with one line each (`tadell list`).
-std::vector<std::pair<std::string, std::string>> ExperimentDescriptions();
+// The experiments a config can name (the experiment registry,
+// experiment/experiment.h), in the order they run.
 std::vector<std::string> ExperimentNames();
 
 template <class V>
@@ -149,11 +149,7 @@ void ExperimentConfig::Visit(V& v) {
   v("warm_start", warm_start, "warm starts from zero-shot policies on the test tasks");
   v("descriptor", descriptor, "task descriptor features phi(m)");
   v("runtime", runtime, "the runtime experiment (Figure 2)");
-  v("pg_ella", method_options.pg_ella, "PG-ELLA options");
-  v("tadell", method_options.tadell, "TaDeLL options");
-  v("go_mtl", method_options.go_mtl, "GO-MTL options");
-  v("tademtl", method_options.tademtl, "TaDeMTL options");
-  v("sinapov", method_options.sinapov, "Sinapov et al. options");
+  method_options.Visit(v);  // pg_ella:, tadell:, go_mtl:, tademtl:, sinapov:
   v("tune", tune, "the k, mu, lambda grid of `tadell tune` (docs/tuning.md)");
   v("methods", methods, "methods to compare", config::EachOneOf{Methods().Names()});
   v("lqr", lqr,

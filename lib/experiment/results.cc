@@ -6,7 +6,6 @@
 #include <map>
 #include <utility>
 
-#include "core/format.h"
 #include "experiment/statistics.h"
 #include "sparse/basis.h"
 
@@ -37,60 +36,19 @@ std::vector<double> TrialMeans(const CurveSet& c, std::size_t i) {
 
 }  // namespace
 
-std::string TasksCsv(const DomainSpec& spec, const std::vector<TrialTasks>& trials) {
-  std::string out = "trial,split,task";
-  for (const auto& p : spec.params) out += "," + p.name;
-  for (const auto& s : spec.state_names) out += ",x0_" + s;
-  out += "\n";
-  for (std::size_t r = 0; r < trials.size(); ++r) {
-    for (int s = 0; s < 3; ++s) {
-      const auto& tasks = trials[r].Get(static_cast<Split>(s));
-      for (std::size_t i = 0; i < tasks.size(); ++i) {
-        out += std::to_string(r) + "," + kSplitNames[s] + "," + std::to_string(i);
-        for (double v : tasks[i].params) {
-          out += ",";
-          AppendDouble(out, v);
-        }
-        for (Eigen::Index k = 0; k < tasks[i].x0.size(); ++k) {
-          out += ",";
-          AppendDouble(out, tasks[i].x0[k]);
-        }
-        out += "\n";
-      }
-    }
+std::vector<CurveSet> CurveSets(const std::vector<CurveRow>& rows, int trials) {
+  std::vector<CurveSet> sets;
+  std::map<std::pair<std::string, std::string>, std::size_t> index;
+  for (const CurveRow& row : rows) {
+    auto [it, added] = index.emplace(std::make_pair(row.phase, row.method), sets.size());
+    if (added) sets.push_back({row.phase, row.method, std::vector<std::vector<std::vector<double>>>(trials)});
+    auto& trial = sets[it->second].values.at(static_cast<std::size_t>(row.trial));
+    if (trial.size() <= static_cast<std::size_t>(row.task)) trial.resize(row.task + 1);
+    auto& task = trial[row.task];
+    if (task.size() <= static_cast<std::size_t>(row.iteration)) task.resize(row.iteration + 1);
+    task[row.iteration] = row.reward;
   }
-  return out;
-}
-
-std::string CurvesCsv(const std::vector<CurveSet>& curves) {
-  std::string out = "phase,method,trial,task,iteration,reward\n";
-  for (const auto& c : curves) {
-    const std::string prefix = c.phase + "," + c.method + ",";
-    for (std::size_t r = 0; r < c.values.size(); ++r)
-      for (std::size_t t = 0; t < c.values[r].size(); ++t)
-        for (std::size_t i = 0; i < c.values[r][t].size(); ++i) {
-          out += prefix;
-          out += std::to_string(r) + "," + std::to_string(t) + "," + std::to_string(i) + ",";
-          AppendDouble(out, c.values[r][t][i]);
-          out += "\n";
-        }
-  }
-  return out;
-}
-
-std::string SessionsCsv(const std::vector<std::vector<Presentation>>& streams) {
-  std::string out = "trial,presentation,task,visit,reward_first,reward_last\n";
-  for (std::size_t r = 0; r < streams.size(); ++r)
-    for (std::size_t p = 0; p < streams[r].size(); ++p) {
-      const Presentation& s = streams[r][p];
-      out += std::to_string(r) + "," + std::to_string(p) + "," + std::to_string(s.task) + "," +
-             std::to_string(s.visit) + ",";
-      AppendDouble(out, s.reward_first);
-      out += ",";
-      AppendDouble(out, s.reward_last);
-      out += "\n";
-    }
-  return out;
+  return sets;
 }
 
 namespace {
@@ -284,18 +242,6 @@ nlohmann::json Summary(const std::string& name, const std::string& domain, int t
                        const std::vector<CurveSet>& curves, const std::vector<ZeroShotRow>& zero_shot,
                        std::uint64_t seed) {
   return SummaryImpl(name, domain, trials, curves, &zero_shot, seed);
-}
-
-std::string ZeroShotCsv(const std::vector<ZeroShotRow>& rows) {
-  std::string out = "trial,task,method,reward,jumpstart\n";
-  for (const auto& row : rows) {
-    out += std::to_string(row.trial) + "," + std::to_string(row.task) + "," + row.method + ",";
-    AppendDouble(out, row.reward);
-    out += ",";
-    AppendDouble(out, row.jumpstart);
-    out += "\n";
-  }
-  return out;
 }
 
 nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows, std::uint64_t seed) {

@@ -1,4 +1,5 @@
-// The result files of a run (docs/results.md documents every column).
+// The JSON results of a run: summary.json and the saved models
+// (docs/results.md); the CSV files are the tables of experiment/rows.h.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 
 #include "domains/domain.h"
 #include "experiment/protocol.h"
+#include "experiment/rows.h"
 #include "learners/learner.h"
 
 namespace tadell {
@@ -20,14 +22,9 @@ struct CurveSet {
   std::vector<std::vector<std::vector<double>>> values;
 };
 
-// tasks.csv: trial,split,task,<parameters>,x0_<state>...
-std::string TasksCsv(const DomainSpec& spec, const std::vector<TrialTasks>& trials);
-
-// curves.csv: phase,method,trial,task,iteration,reward (long format).
-std::string CurvesCsv(const std::vector<CurveSet>& curves);
-
-// sessions.csv: trial,presentation,task,visit,reward_first,reward_last.
-std::string SessionsCsv(const std::vector<std::vector<Presentation>>& streams);
+// The curve sets of curves.csv rows, in first-seen (phase, method) order,
+// each with `trials` entries (a trial without rows is empty).
+std::vector<CurveSet> CurveSets(const std::vector<CurveRow>& rows, int trials);
 
 // The bootstrap intervals of summary.json (SPEC section 5, "Statistics"):
 // BootstrapMeanInterval (experiment/statistics.h) with this many resamples
@@ -44,8 +41,6 @@ std::string SessionsCsv(const std::vector<std::vector<Presentation>>& streams);
 inline constexpr int kSummaryBootstrapResamples = 2000;
 inline constexpr double kSummaryBootstrapLevel = 0.95;
 
-struct ZeroShotRow;
-
 // summary.json (docs/results.md): per phase and method, the across-trial
 // mean, standard error (ddof = 1) and bootstrap interval of the per-trial
 // task-mean reward at every iteration; `comparisons`, the paired tests
@@ -55,19 +50,6 @@ struct ZeroShotRow;
 nlohmann::json Summary(const std::string& name, const std::string& domain, int trials,
                        const std::vector<CurveSet>& curves, const std::vector<ZeroShotRow>& zero_shot,
                        std::uint64_t seed);
-
-// One row of zero_shot.csv: the reward of a method's zero-shot policy on a
-// test task and its jumpstart over theta_init (SPEC section 5, step 5).
-struct ZeroShotRow {
-  int trial = 0;
-  int task = 0;
-  std::string method;
-  double reward = 0;
-  double jumpstart = 0;
-};
-
-// zero_shot.csv: trial,task,method,reward,jumpstart.
-std::string ZeroShotCsv(const std::vector<ZeroShotRow>& rows);
 
 // Per method: across-trial mean, s.e. and bootstrap interval (streams above)
 // of the per-trial task-mean reward and jumpstart; `seed` is the run's root seed.
@@ -85,7 +67,8 @@ nlohmann::json ModelJson(const std::string& method, int trial, const LearnedMode
                          const std::vector<Eigen::VectorXd>& test_phi,
                          const std::vector<ZeroShotPolicy>* zero_shot);
 
-// JSON text with a trailing newline; NaN becomes null.
+// JSON text with a trailing newline; NaN and the infinities become null
+// (nlohmann's rule; in summary.json a null is an undefined statistic).
 std::string DumpJson(const nlohmann::json& j);
 
 }  // namespace tadell

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "experiment/config.h"
 
 namespace tadell {
@@ -24,6 +26,18 @@ struct RunOptions {
   bool resume = false;
 };
 
+// What a run returns (Ceres' Summary): how it ended, where its files are,
+// and what it measured.
+struct RunSummary {
+  std::string status;      // completed (a failed or interrupted run throws)
+  std::string out_dir;
+  double wall_seconds = 0;
+  nlohmann::json timings = nlohmann::json::object();  // seconds per stage, summed over units
+  std::vector<int> units_computed, units_reused;
+  std::vector<std::string> files;  // result files written, relative to out_dir (none for a shard)
+  nlohmann::json summary;          // what summary.json holds (null for a shard)
+};
+
 // The number of units of a config (its trials).
 int CountUnits(const ExperimentConfig& config);
 
@@ -33,7 +47,7 @@ int CountUnits(const ExperimentConfig& config);
 // `completed`, `interrupted` (SIGINT/SIGTERM; Interrupted is rethrown) or
 // `failed` with the error (rethrown). A shard records its state in
 // out_dir/shards/<I>-of-<N>.json instead.
-void RunExperiment(const ExperimentConfig& config, const RunOptions& options);
+RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& options);
 
 // Merges the units found in `dirs` (each a run directory holding the same
 // config.yaml) into the result files of `out_dir` (default: dirs[0]); throws

@@ -3,11 +3,9 @@
 #include <chrono>
 #include <map>
 
-#include "core/format.h"
 #include "experiment/descriptors.h"
 #include "experiment/statistics.h"
-#include "learners/dictionary.h"
-#include "learners/sinapov.h"
+#include "experiment/trial.h"
 
 namespace tadell {
 
@@ -38,31 +36,30 @@ std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config, int trial,
       Rng rng = Rng::ForStream(config.seed, {U(trial), StreamLabel("runtime-order"), U(n)});
       for (int i = n - 1; i > 0; --i) std::swap(order[i], order[rng.UniformInt(U(i + 1))]);
 
-      LearnerContext ctx;
-      ctx.policy_dim = d;
-      ctx.descriptor_dim = descriptors.dim();
-      ctx.train_tasks = n;
-      ctx.theta_init = config.pg.ThetaInit(d);
-      ctx.seed = Rng::ForStream(config.seed, {U(trial), StreamLabel("runtime-learner"), U(n)}).NextU64();
-      ctx.threads = 1;
+      LearnerSetup setup;
+      setup.policy_dim = d;
+      setup.descriptor_dim = descriptors.dim();
+      setup.train_tasks = n;
+      setup.theta_init = config.pg.ThetaInit(d);
+      const std::uint64_t seed =
+          Rng::ForStream(config.seed, {U(trial), StreamLabel("runtime-learner"), U(n)}).NextU64();
+      setup.seed = [seed](const std::string&) { return seed; };
+      setup.threads = 1;
+      setup.transfer_probe = [&](int target, const Eigen::VectorXd& theta, int iterations) {
+        return ProbeTask(config, trial, target, train[target], theta, iterations, progress);
+      };
+      std::vector<Eigen::VectorXd> phi;
+      for (const Task& t : train) phi.push_back(descriptors.Phi(t));
 
       // TaDeLL: the sessions (30 PG iterations and Gamma per task) and the updates.
       auto t0 = std::chrono::steady_clock::now();
       const std::vector<Presentation> stream = RunSessions(config, trial, train, order, 1, progress);
-      LifelongDictionary tadell(ctx, config.method_options.tadell, /*use_descriptors=*/true);
-      for (const Presentation& p : stream)
-        tadell.Observe({p.task, p.alpha, p.gamma, descriptors.Phi(train[p.task])});
+      MakeLearners({"tadell"}, setup, config.method_options, stream, phi);
       const double tadell_seconds = Since(t0);
 
       // Sinapov: transferability of every ordered pair, then the regression.
-      ctx.transfer_probe = [&](int target, const Eigen::VectorXd& theta, int iterations) {
-        return ProbeTask(config, trial, target, train[target], theta, iterations, progress);
-      };
       t0 = std::chrono::steady_clock::now();
-      Sinapov sinapov(ctx, config.method_options.sinapov);
-      for (const Presentation& p : stream)
-        sinapov.Observe({p.task, p.alpha, p.gamma, descriptors.Phi(train[p.task])});
-      sinapov.Finish();
+      MakeLearners({"sinapov"}, setup, config.method_options, stream, phi);
       const double sinapov_seconds = Since(t0);
 
       rows.push_back({"tadell", n, trial, tadell_seconds, tadell_seconds / n});
@@ -70,18 +67,6 @@ std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config, int trial,
     }
   }
   return rows;
-}
-
-std::string RuntimeCsv(const std::vector<RuntimeRow>& rows) {
-  std::string out = "method,n_tasks,trial,seconds_total,seconds_per_task\n";
-  for (const auto& row : rows) {
-    out += row.method + "," + std::to_string(row.n_tasks) + "," + std::to_string(row.trial) + ",";
-    AppendDouble(out, row.seconds_total);
-    out += ",";
-    AppendDouble(out, row.seconds_per_task);
-    out += "\n";
-  }
-  return out;
 }
 
 nlohmann::json RuntimeSummary(const std::vector<RuntimeRow>& rows) {
@@ -104,6 +89,24 @@ nlohmann::json RuntimeSummary(const std::vector<RuntimeRow>& rows) {
     out["sinapov_over_tadell"] = ratio;
   }
   return out;
+}
+
+void RegisterRuntime(ExperimentRegistry& registry) {
+  ExperimentInfo e;
+  e.step = 9;
+  e.stage = "runtime (1 thread)";
+  e.files = {RuntimeRow::kFile};
+  e.work = [](const ExperimentConfig& config, int) {
+    std::uint64_t total = 0;
+    for (double k : config.runtime.tasks)
+      total += static_cast<std::uint64_t>(k * (config.session_iterations + 1) +
+                                          k * k * config.method_options.sinapov.pg_iterations);
+    return total;
+  };
+  e.run = [](TrialContext& ctx, Tables& out) {
+    out.runtime = RunRuntime(ctx.config, ctx.trial, ctx.tasks, ctx.tick);
+  };
+  registry.Add("runtime", "per-task wall time of TaDeLL and Sinapov et al. for 5..40 tasks (Figure 2)", e);
 }
 
 }  // namespace tadell

@@ -1,7 +1,7 @@
 // The runtime experiment (SPEC section 5, step 7; Figure 2): per-task wall
 // time of TaDeLL (sessions plus updates) and of Sinapov et al. (pairwise
 // transferability plus regression) for growing numbers of tasks, on one
-// thread, with the same code paths as a normal run.
+// thread, with the same code paths as a normal run (MakeLearners).
 #pragma once
 
 #include <string>
@@ -9,17 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiment/experiment.h"
 #include "experiment/protocol.h"
+#include "experiment/rows.h"
 
 namespace tadell {
-
-struct RuntimeRow {
-  std::string method;
-  int n_tasks = 0;
-  int trial = 0;
-  double seconds_total = 0;
-  double seconds_per_task = 0;
-};
 
 // Times both methods on the first n training tasks of trial `trial`, for
 // every n of runtime.tasks. Each task is presented once (a random order),
@@ -29,9 +23,11 @@ std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config, int trial,
                                    const TrialTasks& tasks,
                                    const std::function<void(std::uint64_t)>& progress);
 
-// runtime.csv: method,n_tasks,trial,seconds_total,seconds_per_task.
-std::string RuntimeCsv(const std::vector<RuntimeRow>& rows);
 // Per method and n: mean and s.e. of seconds_per_task; the Sinapov/TaDeLL ratio.
 nlohmann::json RuntimeSummary(const std::vector<RuntimeRow>& rows);
+
+// The experiment `runtime` (rows: runtime.csv); it runs last in a trial and
+// on one thread, so nothing else of this process runs while it is timed.
+void RegisterRuntime(ExperimentRegistry& registry);
 
 }  // namespace tadell

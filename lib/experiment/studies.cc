@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/format.h"
 #include "core/parallel.h"
 #include "core/rng.h"
 #include "experiment/descriptors.h"
 #include "experiment/statistics.h"
+#include "experiment/trial.h"
 #include "learners/learner.h"
 
 namespace tadell {
@@ -30,26 +30,23 @@ std::vector<Eigen::VectorXd> ZeroShotPolicies(const ExperimentConfig& config, in
   const DomainSpec& spec = GetDomain(config.domain.name).spec();
   const std::vector<Task> train(tasks.train.begin(), tasks.train.begin() + n_train);
   const DescriptorMap descriptors(spec, options, train);
-  LearnerContext ctx;
-  ctx.policy_dim = spec.policy_dim();
-  ctx.descriptor_dim = descriptors.dim();
-  ctx.train_tasks = n_train;
-  ctx.theta_init = config.pg.ThetaInit(ctx.policy_dim);
+  LearnerSetup setup;
+  setup.policy_dim = spec.policy_dim();
+  setup.descriptor_dim = descriptors.dim();
+  setup.train_tasks = n_train;
+  setup.theta_init = config.pg.ThetaInit(setup.policy_dim);
   // The learner's own stream, the same as in the main run: variants differ
   // only in what the study varies (common random numbers), and the full
   // setting reproduces the zero-shot experiment exactly.
-  ctx.seed = LearnerSeed(config.seed, trial, method);
-  ctx.threads = 1;
-  auto learner = Methods().Get(method).make(ctx, config.method_options);
+  setup.seed = [&config, trial](const std::string& m) { return LearnerSeed(config.seed, trial, m); };
+  setup.threads = 1;
   std::vector<Eigen::VectorXd> phi;
   for (const Task& t : train) phi.push_back(descriptors.Phi(t));
-  for (const Presentation& p : stream)
-    if (p.task < n_train) learner->Observe({p.task, p.alpha, p.gamma, phi[p.task]});
-  learner->Finish();
+  const auto learner = std::move(MakeLearners({method}, setup, config.method_options, stream, phi).front());
   std::vector<Eigen::VectorXd> out;
   for (const Task& t : tasks.test) {
     const auto z = learner->ZeroShot(descriptors.Phi(t));
-    out.push_back(z ? z->theta : ctx.theta_init);
+    out.push_back(z ? z->theta : setup.theta_init);
   }
   return out;
 }
@@ -135,35 +132,6 @@ std::vector<StudyRow> TrainTasksStudy(const ExperimentConfig& config, int trial,
   return RunVariants(config, trial, tasks, stream, baseline, variants, threads);
 }
 
-std::string StudiesCsv(const std::vector<StudyRow>& rows) {
-  std::string out = "study,variant,method,trial,task,reward,jumpstart\n";
-  for (const auto& r : rows) {
-    out += r.study + "," + r.variant + "," + r.method + "," + std::to_string(r.trial) + "," +
-           std::to_string(r.task) + ",";
-    AppendDouble(out, r.reward);
-    out += ",";
-    AppendDouble(out, r.jumpstart);
-    out += "\n";
-  }
-  return out;
-}
-
-std::string PoliciesCsv(const DomainSpec& spec, const std::vector<PolicyRow>& rows) {
-  std::string out = "trial,split,task,method";
-  for (const auto& a : spec.action_names)
-    for (const auto& x : spec.state_names) out += ",theta_" + a + "_" + x;
-  out += "\n";
-  for (const auto& r : rows) {
-    out += std::to_string(r.trial) + "," + r.split + "," + std::to_string(r.task) + "," + r.method;
-    for (double v : r.theta) {
-      out += ",";
-      AppendDouble(out, v);
-    }
-    out += "\n";
-  }
-  return out;
-}
-
 nlohmann::json StudiesSummary(const std::vector<StudyRow>& rows) {
   // (study, variant, method) -> trial -> (sum reward, sum jumpstart, count)
   std::map<std::string, std::map<std::string, std::map<std::string, std::map<int, std::array<double, 3>>>>> acc;
@@ -189,6 +157,30 @@ nlohmann::json StudiesSummary(const std::vector<StudyRow>& rows) {
             {"jumpstart", {{"mean", number(js.mean)}, {"se", number(js.se)}, {"n", js.n}}}};
       }
   return out;
+}
+
+void RegisterFeatureSubsets(ExperimentRegistry& registry) {
+  ExperimentInfo e;
+  e.step = 8.1;
+  e.stage = "feature subsets";
+  e.files = {StudyRow::kFile};
+  e.run = [](TrialContext& ctx, Tables& out) {
+    auto rows = FeatureSubsetStudy(ctx.config, ctx.trial, ctx.tasks, ctx.stream, ctx.Baseline(), ctx.threads);
+    out.studies.insert(out.studies.end(), rows.begin(), rows.end());
+  };
+  registry.Add("feature_subsets", "zero-shot reward with every subset of the descriptor features (Figure 5)", e);
+}
+
+void RegisterTrainTasks(ExperimentRegistry& registry) {
+  ExperimentInfo e;
+  e.step = 8.2;
+  e.stage = "training-task study";
+  e.files = {StudyRow::kFile};
+  e.run = [](TrialContext& ctx, Tables& out) {
+    auto rows = TrainTasksStudy(ctx.config, ctx.trial, ctx.tasks, ctx.stream, ctx.Baseline(), ctx.threads);
+    out.studies.insert(out.studies.end(), rows.begin(), rows.end());
+  };
+  registry.Add("train_tasks", "zero-shot reward against the number of training tasks (Figure 6)", e);
 }
 
 }  // namespace tadell

@@ -18,9 +18,12 @@
 
 #include <Eigen/Core>
 
+#include <nlohmann/json.hpp>
+
 #include "experiment/config.h"
+#include "experiment/experiment.h"
 #include "experiment/protocol.h"
-#include "experiment/units.h"
+#include "experiment/rows.h"
 
 namespace tadell {
 
@@ -45,13 +48,12 @@ std::vector<StudyRow> TrainTasksStudy(const ExperimentConfig& config, int trial,
                                       const std::vector<Presentation>& stream,
                                       const std::vector<double>& baseline, int threads);
 
-// studies.csv: study,variant,method,trial,task,reward,jumpstart.
-std::string StudiesCsv(const std::vector<StudyRow>& rows);
-// policies.csv: trial,split,task,method,theta_<action>_<state>... (action-major,
-// the layout of theta).
-std::string PoliciesCsv(const DomainSpec& spec, const std::vector<PolicyRow>& rows);
 // summary.json "studies": study -> variant -> method -> across-trial mean and
 // s.e. of the per-trial task-mean reward and jumpstart.
 nlohmann::json StudiesSummary(const std::vector<StudyRow>& rows);
+
+// The experiments feature_subsets and train_tasks (rows: studies.csv).
+void RegisterFeatureSubsets(ExperimentRegistry& registry);
+void RegisterTrainTasks(ExperimentRegistry& registry);
 
 }  // namespace tadell

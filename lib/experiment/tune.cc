@@ -22,14 +22,10 @@ namespace tadell {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> TunableMethods() { return {"pg_ella", "tadell", "go_mtl", "tademtl"}; }
-
 DictionaryOptions* TunedOptions(MethodOptions& options, const std::string& method) {
-  if (method == "pg_ella") return &options.pg_ella;
-  if (method == "tadell") return &options.tadell;
-  if (method == "go_mtl") return &options.go_mtl;
-  if (method == "tademtl") return &options.tademtl;
-  return nullptr;
+  if (!Methods().Contains(method)) return nullptr;
+  const MethodInfo& info = Methods().Get(method);
+  return info.tunable() ? info.tuned_options(options) : nullptr;
 }
 
 const DictionaryOptions* TunedOptions(const MethodOptions& options, const std::string& method) {
@@ -288,9 +284,8 @@ TuneResult RunTune(const ExperimentConfig& config, const RunOptions& options) {
     RunOptions o = options;
     o.out_dir = (dir / "points" / point.Label()).string();
     o.progress = false;  // one log line per point instead
-    RunExperiment(c, o);
-    const nlohmann::json summary = nlohmann::json::parse(ReadFile(fs::path(o.out_dir) / "summary.json"));
-    TuneRow row{point, ScoreSummary(summary, c)};
+    const RunSummary run = RunExperiment(c, o);
+    TuneRow row{point, ScoreSummary(run.summary, c)};
     spdlog::info("point {}/{} {}: score {} ({:.1f} s)", point.index + 1, grid.size(), point.Label(),
                  Fixed(row.score.score, 4),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -5,9 +5,6 @@
 // tasks only, so the test tasks are never touched) with the point's values
 // set on every method of `tune.methods`; a point's score is the combined
 // performance of all the config's methods (ScoreSummary).
-//
-// config.h includes this header for TuneOptions, so it must not include
-// config.h itself.
 #pragma once
 
 #include <cstddef>
@@ -17,46 +14,19 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "config/schema.h"
+#include "experiment/config.h"
+#include "experiment/tune_options.h"
 #include "learners/dictionary.h"
 #include "learners/method_options.h"
 
 namespace tadell {
 
-struct ExperimentConfig;  // config.h
-struct RunOptions;        // runner.h
+struct RunOptions;  // runner.h
 
-// The methods whose k, mu, lambda a grid can set: the dictionary learners,
-// each with DictionaryOptions.
-std::vector<std::string> TunableMethods();
-// The dictionary options of a tunable method; nullptr for any other name.
+// The dictionary options (k, mu, lambda) of a tunable method (its registry
+// entry's tuned_options); nullptr for any other name.
 DictionaryOptions* TunedOptions(MethodOptions& options, const std::string& method);
 const DictionaryOptions* TunedOptions(const MethodOptions& options, const std::string& method);
-
-// The config section `tune:`. An empty list keeps each method's own value.
-struct TuneOptions {
-  std::vector<double> k = {1, 2, 4};             // basis sizes (whole numbers)
-  std::vector<double> mu = {0.1, 1, 100};        // sparsity weights mu
-  std::vector<double> lambda = {0.001, 0.1, 10};  // ridge weights lambda
-  std::vector<std::string> methods = {"pg_ella", "tadell", "go_mtl", "tademtl"};
-  int trials = 0;  // trials per grid point; 0 = the config's `trials`
-
-  template <class V>
-  void Visit(V& v) {
-    v("k", k, "basis sizes k to try (whole numbers); [] = keep each method's k",
-      config::AtLeast(1));
-    v("mu", mu, "sparsity weights mu to try; [] = keep each method's mu", config::NonNegative());
-    v("lambda", lambda, "ridge weights lambda to try; [] = keep each method's lambda",
-      config::Positive());
-    v("methods", methods, "methods whose k, mu, lambda every grid point sets",
-      config::EachOneOf{TunableMethods()});
-    v("trials", trials, "trials per grid point; 0 = the config's trials", config::AtLeast(0));
-  }
-
-  // Checks what the schema cannot: whole-number k, no repeated values, at
-  // least one method. On failure writes the problem to *error.
-  bool IsValid(std::string* error) const;
-};
 
 // One point of the grid. An absent value is not tuned: each method keeps
 // its own.
@@ -71,7 +41,7 @@ struct GridPoint {
 };
 
 // The grid in order: the product of the non-empty lists, k outermost and
-// lambda innermost (itertools.product order, as scripts/tune_grid.py).
+// lambda innermost (itertools.product order).
 std::vector<GridPoint> ExpandGrid(const TuneOptions& tune);
 
 // The config of one grid point: `tuning: true`, experiments [learning,

@@ -7,9 +7,11 @@
 // A finished unit is one JSON file, units/trial<r>.json, written atomically
 // (temporary file, fsync, rename): it either exists complete or not at all.
 // It records the hash of the resolved config, so --resume and merge never
-// mix units of different configs. Doubles are stored as the shortest text
-// that reads back as the same double (NaN and infinities as strings), so the
-// merged files are byte-identical to an unsharded run's.
+// mix units of different configs. It holds the trial's rows of every table
+// (rows.h: each table as columns and rows), its models, coherence and
+// timings. Doubles are stored as the shortest text that reads back as the
+// same double (core/json_number.h), so the merged files are byte-identical
+// to an unsharded run's.
 #pragma once
 
 #include <cstdint>
@@ -22,57 +24,12 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/config.h"
-#include "experiment/protocol.h"
-#include "experiment/results.h"
-#include "experiment/runtime.h"
+#include "experiment/trial.h"
 
 namespace tadell {
 
-// One (phase, method) curve set of one trial: values[task][iteration].
-struct TrialCurves {
-  std::string phase;
-  std::string method;
-  std::vector<std::vector<double>> values;
-};
-
-// A row of studies.csv (appendix studies, SPEC section 5, step 8): the
-// zero-shot reward of `method` on a test task in one variant of a study.
-struct StudyRow {
-  std::string study;    // feature_subsets | train_tasks
-  std::string variant;  // e.g. "m+k" or "20"
-  std::string method;
-  int trial = 0;
-  int task = 0;
-  double reward = 0;
-  double jumpstart = 0;
-};
-
-// A row of policies.csv (Figure 7): one learned policy.
-struct PolicyRow {
-  int trial = 0;
-  std::string split;   // train | test
-  int task = 0;
-  std::string method;  // alpha (PG after the sessions), a learner, or lqr
-  std::vector<double> theta;
-};
-
-// Everything one trial computes.
-struct TrialResult {
-  int trial = 0;
-  TrialTasks tasks;
-  std::vector<Presentation> stream;
-  std::vector<TrialCurves> curves;     // learning sets, then warm-start sets
-  std::vector<ZeroShotRow> zero_shot;  // method-major, then task
-  std::vector<RuntimeRow> runtime;
-  std::vector<StudyRow> studies;
-  std::vector<PolicyRow> policies;
-  nlohmann::json coherence = nlohmann::json::object();  // method -> this trial's M(L), M(D), M(K)
-  std::vector<std::pair<std::string, nlohmann::json>> models;  // file name -> model
-  nlohmann::json timings = nlohmann::json::object();           // seconds per stage
-};
-
 // The unit file format version; a unit of another version is never reused.
-inline constexpr int kUnitFormat = 1;
+inline constexpr int kUnitFormat = 2;
 
 // FNV-1a (64-bit, hex) of the resolved config YAML: equal hashes, same run.
 std::string ConfigHash(const ExperimentConfig& config);

@@ -19,16 +19,14 @@ namespace fs = std::filesystem;
 TrialResult Example() {
   TrialResult r;
   r.trial = 3;
-  r.tasks.train = {{{1.25, 0.1 + 0.2}, Eigen::Vector2d(1e-300, -3.0)}};
-  r.tasks.test = {{{std::nextafter(1.0, 2.0), 5.0}, Eigen::Vector2d(0.1, 2.0 / 3.0)}};
-  Eigen::MatrixXd g(2, 2);
-  g << 1.0 / 3.0, -0.0, 4.9e-324, 7.0;
-  r.stream.push_back({0, 0, Eigen::Vector2d(M_PI, -M_E), g, -1.5, -0.25});
-  r.curves.push_back({"learning", "pg", {{-1.0 / 7.0, -0.1}}});
-  r.zero_shot.push_back({3, 0, "tadell", -0.5, std::numeric_limits<double>::quiet_NaN()});
-  r.runtime.push_back({"tadell", 5, 3, 0.0123, 0.00246});
-  r.studies.push_back({"train_tasks", "10", "tademtl", 3, 0, -0.7, std::numeric_limits<double>::infinity()});
-  r.policies.push_back({3, "test", 0, "lqr", {-1.0, 2.0 / 9.0}});
+  r.tables.tasks = {{3, "train", 0, {1.25, 0.1 + 0.2}, {1e-300, -3.0}},
+                    {3, "test", 0, {std::nextafter(1.0, 2.0), 5.0}, {0.1, 2.0 / 3.0}}};
+  r.tables.sessions = {{3, 0, 0, 0, -1.5, -0.25}};
+  r.tables.curves = {{"learning", "pg", 3, 0, 0, -1.0 / 7.0}, {"learning", "pg", 3, 0, 1, -0.0}};
+  r.tables.zero_shot = {{3, 0, "tadell", -0.5, std::numeric_limits<double>::quiet_NaN()}};
+  r.tables.runtime = {{"tadell", 5, 3, 0.0123, 4.9e-324}};
+  r.tables.studies = {{"train_tasks", "10", "tademtl", 3, 0, -0.7, std::numeric_limits<double>::infinity()}};
+  r.tables.policies = {{3, "test", 0, "lqr", {-1.0, 2.0 / 9.0, -std::numeric_limits<double>::infinity()}}};
   r.coherence["tadell"] = {{"trial", 3}, {"L", 0.5}};
   r.models.emplace_back("tadell_trial3.json", nlohmann::json{{"mu", 0.1}, {"k", 2}});
   r.timings["sessions_seconds"] = 1.5;
@@ -43,22 +41,36 @@ TEST(Units, RoundTripIsExact) {
   const TrialResult a = Example();
   const TrialResult b = TrialResultFromJson(nlohmann::json::parse(TrialResultToJson(a).dump()));
   EXPECT_EQ(b.trial, 3);
-  EXPECT_EQ(b.tasks.train[0].params, a.tasks.train[0].params);
-  EXPECT_EQ(b.tasks.train[0].x0, a.tasks.train[0].x0);
-  EXPECT_EQ(b.tasks.test[0].x0, a.tasks.test[0].x0);
-  EXPECT_EQ(b.stream[0].alpha, a.stream[0].alpha);
-  for (int i = 0; i < 4; ++i) EXPECT_TRUE(SameDouble(b.stream[0].gamma(i), a.stream[0].gamma(i))) << i;
-  EXPECT_EQ(b.stream[0].reward_last, -0.25);
-  EXPECT_EQ(b.curves[0].values, a.curves[0].values);
-  EXPECT_TRUE(std::isnan(b.zero_shot[0].jumpstart));
-  EXPECT_EQ(b.zero_shot[0].trial, 3);
-  EXPECT_EQ(b.studies[0].jumpstart, std::numeric_limits<double>::infinity());
-  EXPECT_EQ(b.policies[0].theta, a.policies[0].theta);
-  EXPECT_EQ(b.runtime[0].seconds_per_task, 0.00246);
+  ASSERT_EQ(b.tables.tasks.size(), 2u);
+  EXPECT_EQ(b.tables.tasks[0].params, a.tables.tasks[0].params);
+  EXPECT_EQ(b.tables.tasks[0].x0, a.tables.tasks[0].x0);
+  EXPECT_EQ(b.tables.tasks[1].split, "test");
+  EXPECT_EQ(b.tables.tasks[1].params, a.tables.tasks[1].params);
+  EXPECT_EQ(b.tables.sessions[0].reward_last, -0.25);
+  ASSERT_EQ(b.tables.curves.size(), 2u);
+  EXPECT_EQ(b.tables.curves[0].reward, -1.0 / 7.0);
+  EXPECT_TRUE(SameDouble(b.tables.curves[1].reward, -0.0));
+  EXPECT_EQ(b.tables.curves[1].iteration, 1);
+  EXPECT_TRUE(std::isnan(b.tables.zero_shot[0].jumpstart));
+  EXPECT_EQ(b.tables.zero_shot[0].trial, 3);
+  EXPECT_EQ(b.tables.studies[0].jumpstart, std::numeric_limits<double>::infinity());
+  ASSERT_EQ(b.tables.policies[0].theta.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(SameDouble(b.tables.policies[0].theta[i], a.tables.policies[0].theta[i]));
+  EXPECT_EQ(b.tables.runtime[0].seconds_per_task, 4.9e-324);
   EXPECT_EQ(b.coherence, a.coherence);
   EXPECT_EQ(b.models, a.models);
   // And the text itself is a fixed point.
   EXPECT_EQ(TrialResultToJson(b).dump(), TrialResultToJson(a).dump());
+}
+
+// A unit whose tables have other columns (an older format) is not read.
+TEST(Units, TableOfOtherColumnsIsRejected) {
+  nlohmann::json j = TrialResultToJson(Example());
+  j["tables"]["curves.csv"]["columns"][5] = "value";
+  EXPECT_THROW(TrialResultFromJson(j), std::runtime_error);
+  j = TrialResultToJson(Example());
+  j["tables"]["zero_shot.csv"]["rows"][0].erase(0);
+  EXPECT_THROW(TrialResultFromJson(j), std::runtime_error);
 }
 
 TEST(Units, ReadUnitChecksTheConfigHash) {

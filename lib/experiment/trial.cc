@@ -1,0 +1,226 @@
+#include "experiment/trial.h"
+
+#include <chrono>
+#include <map>
+
+#include "control/lqr.h"
+#include "core/check.h"
+#include "core/parallel.h"
+#include "experiment/experiment.h"
+#include "experiment/results.h"
+#include "learners/method_options.h"
+
+namespace tadell {
+
+namespace {
+
+bool Selected(const ExperimentConfig& config, const std::string& experiment) {
+  return std::find(config.experiments.begin(), config.experiments.end(), experiment) !=
+         config.experiments.end();
+}
+
+std::uint64_t U(int v) { return static_cast<std::uint64_t>(v); }
+
+}  // namespace
+
+std::vector<std::unique_ptr<Learner>> MakeLearners(const std::vector<std::string>& methods,
+                                                   const LearnerSetup& setup,
+                                                   const MethodOptions& options,
+                                                   const std::vector<Presentation>& stream,
+                                                   const std::vector<Eigen::VectorXd>& phi) {
+  std::vector<std::unique_ptr<Learner>> learners;
+  for (const std::string& method : methods) {
+    const MethodInfo& info = Methods().Get(method);
+    LearnerContext ctx;
+    ctx.policy_dim = setup.policy_dim;
+    ctx.descriptor_dim = setup.descriptor_dim;
+    ctx.train_tasks = setup.train_tasks;
+    ctx.theta_init = setup.theta_init;
+    ctx.seed = setup.seed(method);
+    ctx.threads = setup.threads;
+    if (info.probes_tasks) ctx.transfer_probe = setup.transfer_probe;
+    std::unique_ptr<Learner> learner = info.make(ctx, options);
+    for (const Presentation& p : stream)
+      if (p.task < setup.train_tasks) learner->Observe({p.task, p.alpha, p.gamma, phi[p.task]});
+    learner->Finish();
+    learners.push_back(std::move(learner));
+  }
+  return learners;
+}
+
+MethodSets GetMethodSets(const ExperimentConfig& config) {
+  MethodSets s;
+  for (std::size_t m = 0; m < config.methods.size(); ++m) {
+    const MethodInfo& info = Methods().Get(config.methods[m]);
+    if (info.learning_curve) s.curve.push_back(m);
+    if (info.zero_shot) s.zero_shot.push_back(m);
+    // Warm starts: every zero-shot method, and pg from theta_init (the
+    // baseline every jumpstart is measured against).
+    if (info.zero_shot || config.methods[m] == "pg") s.warm.push_back(m);
+  }
+  return s;
+}
+
+TrialContext::TrialContext(const ExperimentConfig& config_in, int trial_in, int threads_in, Tick tick_in)
+    : config(config_in),
+      trial(trial_in),
+      threads(threads_in),
+      tick(std::move(tick_in)),
+      domain(GetDomain(config_in.domain.name)),
+      theta_init(config_in.pg.ThetaInit(domain.spec().policy_dim())),
+      tasks(SampleTrialTasks(config_in, trial_in)),
+      schedule(LifelongSchedule(config_in.seed, trial_in, config_in.tasks.train)),
+      descriptors(domain.spec(), config_in.descriptor, tasks.train) {
+  for (const Task& t : tasks.train) train_phi.push_back(descriptors.Phi(t));
+  for (const Task& t : tasks.test) test_phi.push_back(descriptors.Phi(t));
+  const MethodSets sets = GetMethodSets(config);
+  curve_methods = sets.curve;
+  zero_shot_methods = sets.zero_shot;
+  warm_methods = sets.warm;
+}
+
+std::vector<std::string> TrialContext::Names(const std::vector<std::size_t>& methods) const {
+  std::vector<std::string> v;
+  for (std::size_t m : methods) v.push_back(config.methods[m]);
+  return v;
+}
+
+const std::vector<double>& TrialContext::Baseline() {
+  if (!baseline_) {
+    std::vector<double> b(tasks.test.size());
+    ParallelFor(b.size(), threads, [&](std::size_t t) {
+      b[t] = ZeroShotReward(config, trial, static_cast<int>(t), tasks.test[t], theta_init);
+    });
+    baseline_ = std::move(b);
+  }
+  return *baseline_;
+}
+
+void AppendCurves(TrialContext& ctx, CurvePhase phase, const std::vector<std::string>& methods,
+                  const std::vector<Task>& tasks, int iterations,
+                  const std::function<Eigen::VectorXd(std::size_t, int)>& start,
+                  std::vector<CurveRow>* rows) {
+  const std::string phase_name = phase == CurvePhase::kLearning ? "learning" : "warm_start";
+  const std::size_t n = tasks.size();
+  std::vector<std::vector<double>> values(methods.size() * n);
+  ParallelFor(values.size(), ctx.threads, [&](std::size_t item) {
+    const std::size_t c = item / n;
+    const int t = static_cast<int>(item % n);
+    values[item] = PgCurve(ctx.config, ctx.trial, phase, t, tasks[t], start(c, t), iterations, ctx.tick);
+  });
+  for (std::size_t c = 0; c < methods.size(); ++c)
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::vector<double>& curve = values[c * n + t];
+      for (std::size_t i = 0; i < curve.size(); ++i)
+        rows->push_back({phase_name, methods[c], ctx.trial, static_cast<int>(t), static_cast<int>(i), curve[i]});
+    }
+}
+
+std::uint64_t TrialWork(const ExperimentConfig& config, int trial) {
+  std::uint64_t total =
+      LifelongSchedule(config.seed, trial, config.tasks.train).size() * (config.session_iterations + 1ull);
+  const std::uint64_t n = U(config.tasks.train);
+  for (const auto& m : config.methods)
+    if (Methods().Get(m).probes_tasks) total += n * n * U(config.method_options.sinapov.pg_iterations);
+  for (const auto* e : ExperimentsInRunOrder())
+    if (Selected(config, e->name) && e->value.work) total += e->value.work(config, trial);
+  return total;
+}
+
+TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const Tick& tick,
+                     Progress& progress) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
+  const std::string trial_label = "trial " + std::to_string(r) + ": ";
+  TrialResult out;
+  out.trial = r;
+
+  // Steps 1-2: tasks and schedule (cheap, each from its own stream).
+  TrialContext ctx(config, r, threads, tick);
+  for (std::size_t s = 0; s < kSplitNames.size(); ++s) {
+    const std::vector<Task>& tasks = ctx.tasks.Get(static_cast<Split>(s));
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+      out.tables.tasks.push_back({r, kSplitNames[s], static_cast<int>(i), tasks[i].params,
+                                  std::vector<double>(tasks[i].x0.data(), tasks[i].x0.data() + tasks[i].x0.size())});
+  }
+
+  // Step 3: the lifelong sessions; the stream is the same for every method.
+  auto t0 = Clock::now();
+  progress.SetStage(trial_label + "sessions");
+  ctx.stream = RunSessions(config, r, ctx.tasks.train, ctx.schedule, threads, tick);
+  for (std::size_t p = 0; p < ctx.stream.size(); ++p) {
+    const Presentation& s = ctx.stream[p];
+    out.tables.sessions.push_back({r, static_cast<int>(p), s.task, s.visit, s.reward_first, s.reward_last});
+  }
+  out.timings["sessions_seconds"] = seconds_since(t0);
+
+  // The learners consume the stream in schedule order.
+  t0 = Clock::now();
+  LearnerSetup setup;
+  setup.policy_dim = ctx.domain.spec().policy_dim();
+  setup.descriptor_dim = ctx.descriptors.dim();
+  setup.train_tasks = config.tasks.train;
+  setup.theta_init = ctx.theta_init;
+  setup.threads = threads;
+  setup.seed = [&config, r](const std::string& method) { return LearnerSeed(config.seed, r, method); };
+  // PG on a training task; streams {trial, "probe", target, i} do not depend
+  // on the start policy, so warm and scratch runs share them.
+  setup.transfer_probe = [&config, &ctx, &tick, r](int target, const Eigen::VectorXd& theta, int iterations) {
+    return ProbeTask(config, r, target, ctx.tasks.train[target], theta, iterations, tick);
+  };
+  ctx.learners = MakeLearners(config.methods, setup, config.method_options, ctx.stream, ctx.train_phi);
+  for (std::size_t m = 0; m < config.methods.size(); ++m)
+    if (const auto model = ctx.learners[m]->Model()) out.coherence[config.methods[m]] = Coherence(*model, r);
+  out.timings["learners_seconds"] = seconds_since(t0);
+
+  // The model-based reference (SPEC section 7): each task's LQR controller.
+  if (config.lqr) {
+    for (const Task& t : ctx.tasks.train)
+      ctx.lqr_train.push_back(LqrPolicy(ctx.domain, t, config.domain.action_cost));
+    for (const Task& t : ctx.tasks.test)
+      ctx.lqr_test.push_back(LqrPolicy(ctx.domain, t, config.domain.action_cost));
+  }
+
+  // Step 5's policies (Alg. 2): zero-shot policies of the test tasks; pg:
+  // theta_init.
+  ctx.zero_shot.resize(config.methods.size());
+  for (std::size_t m : ctx.warm_methods)
+    for (const Eigen::VectorXd& phi : ctx.test_phi) {
+      std::optional<ZeroShotPolicy> z = ctx.learners[m]->ZeroShot(phi);
+      ctx.zero_shot[m].push_back(z ? *z : ZeroShotPolicy{Eigen::VectorXd(), ctx.theta_init});
+    }
+
+  // Steps 4-8: the selected experiments, in run order.
+  for (const auto* e : ExperimentsInRunOrder()) {
+    if (!Selected(config, e->name)) continue;
+    t0 = Clock::now();
+    progress.SetStage(trial_label + e->value.stage);
+    e->value.run(ctx, out.tables);
+    out.timings[e->name + "_seconds"] = seconds_since(t0);
+  }
+
+  // Saved models of the dictionary learners, reports of the others.
+  for (std::size_t m = 0; m < config.methods.size(); ++m) {
+    const std::string& method = config.methods[m];
+    const std::string file = method + "_trial" + std::to_string(r) + ".json";
+    const std::vector<ZeroShotPolicy>& zs = ctx.zero_shot[m];
+    if (const auto model = ctx.learners[m]->Model()) {
+      out.models.emplace_back(file, ModelJson(method, r, *model, ctx.stream, ctx.train_phi, ctx.test_phi,
+                                              zs.empty() ? nullptr : &zs));
+    } else if (nlohmann::json report = ctx.learners[m]->Report(); !report.is_null()) {
+      report["method"] = method;
+      report["trial"] = r;
+      if (!zs.empty()) {
+        nlohmann::json test = nlohmann::json::array();
+        for (std::size_t t = 0; t < zs.size(); ++t) test.push_back({{"task", t}, {"source", zs[t].source}});
+        report["test"] = test;
+      }
+      out.models.emplace_back(file, report);
+    }
+  }
+  return out;
+}
+
+}  // namespace tadell

@@ -1,0 +1,14 @@
+// Experiment `zero_shot` (SPEC section 5, step 5; Figure 3a): the reward of
+// each method's zero-shot policy on every test task (pg: theta_init; lqr:
+// the task's LQR controller) and its jumpstart over theta_init, with the
+// same measurement streams for every method (common random numbers).
+// Rows: zero_shot.csv.
+#pragma once
+
+#include "experiment/experiment.h"
+
+namespace tadell {
+
+void RegisterZeroShot(ExperimentRegistry& registry);
+
+}  // namespace tadell
