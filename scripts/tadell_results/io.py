@@ -1,0 +1,229 @@
+"""The one reader of a tadell results directory (docs/results.md).
+
+A run directory holds long-format CSVs (curves, zero_shot, studies,
+policies, runtime, tasks, sessions), summary.json and meta.json. A CSV is
+read from X.csv if present, else from X.csv.gz (a committed reproduction
+keeps the large ones compressed); both give the same rows.
+
+summary.json is exposed through typed views (Curve, Cell, Comparison) and
+the runtime summary of meta.json through Runtime. This module computes no
+statistic: a JSON null (a statistic that is undefined, e.g. the standard
+error of a single trial) reads as NaN, and a comparison of b - a is the
+stored a - b with its mean negated.
+
+Pure Python 3 standard library.
+"""
+from __future__ import annotations
+
+import csv
+import gzip
+import io
+import json
+import math
+import os
+from dataclasses import dataclass
+from typing import Any, Dict, Optional
+
+Row = Dict[str, str]  # a CSV row, keyed by the header
+
+
+def read_csv(directory: str, name: str) -> Optional[list[Row]]:
+    """The rows of DIRECTORY/NAME.csv, else of DIRECTORY/NAME.csv.gz, as
+    dicts keyed by the header; None when neither file exists."""
+    path = os.path.join(directory, name + ".csv")
+    if os.path.exists(path):
+        with open(path, newline="") as f:
+            return list(csv.DictReader(f))
+    if os.path.exists(path + ".gz"):
+        with io.TextIOWrapper(gzip.open(path + ".gz"), newline="") as f:
+            return list(csv.DictReader(f))
+    return None
+
+
+def read_json(path: str) -> Optional[dict[str, Any]]:
+    """The JSON object in PATH; None when the file does not exist."""
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def _number(x: Any) -> float:
+    """A JSON number; null (a non-finite statistic) as NaN."""
+    return math.nan if x is None else float(x)
+
+
+# ---------------------------------------------------------------------------
+# summary.json
+
+
+@dataclass(frozen=True)
+class Cell:
+    """The across-trial statistic of one per-trial quantity: mean, standard
+    error (ddof = 1; NaN with one trial), number of trials and, where
+    summary.json holds one, the 95% bootstrap interval (else NaN, NaN)."""
+    mean: float
+    se: float
+    n: int
+    ci: tuple[float, float] = (math.nan, math.nan)
+
+    @staticmethod
+    def from_json(j: dict[str, Any]) -> Cell:
+        ci = j.get("ci") or [None, None]
+        return Cell(_number(j.get("mean")), _number(j.get("se")), int(j.get("n", 0)),
+                    (_number(ci[0]), _number(ci[1])))
+
+
+@dataclass(frozen=True)
+class Curve:
+    """phases.<phase>.<method>: the statistic at every iteration 0..iterations."""
+    iterations: int
+    mean: list[float]
+    se: list[float]
+    ci_lo: list[float]
+    ci_hi: list[float]
+    first: Cell
+    last: Cell
+
+    @staticmethod
+    def from_json(j: dict[str, Any]) -> Curve:
+        c = j["curve"]
+        return Curve(int(j["iterations"]), [_number(x) for x in c["mean"]], [_number(x) for x in c["se"]],
+                     [_number(x) for x in c["ci_lo"]], [_number(x) for x in c["ci_hi"]],
+                     Cell.from_json(j["first"]), Cell.from_json(j["last"]))
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """A paired test across trials of d = a - b (an entry of `comparisons`):
+    `statistic` is first, last or auc (the mean over iterations) of a phase,
+    or reward of zero_shot; mean and se of d; the two-sided sign-flip and
+    Student-t p-values; trials with d > 0 (wins) and d < 0 (losses)."""
+    phase: str
+    statistic: str
+    a: str
+    b: str
+    n: int
+    mean: float
+    se: float
+    sign_flip_p: float
+    t: float = math.nan
+    t_p: float = math.nan
+    wins: int = 0
+    losses: int = 0
+
+    @staticmethod
+    def from_json(j: dict[str, Any]) -> Comparison:
+        return Comparison(j["phase"], j["statistic"], j["a"], j["b"], int(j["n"]), _number(j["mean"]),
+                          _number(j["se"]), _number(j["sign_flip_p"]), _number(j.get("t")),
+                          _number(j.get("t_p")), int(j.get("wins", 0)), int(j.get("losses", 0)))
+
+    def reversed(self) -> Comparison:
+        """The same test read as b - a."""
+        return Comparison(self.phase, self.statistic, self.b, self.a, self.n, -self.mean, self.se,
+                          self.sign_flip_p, -self.t, self.t_p, self.losses, self.wins)
+
+
+class Summary:
+    """summary.json of a run (layout: docs/results.md, lib/experiment/results.h)."""
+
+    def __init__(self, data: dict[str, Any]):
+        self.data = data
+        self.name: str = data.get("name", "")
+        self.domain: str = data.get("domain", "")
+        self.trials: int = int(data.get("trials", 0))
+        self._comparisons = {(c["phase"], c["statistic"], c["a"], c["b"]): Comparison.from_json(c)
+                             for c in data.get("comparisons", [])}
+
+    def phase(self, phase: str) -> dict[str, Curve]:
+        """Method -> curve of every method of the phase that has one."""
+        methods = self.data.get("phases", {}).get(phase, {})
+        return {m: Curve.from_json(e) for m, e in methods.items() if "curve" in e}
+
+    def curve(self, phase: str, method: str) -> Optional[Curve]:
+        e = self.data.get("phases", {}).get(phase, {}).get(method)
+        return Curve.from_json(e) if e and "curve" in e else None
+
+    def zero_shot(self, statistic: str = "reward") -> dict[str, Cell]:
+        """Method -> zero_shot.<method>.<statistic> (reward or jumpstart).
+        Method pg is theta_init (its zero-shot policy)."""
+        return {m: Cell.from_json(e[statistic]) for m, e in self.data.get("zero_shot", {}).items()}
+
+    def comparison(self, phase: str, statistic: str, a: str, b: str) -> Optional[Comparison]:
+        """The paired test of a - b, whichever order summary.json stores it in."""
+        c = self._comparisons.get((phase, statistic, a, b))
+        if c is not None:
+            return c
+        c = self._comparisons.get((phase, statistic, b, a))
+        return c.reversed() if c is not None else None
+
+    def study(self, study: str, statistic: str = "reward") -> dict[str, dict[str, Cell]]:
+        """Variant -> method -> studies.<study>.<variant>.<method>.<statistic>."""
+        return {v: {m: Cell.from_json(e[statistic]) for m, e in methods.items()}
+                for v, methods in self.data.get("studies", {}).get(study, {}).items()}
+
+
+# ---------------------------------------------------------------------------
+# meta.json
+
+
+@dataclass(frozen=True)
+class Runtime:
+    """meta.json "runtime": per method ("tadell", "sinapov") and number of
+    tasks, the across-trial mean and s.e. of seconds_per_task (Cell, without
+    an interval); and the ratio of Sinapov's mean to TaDeLL's per n."""
+    per_task: dict[str, dict[int, Cell]]
+    sinapov_over_tadell: dict[int, float]
+
+    @staticmethod
+    def from_json(j: dict[str, Any]) -> Runtime:
+        per_task = {m: {int(n): Cell(_number(c["seconds_per_task_mean"]), _number(c.get("seconds_per_task_se")),
+                                     int(c.get("trials", 0)))
+                        for n, c in by_n.items()}
+                    for m, by_n in j.items() if m != "sinapov_over_tadell"}
+        ratio = {int(n): _number(r) for n, r in j.get("sinapov_over_tadell", {}).items()}
+        return Runtime(per_task, ratio)
+
+
+# ---------------------------------------------------------------------------
+# A run directory
+
+
+class RunDir:
+    """One directory written by `tadell run` (it holds summary.json). CSVs
+    are read on first use and kept."""
+
+    def __init__(self, directory: str):
+        self.directory = directory
+        data = read_json(os.path.join(directory, "summary.json"))
+        if data is None:
+            raise FileNotFoundError("%s holds no summary.json" % directory)
+        self.summary = Summary(data)
+        self.meta: dict[str, Any] = read_json(os.path.join(directory, "meta.json")) or {}
+        self.basename = os.path.basename(os.path.normpath(directory))
+        self.name: str = self.summary.name or self.basename
+        self.domain: str = self.summary.domain
+        self._rows: dict[str, Optional[list[Row]]] = {}
+
+    def rows(self, name: str) -> Optional[list[Row]]:
+        """The rows of NAME.csv[.gz] (curves, zero_shot, studies, policies,
+        runtime, tasks, sessions); None when the run has no such file."""
+        if name not in self._rows:
+            self._rows[name] = read_csv(self.directory, name)
+        return self._rows[name]
+
+    @property
+    def runtime(self) -> Optional[Runtime]:
+        """meta.json's runtime summary; None when the run had no runtime study."""
+        j = self.meta.get("runtime")
+        return Runtime.from_json(j) if j else None
+
+
+def is_run_dir(directory: str) -> bool:
+    return os.path.exists(os.path.join(directory, "summary.json"))
+
+
+def run_subdirs(directory: str) -> list[str]:
+    """The subdirectories of DIRECTORY that are run directories, by name."""
+    return [os.path.join(directory, s) for s in sorted(os.listdir(directory))
+            if is_run_dir(os.path.join(directory, s))]
