@@ -17,7 +17,7 @@ pg:
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}
 warm_start: {iterations: 30}
-# k, mu, lambda chosen on the tuning tasks by scripts/tune_grid.py with trials=3
+# k, mu, lambda chosen on the tuning tasks by a grid search with trials=3
 # (docs/results.md, docs/tuning/bicycle_grid.csv); the batch learners use the same.
 pg_ella: {k: 1, mu: 1, lambda: 0.1}
 tadell: {k: 1, mu: 1, lambda: 0.1}

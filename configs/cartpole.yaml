@@ -24,7 +24,7 @@ pg:
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}
 warm_start: {iterations: 30}
-# k, mu, lambda chosen on the tuning tasks by scripts/tune_grid.py (docs/results.md,
+# k, mu, lambda chosen on the tuning tasks by a grid search (docs/results.md,
 # docs/tuning/cartpole_grid.csv).
 pg_ella: {k: 3, mu: 100, lambda: 100}
 tadell: {k: 3, mu: 100, lambda: 100}
