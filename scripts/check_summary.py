@@ -16,6 +16,9 @@ lib/experiment/statistics.h and results.h, it recomputes:
     Carlo draws), and the Student-t p-value against the closed form of
     Abramowitz & Stegun 26.7.3-4 for integer df (1e-9 absolute), an
     independent route to the C++ continued fraction.
+It is the independent check of the C++ statistics, so it shares no code with
+scripts/tadell_results (which plot.py and claims.py use): its own CSV
+reading and its own statistics are the point.
 Pure Python 3 standard library. Exits non-zero on any mismatch.
 
 usage: check_summary.py RESULTS_DIR
