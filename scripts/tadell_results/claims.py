@@ -362,10 +362,16 @@ def rows(results: str) -> list[ClaimRow]:
     return out
 
 
-def table(results: str) -> str:
-    """The markdown table, header included, one line per row."""
-    lines = ["| %s | %s | %s | %s | %s |" % (r.claim, r.figure, r.domain, r.numbers, r.holds) for r in rows(results)]
+def render(claim_rows: Sequence[ClaimRow]) -> str:
+    """The markdown table of these rows, header included, one line per row."""
+    lines = ["| %s | %s | %s | %s | %s |" % (r.claim, r.figure, r.domain, r.numbers, r.holds) for r in claim_rows]
     return HEADER + "".join(line + "\n" for line in lines)
+
+
+def table(results: str) -> str:
+    """The claim table of the reproduction in RESULTS (one run per domain
+    subdirectory, and runtime/)."""
+    return render(rows(results))
 
 
 def check(results: str, doc_path: str) -> tuple[bool, str]:

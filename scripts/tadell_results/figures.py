@@ -154,8 +154,9 @@ def feature_order(variants: Sequence[str]) -> list[str]:
 
 
 # ---------------------------------------------------------------------------
-# Drawing on one axes: each returns the legend's (handle, label) pairs. Lines
-# and bars carry the method as their gid.
+# Drawing on one axes: each returns the legend's (handle, label) pairs. A
+# method's data line (not an error bar's caps) and bars carry the method as
+# their gid, so that what was drawn can be read back.
 
 
 def draw_curves(ax: Axes, data: dict[str, Curve]) -> Handles:
@@ -231,7 +232,8 @@ def draw_runtime(ax: Axes, data: Runtime, total: bool = False) -> Handles:
         k = [float(n) if total else 1.0 for n in ns]
         cells = [data.per_task[m][n] for n in ns]
         h = ax.errorbar(ns, [f * c.mean for f, c in zip(k, cells)], yerr=[f * _err(c.se) for f, c in zip(k, cells)],
-                        color=colour(m), marker="o", markersize=4, capsize=3, gid=m)
+                        color=colour(m), marker="o", markersize=4, capsize=3)
+        h.lines[0].set_gid(m)
         handles.append((h, label(m)))
     ax.set_yscale("log")
     ax.yaxis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
@@ -274,7 +276,8 @@ def draw_train_tasks(ax: Axes, data: StudyData) -> Handles:
         dx = (j - (len(methods) - 1) / 2) * shift
         h = ax.errorbar([float(n) + dx for n in ns], [stats[m][n].mean for n in ns],
                         yerr=[_err(stats[m][n].se) for n in ns], color=colour(m), linestyle=LINESTYLES.get(m, "-"),
-                        marker="o", markersize=4, capsize=3, gid=m)
+                        marker="o", markersize=4, capsize=3)
+        h.lines[0].set_gid(m)
         handles.append((h, label(m)))
     handles += draw_theta_init(ax, data.theta_init)
     ax.set_xlabel("number of training tasks")
