@@ -9,8 +9,8 @@
 # Results go to DIR/<domain>/ and DIR/runtime/ (default results/paper/),
 # figures to DIR/plots/. Each run is resumable: if one is interrupted, rerun
 # this script with --resume to keep the units already finished. Large CSVs
-# are then gzip-compressed (curves, studies and policies .csv.gz), which
-# scripts/plot.py and scripts/check_summary.py read as they are, and the
+# are then gzip-compressed (curves, studies and policies .csv.gz), which the
+# Python scripts (plot.py, claims.py, check_summary.py) read as they are; the
 # intermediate units/ are removed, so the directory is small enough to commit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
