@@ -20,7 +20,7 @@ import math
 import os
 from collections import defaultdict
 from dataclasses import dataclass, field
-from typing import Optional, Sequence
+from typing import Iterable, Optional, Sequence
 
 from tadell_results.io import Cell, Comparison, RunDir
 
@@ -93,7 +93,7 @@ def statistics_summary_lacks(run: RunDir) -> Unsummarised:
         return {t: _sum(task_mean(by_i[i]) for i in sorted(by_i)) / len(by_i) for t, by_i in curves[key].items()}
 
     for key in curves:
-        out.auc_se[key] = _mean_se(list(auc(key).values()))[1]
+        out.auc_se[key] = _mean_se([v for _, v in sorted(auc(key).items())])[1]
 
     studies: dict[tuple[str, str, str], dict[int, list[float]]] = defaultdict(lambda: defaultdict(list))
     for r in run.rows("studies") or []:
@@ -122,7 +122,7 @@ def statistics_summary_lacks(run: RunDir) -> Unsummarised:
     return out
 
 
-def _sum(xs) -> float:
+def _sum(xs: Iterable[float]) -> float:
     """Left to right from 0.0, as the C++ sums (Python 3.12's sum() of floats is compensated)."""
     s = 0.0
     for x in xs:

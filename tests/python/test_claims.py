@@ -152,22 +152,28 @@ class PaperTableTest(unittest.TestCase):
         self.assertEqual(row(self.rows, "More training tasks", "cartpole").numbers, want)
 
     def test_paired_rule_is_summary_jsons(self):
-        # The one paired test claims.py computes itself follows the C++ rules:
-        # applied to the per-trial auc it reproduces summary.json's comparisons.
+        # The paired test claims.py computes itself follows the C++ rules: fed
+        # per-trial aucs summed as the C++ sums them (left to right), it
+        # reproduces every auc comparison of summary.json bit for bit.
+        def seq_mean(v):
+            s = 0.0
+            for x in v:
+                s += x
+            return s / len(v)
+
         run = RunDir(os.path.join(PAPER, "sm"))
-        re = self.runs["sm"]
+        curves = self.runs["sm"].curves
+        auc = {key: {r: seq_mean([seq_mean(t[r][i]) for i in sorted(t[r])]) for r in t} for key, t in curves.items()}
         checked = 0
-        for a, b in (("pg", "pg_ella"), ("pg_ella", "tadell"), ("tadell", "tademtl")):
-            va = dict(enumerate(re.auc("learning", a)))
-            vb = dict(enumerate(re.auc("learning", b)))
-            got = claims._paired("learning", "auc", a, b, va, vb)
-            want = run.summary.comparison("learning", "auc", a, b)
-            self.assertAlmostEqual(got.mean, want.mean, delta=1e-12)  # the per-trial values are O(1)
-            self.assertAlmostEqual(got.se, want.se, delta=1e-9 * want.se)
-            self.assertEqual((got.sign_flip_p, got.n, got.wins, got.losses),
-                             (want.sign_flip_p, want.n, want.wins, want.losses))
+        for want in run.summary.data["comparisons"]:
+            if want["statistic"] != "auc":
+                continue
+            p, a, b = want["phase"], want["a"], want["b"]
+            got = claims._paired(p, "auc", a, b, auc[(p, a)], auc[(p, b)])
+            self.assertEqual((got.mean, got.se, got.sign_flip_p, got.n, got.wins, got.losses),
+                             (want["mean"], want["se"], want["sign_flip_p"], want["n"], want["wins"], want["losses"]))
             checked += 1
-        self.assertEqual(checked, 3)
+        self.assertEqual(checked, 16)
 
     def test_auc_se_against_the_csvs(self):
         lacking = claims.statistics_summary_lacks(RunDir(os.path.join(PAPER, "bicycle")))
