@@ -242,9 +242,10 @@ TEST(ScoreSummary, IsTheMeanOfEveryLearningCurveAndEachZeroShotMethodsRewardAndW
   EXPECT_NEAR(s.score, -5.35 / 7.0, 1e-15);
 }
 
-TEST(ScoreSummary, WithPgEllaAndTadellIsScriptsTuneGridPyScore) {
-  // tune_grid.py: mean(pg_ella learning, tadell learning, tadell zero-shot,
-  // tadell warm start) = mean(-0.5, -0.6, -0.7, -0.4).
+TEST(ScoreSummary, WithPgEllaAndTadellIsTheMeanOfItsFourParts) {
+  // docs/tuning.md's score (as the retired scripts/tune_grid.py computed
+  // it): mean(pg_ella learning, tadell learning, tadell zero-shot, tadell
+  // warm start) = mean(-0.5, -0.6, -0.7, -0.4).
   ExperimentConfig config;
   config.methods = {"pg_ella", "tadell"};
   const TuneScore s = ScoreSummary(HandSummary(), config);
