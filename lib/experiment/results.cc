@@ -51,14 +51,48 @@ std::vector<CurveSet> CurveSets(const std::vector<CurveRow>& rows, int trials) {
   return sets;
 }
 
+nlohmann::json PairedComparisonJson(const std::string& phase, const std::string& statistic, nlohmann::json iteration,
+                              const std::string& a, const std::string& b, const std::map<int, double>& va,
+                              const std::map<int, double>& vb, std::uint64_t seed) {
+  std::vector<double> xa, xb;
+  for (const auto& [trial, x] : va) {
+    const auto it = vb.find(trial);
+    if (it == vb.end()) continue;
+    xa.push_back(x);
+    xb.push_back(it->second);
+  }
+  Rng rng = Rng::ForStream(seed, {StreamLabel("sign_flip"), StreamLabel(phase), StreamLabel(statistic),
+                                  StreamLabel(a), StreamLabel(b)});
+  const PairedTest p = PairedCompare(xa, xb, rng);
+  return {{"phase", phase},
+          {"statistic", statistic},
+          {"iteration", iteration},
+          {"a", a},
+          {"b", b},
+          {"n", p.n},
+          {"mean", Number(p.mean)},
+          {"se", Number(p.se)},
+          {"t", Number(p.t)},
+          {"t_p", Number(p.t_p)},
+          {"wins", p.wins},
+          {"losses", p.losses},
+          {"sign_flip_p", Number(p.sign_flip_p)},
+          {"sign_flip", p.sign_flip_exact ? "exact" : "monte_carlo"},
+          {"sign_flip_patterns", p.sign_flip_patterns}};
+}
+
+
 namespace {
 
-// {"mean", "se", "n", "ci": [lo, hi]} of per-trial values, the interval from
-// `rng` (its cell's own stream, results.h).
+// {"mean", "se", "n", "ci": [lo, hi], "values": [...]} of per-trial values,
+// the interval from `rng` (its cell's own stream, results.h).
 nlohmann::json CellJson(const std::vector<double>& v, Rng rng) {
   nlohmann::json j = ToJson(ComputeMeanSe(v));
   const ConfidenceInterval ci = BootstrapMeanInterval(v, rng, kSummaryBootstrapResamples, kSummaryBootstrapLevel);
   j["ci"] = {Number(ci.lo), Number(ci.hi)};
+  nlohmann::json values = nlohmann::json::array();
+  for (double x : v) values.push_back(Number(x));
+  j["values"] = values;
   return j;
 }
 
@@ -92,37 +126,6 @@ std::map<int, double> PerTrial(const CurveSet& c, std::size_t length, int at) {
     }
   }
   return out;
-}
-
-// The paired test of a - b on the trials both have (ascending trial order).
-nlohmann::json ComparisonJson(const std::string& phase, const std::string& statistic, nlohmann::json iteration,
-                              const std::string& a, const std::string& b, const std::map<int, double>& va,
-                              const std::map<int, double>& vb, std::uint64_t seed) {
-  std::vector<double> xa, xb;
-  for (const auto& [trial, x] : va) {
-    const auto it = vb.find(trial);
-    if (it == vb.end()) continue;
-    xa.push_back(x);
-    xb.push_back(it->second);
-  }
-  Rng rng = Rng::ForStream(seed, {StreamLabel("sign_flip"), StreamLabel(phase), StreamLabel(statistic),
-                                  StreamLabel(a), StreamLabel(b)});
-  const PairedTest p = PairedCompare(xa, xb, rng);
-  return {{"phase", phase},
-          {"statistic", statistic},
-          {"iteration", iteration},
-          {"a", a},
-          {"b", b},
-          {"n", p.n},
-          {"mean", Number(p.mean)},
-          {"se", Number(p.se)},
-          {"t", Number(p.t)},
-          {"t_p", Number(p.t_p)},
-          {"wins", p.wins},
-          {"losses", p.losses},
-          {"sign_flip_p", Number(p.sign_flip_p)},
-          {"sign_flip", p.sign_flip_exact ? "exact" : "monte_carlo"},
-          {"sign_flip_patterns", p.sign_flip_patterns}};
 }
 
 // Per method (first-seen order) and trial: the mean over its test tasks of
@@ -174,6 +177,9 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
       };
       entry["first"] = CellJson(TrialMeans(c, 0), stream(0));
       entry["last"] = CellJson(TrialMeans(c, iterations - 1), stream(iterations - 1));
+      entry["auc"] = CellJson(Values(PerTrial(c, iterations, -1)),
+                              Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel(c.phase),
+                                                    StreamLabel(c.method), StreamLabel("auc")}));
       nlohmann::json mean = nlohmann::json::array(), se = nlohmann::json::array();
       nlohmann::json ci_lo = nlohmann::json::array(), ci_hi = nlohmann::json::array();
       for (std::size_t i = 0; i < iterations; ++i) {
@@ -204,7 +210,7 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
         const std::array<std::pair<const char*, int>, 3> statistics = {
             {{"first", 0}, {"last", static_cast<int>(length) - 1}, {"auc", -1}}};
         for (const auto& [statistic, at] : statistics)
-          comparisons.push_back(ComparisonJson(phase, statistic, at >= 0 ? nlohmann::json(at) : nlohmann::json(),
+          comparisons.push_back(PairedComparisonJson(phase, statistic, at >= 0 ? nlohmann::json(at) : nlohmann::json(),
                                                sets[i]->method, sets[j]->method, PerTrial(*sets[i], length, at),
                                                PerTrial(*sets[j], length, at), seed));
       }
@@ -229,10 +235,26 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
     const ZeroShotTrialMeans z = ComputeZeroShotTrialMeans(*zero_shot);
     for (std::size_t i = 0; i < z.order.size(); ++i)
       for (std::size_t j = i + 1; j < z.order.size(); ++j)
-        comparisons.push_back(ComparisonJson("zero_shot", "reward", nullptr, z.order[i], z.order[j],
+        comparisons.push_back(PairedComparisonJson("zero_shot", "reward", nullptr, z.order[i], z.order[j],
                                              z.reward.at(z.order[i]), z.reward.at(z.order[j]), seed));
   }
   out["comparisons"] = comparisons;
+  // Each zero-shot policy against PG trained on the test task (the
+  // warm-start pg curve's last iteration): the quadrotor claim of SPEC 6.
+  if (zero_shot) {
+    nlohmann::json trained = nlohmann::json::array();
+    const auto pg = std::find_if(curves.begin(), curves.end(),
+                                 [](const CurveSet& c) { return c.phase == "warm_start" && c.method == "pg"; });
+    if (pg != curves.end() && CurveLength(*pg) > 0) {
+      const std::size_t length = CurveLength(*pg);
+      const std::map<int, double> last = PerTrial(*pg, length, static_cast<int>(length) - 1);
+      const ZeroShotTrialMeans z = ComputeZeroShotTrialMeans(*zero_shot);
+      for (const auto& method : z.order)
+        trained.push_back(PairedComparisonJson("zero_shot_vs_trained", "reward-last", static_cast<int>(length) - 1,
+                                               method, "pg", z.reward.at(method), last, seed));
+    }
+    out["zero_shot_vs_trained"] = trained;
+  }
   return out;
 }
 

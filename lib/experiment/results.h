@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,12 +42,25 @@ std::vector<CurveSet> CurveSets(const std::vector<CurveRow>& rows, int trials);
 inline constexpr int kSummaryBootstrapResamples = 2000;
 inline constexpr double kSummaryBootstrapLevel = 0.95;
 
+// The paired test of a - b on the trials both have (ascending trial order),
+// as a comparisons entry of summary.json: n, mean, se, t, t_p, wins, losses
+// and the sign-flip p from Rng::ForStream(seed, {StreamLabel("sign_flip"),
+// StreamLabel(phase), StreamLabel(statistic), StreamLabel(a), StreamLabel(b)}).
+nlohmann::json PairedComparisonJson(const std::string& phase, const std::string& statistic,
+                                    nlohmann::json iteration, const std::string& a, const std::string& b,
+                                    const std::map<int, double>& va, const std::map<int, double>& vb,
+                                    std::uint64_t seed);
+
 // summary.json (docs/results.md): per phase and method, the across-trial
 // mean, standard error (ddof = 1) and bootstrap interval of the per-trial
 // task-mean reward at every iteration; `comparisons`, the paired tests
 // (PairedCompare) between every two methods of a phase at the first and last
 // iteration and on the mean over iterations ("auc"), and of the zero-shot
-// rewards; `zero_shot` (ZeroShotSummary). `seed` is the run's root seed.
+// rewards; `zero_shot` (ZeroShotSummary); `zero_shot_vs_trained`, each
+// zero-shot method's reward against the warm-start pg curve's last iteration
+// (PG trained on the test task). Every cell (first, last, auc, zero-shot
+// reward and jumpstart) also lists its per-trial `values` (trials with rows,
+// in trial order). `seed` is the run's root seed.
 nlohmann::json Summary(const std::string& name, const std::string& domain, int trials,
                        const std::vector<CurveSet>& curves, const std::vector<ZeroShotRow>& zero_shot,
                        std::uint64_t seed);

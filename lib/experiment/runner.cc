@@ -188,7 +188,10 @@ nlohmann::json WriteResults(const fs::path& dir, const ExperimentConfig& config,
   json summary = Summary(config.name, config.domain.name, config.trials,
                          CurveSets(data.curves, static_cast<int>(units.size())), data.zero_shot, config.seed);
   summary["coherence"] = coherence;
-  if (!data.studies.empty()) summary["studies"] = StudiesSummary(data.studies);
+  if (!data.studies.empty()) {
+    summary["studies"] = StudiesSummary(data.studies);
+    summary["study_comparisons"] = StudyComparisons(data.studies, config.seed);
+  }
   WriteFileAtomic(dir / "summary.json", DumpJson(summary));
   written->push_back("summary.json");
   if (!data.runtime.empty()) meta.j["runtime"] = RuntimeSummary(data.runtime);

@@ -1,5 +1,6 @@
 #include "experiment/studies.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -10,6 +11,7 @@
 #include "core/parallel.h"
 #include "core/rng.h"
 #include "experiment/descriptors.h"
+#include "experiment/results.h"
 #include "experiment/statistics.h"
 #include "experiment/trial.h"
 #include "learners/learner.h"
@@ -152,10 +154,50 @@ nlohmann::json StudiesSummary(const std::vector<StudyRow>& rows) {
           jump.push_back(a[1] / a[2]);
         }
         const MeanSe rs = ComputeMeanSe(reward), js = ComputeMeanSe(jump);
+        auto values = [&](const std::vector<double>& v) {
+          nlohmann::json a = nlohmann::json::array();
+          for (double x : v) a.push_back(number(x));
+          return a;
+        };
         out[study][variant][method] = {
-            {"reward", {{"mean", number(rs.mean)}, {"se", number(rs.se)}, {"n", rs.n}}},
-            {"jumpstart", {{"mean", number(js.mean)}, {"se", number(js.se)}, {"n", js.n}}}};
+            {"reward", {{"mean", number(rs.mean)}, {"se", number(rs.se)}, {"n", rs.n}, {"values", values(reward)}}},
+            {"jumpstart", {{"mean", number(js.mean)}, {"se", number(js.se)}, {"n", js.n}, {"values", values(jump)}}}};
       }
+  return out;
+}
+
+nlohmann::json StudyComparisons(const std::vector<StudyRow>& rows, std::uint64_t seed) {
+  // (study, method) in first-seen order -> variants in first-seen order ->
+  // trial -> (sum reward, count).
+  std::vector<std::pair<std::string, std::string>> groups;
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> variants;
+  std::map<std::array<std::string, 3>, std::map<int, std::array<double, 2>>> acc;
+  for (const auto& r : rows) {
+    const auto g = std::make_pair(r.study, r.method);
+    if (!variants.count(g)) groups.push_back(g);
+    auto& vs = variants[g];
+    if (std::find(vs.begin(), vs.end(), r.variant) == vs.end()) vs.push_back(r.variant);
+    auto& a = acc[{r.study, r.method, r.variant}][r.trial];
+    a[0] += r.reward;
+    a[1] += 1;
+  }
+  auto means = [&](const std::array<std::string, 3>& key) {
+    std::map<int, double> m;
+    for (const auto& [trial, a] : acc.at(key)) m[trial] = a[0] / a[1];
+    return m;
+  };
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [study, method] : groups) {
+    const auto& vs = variants.at({study, method});
+    for (std::size_t i = 0; i < vs.size(); ++i)
+      for (std::size_t j = i + 1; j < vs.size(); ++j) {
+        nlohmann::json c = PairedComparisonJson(study + "/" + method, "reward", nullptr, vs[i], vs[j],
+                                                means({study, method, vs[i]}), means({study, method, vs[j]}), seed);
+        c["study"] = study;
+        c["method"] = method;
+        out.push_back(std::move(c));
+      }
+  }
   return out;
 }
 

@@ -51,6 +51,11 @@ std::vector<StudyRow> TrainTasksStudy(const ExperimentConfig& config, int trial,
 // summary.json "studies": study -> variant -> method -> across-trial mean and
 // s.e. of the per-trial task-mean reward and jumpstart.
 nlohmann::json StudiesSummary(const std::vector<StudyRow>& rows);
+// summary.json "study_comparisons": for every study and method, the paired
+// test (PairedComparisonJson, phase "<study>/<method>", statistic "reward")
+// of every two variants a, b (first-seen order, a before b) on the per-trial
+// task-mean reward.
+nlohmann::json StudyComparisons(const std::vector<StudyRow>& rows, std::uint64_t seed);
 
 // The experiments feature_subsets and train_tasks (rows: studies.csv).
 void RegisterFeatureSubsets(ExperimentRegistry& registry);
