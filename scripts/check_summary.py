@@ -1,21 +1,34 @@
 #!/usr/bin/env python3
 """Re-computation of summary.json of a tadell run from its long-format files.
 
-From curves.csv and zero_shot.csv of RESULTS_DIR, with its own copy of the
-random streams (xoshiro256**, SplitMix64, Rng::ForStream, StreamLabel and
-UniformInt of lib/core/rng.h) and of the rules of
-lib/experiment/statistics.h and results.h, it recomputes:
+From curves.csv, zero_shot.csv and studies.csv of RESULTS_DIR (each also
+read from X.csv.gz), with its own copy of the random streams (xoshiro256**,
+SplitMix64, Rng::ForStream, StreamLabel and UniformInt of lib/core/rng.h)
+and of the rules of lib/experiment/statistics.h, results.h and studies.h,
+it recomputes:
   * per phase, method and iteration: the across-trial mean and standard
     error (ddof = 1) of the per-trial task-mean reward (to 1e-12 relative)
     and the 95% percentile-bootstrap interval (the same draws: bit-identical
-    or to 1e-12), and `first` / `last`;
-  * per zero-shot method: the same for the per-trial mean reward and
+    or to 1e-12); the cells `first`, `last` and `auc` (per trial, the mean
+    over iterations of the task-mean reward; its interval, from the stream
+    labelled "auc", bit-identical), each with its per-trial `values` (in
+    trial order, the same count, each to 1e-12);
+  * per zero-shot method: the same cells for the per-trial mean reward and
     jumpstart;
-  * every paired comparison: n, wins, losses (exactly), mean, se, t (1e-12),
-    the sign-flip p-value (exactly: the same enumeration or the same Monte
-    Carlo draws), and the Student-t p-value against the closed form of
-    Abramowitz & Stegun 26.7.3-4 for integer df (1e-9 absolute), an
-    independent route to the C++ continued fraction.
+  * per study, variant and method: mean, se, n and `values` of the reward
+    and jumpstart (studies hold no interval);
+  * the three lists of paired tests, entry by entry and in order, with
+    exactly the expected entries: `comparisons` (methods of a phase; zero-shot
+    methods), `zero_shot_vs_trained` (each zero-shot method's reward against
+    the warm-start pg curve's last iteration) and `study_comparisons` (every
+    two variants of a study and method; also its `study` and `method`). Per
+    entry: phase, statistic, iteration, a, b, n, wins, losses (exactly),
+    mean, se, t (1e-12), the sign-flip p-value (exactly: the same
+    enumeration or the same Monte Carlo draws), and the Student-t p-value
+    against the closed form of Abramowitz & Stegun 26.7.3-4 for integer df
+    (1e-9 absolute), an independent route to the C++ continued fraction.
+A summary.json without one of these fields (written by an older tadell)
+fails, naming the field.
 It is the independent check of the C++ statistics, so it shares no code with
 scripts/tadell_results (which plot.py and claims.py use): its own CSV
 reading and its own statistics are the point.
@@ -251,6 +264,8 @@ class Checker:
         self.numbers = 0
         self.bounds = 0
         self.bounds_identical = 0
+        self.values = 0
+        self.values_identical = 0
 
     def fail(self, where, msg):
         self.errors.append(f"{where}: {msg}")
@@ -267,11 +282,30 @@ class Checker:
         if abs(got - want) > max(rel * max(abs(got), abs(want)), absolute):
             self.fail(where, f"summary.json has {got!r}, recomputed {want!r}")
 
-    def bound(self, where, got, want):
+    def bound(self, where, got, want, identical=False):
+        """An interval bound: to 1e-12, or with `identical` bit for bit."""
         self.bounds += 1
         if got is not None and got == want:
             self.bounds_identical += 1
-        self.close(where, got, want)
+        if identical:
+            self.equal(where, got, want if want is not None and math.isfinite(want) else None)
+        else:
+            self.close(where, got, want)
+
+    def trial_values(self, where, got, want):
+        """A cell's per-trial `values` (got, from summary.json) against the
+        recomputed ones (want, in trial order): the same count, each to 1e-12."""
+        if got is None:
+            self.fail(where, "missing (summary.json written by a tadell that predates per-trial values?)")
+            return
+        if len(got) != len(want):
+            self.fail(where, f"has {len(got)} values, expected {len(want)}")
+            return
+        for k, (g, w) in enumerate(zip(got, want)):
+            self.values += 1
+            if g is not None and g == w:
+                self.values_identical += 1
+            self.close(f"{where}[{k}]", g, w)
 
     def equal(self, where, got, want):
         self.numbers += 1
@@ -319,15 +353,21 @@ def per_trial(trials, length, at):
     return out
 
 
-def check_cell(ck, where, got, values, rng, resamples, level):
+def check_cell(ck, where, got, values, rng, resamples, level, with_values=True, identical_ci=False):
+    """mean, se, n, the bootstrap interval from `rng` (rng None: the cell has
+    none, a study's; identical_ci: bit for bit, else to 1e-12) and,
+    with_values, the per-trial `values`."""
     mean, se = mean_se(values)
     ck.close(where + ".mean", got.get("mean"), mean)
     ck.close(where + ".se", got.get("se"), se)
     ck.equal(where + ".n", got.get("n"), len(values))
-    lo, hi = bootstrap(values, rng, resamples, level)
-    ci = got.get("ci") or [None, None]
-    ck.bound(where + ".ci[0]", ci[0], lo)
-    ck.bound(where + ".ci[1]", ci[1], hi)
+    if rng is not None:
+        lo, hi = bootstrap(values, rng, resamples, level)
+        ci = got.get("ci") or [None, None]
+        ck.bound(where + ".ci[0]", ci[0], lo, identical_ci)
+        ck.bound(where + ".ci[1]", ci[1], hi, identical_ci)
+    if with_values:
+        ck.trial_values(where + ".values", got.get("values"), values)
 
 
 def comparison_entry(phase, statistic, iteration, a, b, va, vb, seed):
@@ -337,6 +377,51 @@ def comparison_entry(phase, statistic, iteration, a, b, va, vb, seed):
     e = paired([va[r] for r in trials], [vb[r] for r in trials], rng)
     e.update({"phase": phase, "statistic": statistic, "iteration": iteration, "a": a, "b": b})
     return e
+
+
+COMPARISON_KEYS = ("phase", "statistic", "iteration", "a", "b", "n", "wins", "losses", "sign_flip",
+                   "sign_flip_patterns")
+
+
+def check_comparisons(ck, name, got_list, expected, extra_keys=()):
+    """summary.json's list NAME against the expected entries, one by one and
+    in order; returns the number of exact sign-flip tests expected."""
+    if got_list is None:
+        ck.fail(name, "missing (summary.json written by a tadell that predates it?)")
+        got_list = []
+    elif len(got_list) != len(expected):
+        ck.fail(name, f"{len(got_list)} entries, expected {len(expected)}")
+    for k, (got, want) in enumerate(zip(got_list, expected)):
+        where = f"{name}[{k}] ({want['phase']} {want['statistic']} {want['a']} - {want['b']})"
+        for key in COMPARISON_KEYS + tuple(extra_keys):
+            ck.equal(f"{where}.{key}", got.get(key), want[key])
+        for key in ("mean", "se", "t"):
+            ck.close(f"{where}.{key}", got.get(key), want[key])
+        ck.close(f"{where}.t_p", got.get("t_p"), want["t_p"], rel=0.0, absolute=1e-9)
+        ck.equal(f"{where}.sign_flip_p", got.get("sign_flip_p"),
+                 None if not math.isfinite(want["sign_flip_p"]) else want["sign_flip_p"])
+    return sum(1 for want in expected if want["sign_flip"] == "exact")
+
+
+def read_studies(d):
+    """studies.csv[.gz] of D, None when absent: (study, method) in first-seen
+    order -> variants in first-seen order, and (study, variant, method) ->
+    trial -> [sum of reward, sum of jumpstart, rows], summed in row order."""
+    path = os.path.join(d, "studies.csv")
+    if not os.path.exists(path) and not os.path.exists(path + ".gz"):
+        return None
+    groups, acc = {}, {}
+    with open_text(path) as f:
+        for row in csv.DictReader(f):
+            vs = groups.setdefault((row["study"], row["method"]), [])
+            if row["variant"] not in vs:
+                vs.append(row["variant"])
+            a = acc.setdefault((row["study"], row["variant"], row["method"]), {}).setdefault(
+                int(row["trial"]), [0.0, 0.0, 0])
+            a[0] += float(row["reward"])
+            a[1] += float(row["jumpstart"])
+            a[2] += 1
+    return groups, acc
 
 
 def main():
@@ -386,13 +471,21 @@ def main():
             rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label(phase), stream_label(method), i])
             cell = {"mean": curve["mean"][i], "se": curve["se"][i], "n": len(values),
                     "ci": [curve["ci_lo"][i], curve["ci_hi"][i]]}
-            check_cell(ck, f"{where}.curve[{i}]", cell, values, rng, resamples, level)
+            check_cell(ck, f"{where}.curve[{i}]", cell, values, rng, resamples, level, with_values=False)
             cells += 1
             for name, at in (("first", 0), ("last", length - 1)):
                 if i == at:
                     rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label(phase),
                                                 stream_label(method), i])
                     check_cell(ck, f"{where}.{name}", entry.get(name, {}), values, rng, resamples, level)
+        auc = per_trial(trials, length, None)
+        rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label(phase), stream_label(method),
+                                    stream_label("auc")])
+        if "auc" not in entry:
+            ck.fail(where + ".auc", "missing (summary.json written by a tadell that predates it?)")
+        else:
+            check_cell(ck, where + ".auc", entry["auc"], [auc[r] for r in sorted(auc)], rng, resamples, level,
+                       identical_ci=True)
     for phase, methods in phases.items():
         for method, entry in methods.items():
             if (phase, method) not in curves and entry.get("iterations") != 0:
@@ -412,9 +505,10 @@ def main():
                                                      per_trial(curves[(phase, b)], length, at), seed))
     zs_path = os.path.join(d, "zero_shot.csv")
     zs_cells = 0
-    if os.path.exists(zs_path):
-        acc, zorder = {}, []
-        with open(zs_path, newline="") as f:
+    zorder, reward = [], {}
+    if os.path.exists(zs_path) or os.path.exists(zs_path + ".gz"):
+        acc = {}
+        with open_text(zs_path) as f:
             for row in csv.DictReader(f):
                 m = row["method"]
                 if m not in acc:
@@ -449,31 +543,69 @@ def main():
                 for b in zorder[i + 1:]:
                     expected.append(comparison_entry("zero_shot", "reward", None, a, b, reward[a], reward[b], seed))
 
-    # Comparisons.
-    got_list = summary.get("comparisons", [])
-    if len(got_list) != len(expected):
-        ck.fail("comparisons", f"{len(got_list)} entries, expected {len(expected)}")
-    exact_p = 0
-    for k, (got, want) in enumerate(zip(got_list, expected)):
-        where = f"comparisons[{k}] ({want['phase']} {want['statistic']} {want['a']} - {want['b']})"
-        for key in ("phase", "statistic", "iteration", "a", "b", "n", "wins", "losses", "sign_flip",
-                    "sign_flip_patterns"):
-            ck.equal(f"{where}.{key}", got.get(key), want[key])
-        for key in ("mean", "se", "t"):
-            ck.close(f"{where}.{key}", got.get(key), want[key])
-        ck.close(f"{where}.t_p", got.get("t_p"), want["t_p"], rel=0.0, absolute=1e-9)
-        ck.equal(f"{where}.sign_flip_p", got.get("sign_flip_p"),
-                 None if not math.isfinite(want["sign_flip_p"]) else want["sign_flip_p"])
-        exact_p += want["sign_flip"] == "exact"
+    # Paired tests: between methods of a phase and zero-shot methods; each
+    # zero-shot method against the warm-start pg curve's last iteration (PG
+    # trained on the test tasks); between the variants of a study.
+    exact_p = check_comparisons(ck, "comparisons", summary.get("comparisons", []), expected)
+    trained = []
+    pg = ("warm_start", "pg")
+    if pg in lengths:
+        at = lengths[pg] - 1
+        last = per_trial(curves[pg], lengths[pg], at)
+        trained = [comparison_entry("zero_shot_vs_trained", "reward-last", at, m, "pg", reward[m], last, seed)
+                   for m in zorder]
+    exact_p += check_comparisons(ck, "zero_shot_vs_trained", summary.get("zero_shot_vs_trained"), trained)
+
+    studies = read_studies(d)
+    study_cells = 0
+    study_pairs = []
+    if studies is None or not studies[1]:
+        for key in ("studies", "study_comparisons"):
+            if key in summary:
+                ck.fail(key, "in summary.json, but studies.csv has no rows")
+    else:
+        groups, sacc = studies
+        got_studies = summary.get("studies")
+        if got_studies is None:
+            ck.fail("studies", "missing from summary.json")
+            got_studies = {}
+        for (study, variant, method), by_trial in sacc.items():
+            for stat, k in (("reward", 0), ("jumpstart", 1)):
+                where = f"studies.{study}.{variant}.{method}.{stat}"
+                got = got_studies.get(study, {}).get(variant, {}).get(method, {}).get(stat)
+                if got is None:
+                    ck.fail(where, "missing")
+                    continue
+                check_cell(ck, where, got, [a[k] / a[2] for _, a in sorted(by_trial.items())], None,
+                           resamples, level)
+                study_cells += 1
+        for study, variants in got_studies.items():
+            for variant, methods in variants.items():
+                for method in methods:
+                    if (study, variant, method) not in sacc:
+                        ck.fail(f"studies.{study}.{variant}.{method}", "not in studies.csv")
+        for (study, method), vs in groups.items():
+            means = {v: {r: a[0] / a[2] for r, a in sacc[(study, v, method)].items()} for v in vs}
+            for i, a in enumerate(vs):
+                for b in vs[i + 1:]:
+                    e = comparison_entry(study + "/" + method, "reward", None, a, b, means[a], means[b], seed)
+                    e.update({"study": study, "method": method})
+                    study_pairs.append(e)
+        exact_p += check_comparisons(ck, "study_comparisons", summary.get("study_comparisons"), study_pairs,
+                                     extra_keys=("study", "method"))
+    n_tests = len(expected) + len(trained) + len(study_pairs)
 
     print(f"check_summary: {d}/summary.json against curves.csv" +
-          (" and zero_shot.csv" if zs_cells else "") + f" (bootstrap B = {resamples}, level {level}, seed {seed})")
-    print(f"  curves: {len(curves)} phase/method cells, {cells} iterations: mean, se and n; first and last")
-    print(f"  zero-shot: {zs_cells} method/statistic cells")
+          (", zero_shot.csv" if zs_cells else "") + (", studies.csv" if study_cells else "") +
+          f" (bootstrap B = {resamples}, level {level}, seed {seed})")
+    print(f"  curves: {len(curves)} phase/method cells, {cells} iterations: mean, se and n; first, last and auc")
+    print(f"  zero-shot: {zs_cells} method/statistic cells; studies: {study_cells} variant/method/statistic cells")
     print(f"  bootstrap bounds: {ck.bounds} checked, {ck.bounds_identical} bit-identical "
           f"({ck.bounds - ck.bounds_identical} null or within 1e-12)")
-    print(f"  comparisons: {len(expected)} paired tests ({exact_p} exact sign-flip, "
-          f"{len(expected) - exact_p} Monte Carlo); Student-t p against A&S 26.7.3-4")
+    print(f"  per-trial values: {ck.values} checked, {ck.values_identical} bit-identical")
+    print(f"  paired tests: {len(expected)} comparisons, {len(trained)} zero_shot_vs_trained, "
+          f"{len(study_pairs)} study_comparisons ({exact_p} exact sign-flip, {n_tests - exact_p} Monte Carlo); "
+          "Student-t p against A&S 26.7.3-4")
     print(f"  {ck.numbers} values compared")
     if ck.errors:
         print(f"FAILED: {len(ck.errors)} mismatches", file=sys.stderr)

@@ -42,8 +42,9 @@ add_test(NAME plot_smoke
 set_tests_properties(plot_smoke PROPERTIES TIMEOUT 120)
 
 # summary.json re-computed independently (scripts/check_summary.py, pure
-# Python): means, s.e., bootstrap intervals (same streams) and paired tests
-# from curves.csv and zero_shot.csv.
+# Python): means, s.e., bootstrap intervals (same streams), per-trial values
+# and the three lists of paired tests from curves.csv, zero_shot.csv and
+# studies.csv.
 add_test(NAME check_summary_smoke
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
     '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
