@@ -11,6 +11,12 @@ statistic: a JSON null (a statistic that is undefined, e.g. the standard
 error of a single trial) reads as NaN, and a comparison of b - a is the
 stored a - b with its mean negated.
 
+A summary.json written before it held the auc cells, the per-trial
+`values`, `zero_shot_vs_trained` and `study_comparisons` still reads; asking
+for one of those fields raises SummaryFieldMissing, which names the field
+and says the run predates it (rerun it with the current tadell). Nothing is
+recomputed in its place.
+
 Pure Python 3 standard library.
 """
 from __future__ import annotations
@@ -21,8 +27,8 @@ import io
 import json
 import math
 import os
-from dataclasses import dataclass
-from typing import Any, Dict, Optional
+from dataclasses import dataclass, field
+from typing import Any, Dict, Optional, Tuple
 
 Row = Dict[str, str]  # a CSV row, keyed by the header
 
@@ -53,6 +59,24 @@ def _number(x: Any) -> float:
     return math.nan if x is None else float(x)
 
 
+class SummaryFieldMissing(LookupError):
+    """A field of summary.json (docs/results.md) that this run's summary.json
+    does not hold: it was written by a tadell that predates the field."""
+
+    def __init__(self, source: str, field_path: str):
+        super().__init__(source, field_path)
+        self.source = source
+        self.field = field_path
+
+    def __str__(self) -> str:
+        return ("%s has no `%s`: the run predates that field of summary.json (written by a tadell before "
+                "summary.json held auc cells, per-trial values, zero_shot_vs_trained and study_comparisons); "
+                "rerun it with the current tadell" % (self.source, self.field))
+
+
+Where = Tuple[str, str]  # (summary.json's path, a field's path in it) for SummaryFieldMissing
+
+
 # ---------------------------------------------------------------------------
 # summary.json
 
@@ -60,23 +84,38 @@ def _number(x: Any) -> float:
 @dataclass(frozen=True)
 class Cell:
     """The across-trial statistic of one per-trial quantity: mean, standard
-    error (ddof = 1; NaN with one trial), number of trials and, where
-    summary.json holds one, the 95% bootstrap interval (else NaN, NaN)."""
+    error (ddof = 1; NaN with one trial), number of trials, where
+    summary.json holds one the 95% bootstrap interval (else NaN, NaN), and
+    `values`, the per-trial statistics themselves."""
     mean: float
     se: float
     n: int
     ci: tuple[float, float] = (math.nan, math.nan)
+    # summary.json's `values`; None when it holds none (read them via .values)
+    stored_values: Optional[tuple[float, ...]] = field(default=None, repr=False)
+    where: Where = field(default=("summary.json", "?"), repr=False, compare=False)
+
+    @property
+    def values(self) -> list[float]:
+        """The per-trial statistics, in trial order (the trials with rows);
+        null reads as NaN. SummaryFieldMissing when summary.json has none."""
+        if self.stored_values is None:
+            raise SummaryFieldMissing(self.where[0], self.where[1] + ".values")
+        return list(self.stored_values)
 
     @staticmethod
-    def from_json(j: dict[str, Any]) -> Cell:
+    def from_json(j: dict[str, Any], where: Where = ("summary.json", "?")) -> Cell:
         ci = j.get("ci") or [None, None]
+        values = j.get("values")
         return Cell(_number(j.get("mean")), _number(j.get("se")), int(j.get("n", 0)),
-                    (_number(ci[0]), _number(ci[1])))
+                    (_number(ci[0]), _number(ci[1])),
+                    None if values is None else tuple(_number(x) for x in values), where)
 
 
 @dataclass(frozen=True)
 class Curve:
-    """phases.<phase>.<method>: the statistic at every iteration 0..iterations."""
+    """phases.<phase>.<method>: the statistic at every iteration 0..iterations,
+    the cells `first` and `last` (iteration 0 and the last), and `auc`."""
     iterations: int
     mean: list[float]
     se: list[float]
@@ -84,20 +123,35 @@ class Curve:
     ci_hi: list[float]
     first: Cell
     last: Cell
+    stored_auc: Optional[Cell] = field(default=None, repr=False)  # None when summary.json has none
+    where: Where = field(default=("summary.json", "?"), repr=False, compare=False)
+
+    @property
+    def auc(self) -> Cell:
+        """Across trials, the per-trial mean over iterations 0..N of the
+        task-mean reward. SummaryFieldMissing when summary.json has none."""
+        if self.stored_auc is None:
+            raise SummaryFieldMissing(self.where[0], self.where[1] + ".auc")
+        return self.stored_auc
 
     @staticmethod
-    def from_json(j: dict[str, Any]) -> Curve:
+    def from_json(j: dict[str, Any], where: Where = ("summary.json", "?")) -> Curve:
         c = j["curve"]
+        source, path = where
         return Curve(int(j["iterations"]), [_number(x) for x in c["mean"]], [_number(x) for x in c["se"]],
                      [_number(x) for x in c["ci_lo"]], [_number(x) for x in c["ci_hi"]],
-                     Cell.from_json(j["first"]), Cell.from_json(j["last"]))
+                     Cell.from_json(j["first"], (source, path + ".first")),
+                     Cell.from_json(j["last"], (source, path + ".last")),
+                     Cell.from_json(j["auc"], (source, path + ".auc")) if "auc" in j else None, where)
 
 
 @dataclass(frozen=True)
 class Comparison:
-    """A paired test across trials of d = a - b (an entry of `comparisons`):
-    `statistic` is first, last or auc (the mean over iterations) of a phase,
-    or reward of zero_shot; mean and se of d; the two-sided sign-flip and
+    """A paired test across trials of d = a - b (an entry of `comparisons`,
+    `zero_shot_vs_trained` or `study_comparisons`): `statistic` is first,
+    last or auc (the mean over iterations) of a phase, reward of zero_shot
+    or of a study's variants (phase <study>/<method>), or reward-last of
+    zero_shot_vs_trained; mean and se of d; the two-sided sign-flip and
     Student-t p-values; trials with d > 0 (wins) and d < 0 (losses)."""
     phase: str
     statistic: str
@@ -124,42 +178,75 @@ class Comparison:
                           self.sign_flip_p, -self.t, self.t_p, self.losses, self.wins)
 
 
-class Summary:
-    """summary.json of a run (layout: docs/results.md, lib/experiment/results.h)."""
+COMPARISON_LISTS = ("comparisons", "zero_shot_vs_trained", "study_comparisons")
 
-    def __init__(self, data: dict[str, Any]):
+
+class Summary:
+    """summary.json of a run (layout: docs/results.md, lib/experiment/results.h).
+    `source` names it in the message of SummaryFieldMissing."""
+
+    def __init__(self, data: dict[str, Any], source: str = "summary.json"):
         self.data = data
+        self.source = source
         self.name: str = data.get("name", "")
         self.domain: str = data.get("domain", "")
         self.trials: int = int(data.get("trials", 0))
+        # The phases of the three lists are distinct (a phase, zero_shot,
+        # zero_shot_vs_trained, <study>/<method>): one index serves them all.
         self._comparisons = {(c["phase"], c["statistic"], c["a"], c["b"]): Comparison.from_json(c)
-                             for c in data.get("comparisons", [])}
+                             for key in COMPARISON_LISTS for c in data.get(key, [])}
 
     def phase(self, phase: str) -> dict[str, Curve]:
         """Method -> curve of every method of the phase that has one."""
         methods = self.data.get("phases", {}).get(phase, {})
-        return {m: Curve.from_json(e) for m, e in methods.items() if "curve" in e}
+        return {m: Curve.from_json(e, (self.source, "phases.%s.%s" % (phase, m)))
+                for m, e in methods.items() if "curve" in e}
 
     def curve(self, phase: str, method: str) -> Optional[Curve]:
         e = self.data.get("phases", {}).get(phase, {}).get(method)
-        return Curve.from_json(e) if e and "curve" in e else None
+        return Curve.from_json(e, (self.source, "phases.%s.%s" % (phase, method))) if e and "curve" in e else None
 
     def zero_shot(self, statistic: str = "reward") -> dict[str, Cell]:
         """Method -> zero_shot.<method>.<statistic> (reward or jumpstart).
         Method pg is theta_init (its zero-shot policy)."""
-        return {m: Cell.from_json(e[statistic]) for m, e in self.data.get("zero_shot", {}).items()}
+        return {m: Cell.from_json(e[statistic], (self.source, "zero_shot.%s.%s" % (m, statistic)))
+                for m, e in self.data.get("zero_shot", {}).items()}
 
     def comparison(self, phase: str, statistic: str, a: str, b: str) -> Optional[Comparison]:
-        """The paired test of a - b, whichever order summary.json stores it in."""
+        """The paired test of a - b, whichever order summary.json stores it
+        in, from any of its three lists."""
         c = self._comparisons.get((phase, statistic, a, b))
         if c is not None:
             return c
         c = self._comparisons.get((phase, statistic, b, a))
         return c.reversed() if c is not None else None
 
+    def _require(self, key: str) -> None:
+        if key not in self.data:
+            raise SummaryFieldMissing(self.source, key)
+
+    def zero_shot_vs_trained(self, method: str) -> Optional[Comparison]:
+        """zero_shot_vs_trained: zero-shot method's per-trial mean reward (a)
+        minus the warm-start pg curve's last iteration (b = pg, PG trained on
+        the test tasks); None when the list has no such entry (no warm-start
+        pg curve). SummaryFieldMissing when summary.json has no such list."""
+        self._require("zero_shot_vs_trained")
+        return self._comparisons.get(("zero_shot_vs_trained", "reward-last", method, "pg"))
+
+    def study_comparison(self, study: str, method: str, a: str, b: str) -> Optional[Comparison]:
+        """study_comparisons: variant a minus variant b of the study, for one
+        method, on the per-trial mean reward (whichever order it is stored
+        in); None when there is no such pair. SummaryFieldMissing when
+        summary.json has studies but no study_comparisons."""
+        if "studies" in self.data:
+            self._require("study_comparisons")
+        return self.comparison("%s/%s" % (study, method), "reward", a, b)
+
     def study(self, study: str, statistic: str = "reward") -> dict[str, dict[str, Cell]]:
-        """Variant -> method -> studies.<study>.<variant>.<method>.<statistic>."""
-        return {v: {m: Cell.from_json(e[statistic]) for m, e in methods.items()}
+        """Variant -> method -> studies.<study>.<variant>.<method>.<statistic>
+        (no interval)."""
+        return {v: {m: Cell.from_json(e[statistic], (self.source, "studies.%s.%s.%s.%s" % (study, v, m, statistic)))
+                    for m, e in methods.items()}
                 for v, methods in self.data.get("studies", {}).get(study, {}).items()}
 
 
@@ -195,10 +282,11 @@ class RunDir:
 
     def __init__(self, directory: str):
         self.directory = directory
-        data = read_json(os.path.join(directory, "summary.json"))
+        path = os.path.join(directory, "summary.json")
+        data = read_json(path)
         if data is None:
             raise FileNotFoundError("%s holds no summary.json" % directory)
-        self.summary = Summary(data)
+        self.summary = Summary(data, path)
         self.meta: dict[str, Any] = read_json(os.path.join(directory, "meta.json")) or {}
         self.basename = os.path.basename(os.path.normpath(directory))
         self.name: str = self.summary.name or self.basename

@@ -1,4 +1,11 @@
-"""tadell_results.io: the one reader of a run directory."""
+"""tadell_results.io: the one reader of a run directory.
+
+SummaryTest reads results/paper/sm/summary.json only for fields every
+summary.json has; the fields added later (auc cells, per-trial values,
+zero_shot_vs_trained, study_comparisons) are tested on a smoke run
+(TADELL_SMOKE_DIR), and their absence on a summary.json written without
+them.
+"""
 import csv
 import gzip
 import json
@@ -111,6 +118,110 @@ class SummaryTest(unittest.TestCase):
                          ["bicycle", "cartpole", "quadrotor", "runtime", "sm"])
         with self.assertRaises(FileNotFoundError):
             rio.RunDir(PAPER)
+
+
+def minimal_old_summary():
+    """A summary.json as a tadell that predates the auc cells, per-trial
+    values and the two added lists of paired tests wrote it."""
+    cell = {"mean": -1.0, "se": 0.1, "n": 2, "ci": [-1.1, -0.9]}
+    curve = {"mean": [-1.0, -0.9], "se": [0.1, 0.1], "ci_lo": [-1.1, -1.0], "ci_hi": [-0.9, -0.8]}
+    return {"name": "old", "domain": "sm", "trials": 2,
+            "phases": {"learning": {"pg": {"iterations": 1, "first": cell, "last": cell, "curve": curve}},
+                       "warm_start": {"pg": {"iterations": 1, "first": cell, "last": cell, "curve": curve}}},
+            "zero_shot": {"pg": {"reward": cell, "jumpstart": cell}},
+            "comparisons": [],
+            "studies": {"train_tasks": {"2": {"tadell": {"reward": {"mean": -1.0, "se": 0.1, "n": 2}}}}}}
+
+
+class MissingFieldTest(unittest.TestCase):
+    """A summary.json that predates a field reads, and asking for the field
+    raises SummaryFieldMissing naming it; nothing is recomputed instead."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="tadell-io-old-")
+        self.addCleanup(shutil.rmtree, self.tmp)
+        with open(os.path.join(self.tmp, "summary.json"), "w") as f:
+            json.dump(minimal_old_summary(), f)
+        self.summary = rio.RunDir(self.tmp).summary
+
+    def assertMissing(self, field, get):
+        with self.assertRaises(rio.SummaryFieldMissing) as cm:
+            get()
+        self.assertEqual(cm.exception.field, field)
+        message = str(cm.exception)
+        self.assertIn(os.path.join(self.tmp, "summary.json"), message)
+        self.assertIn("`%s`" % field, message)
+        self.assertIn("predates", message)
+
+    def test_the_old_fields_read(self):
+        c = self.summary.curve("learning", "pg")
+        self.assertEqual((c.first.mean, c.last.se, c.mean), (-1.0, 0.1, [-1.0, -0.9]))
+        self.assertEqual(self.summary.zero_shot()["pg"].ci, (-1.1, -0.9))
+
+    def test_missing_auc(self):
+        self.assertMissing("phases.learning.pg.auc", lambda: self.summary.curve("learning", "pg").auc)
+        self.assertMissing("phases.warm_start.pg.auc", lambda: self.summary.phase("warm_start")["pg"].auc)
+
+    def test_missing_values(self):
+        self.assertMissing("phases.warm_start.pg.last.values", lambda: self.summary.curve("warm_start", "pg").last.values)
+        self.assertMissing("zero_shot.pg.reward.values", lambda: self.summary.zero_shot("reward")["pg"].values)
+        self.assertMissing("studies.train_tasks.2.tadell.reward.values",
+                           lambda: self.summary.study("train_tasks")["2"]["tadell"].values)
+
+    def test_missing_lists(self):
+        self.assertMissing("zero_shot_vs_trained", lambda: self.summary.zero_shot_vs_trained("pg"))
+        self.assertMissing("study_comparisons", lambda: self.summary.study_comparison("train_tasks", "tadell", "2", "4"))
+
+
+@unittest.skipUnless(SMOKE, "TADELL_SMOKE_DIR is not set")
+class NewFieldsTest(unittest.TestCase):
+    """The fields summary.json gained, as the views read them (a smoke run)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.smoke = rio.RunDir(SMOKE)
+        with open(os.path.join(SMOKE, "summary.json")) as f:
+            cls.raw = json.load(f)
+
+    def test_auc_cell_and_values(self):
+        for phase, methods in self.raw["phases"].items():
+            for method, raw in methods.items():
+                c = self.smoke.summary.curve(phase, method)
+                for got, want in ((c.auc, raw["auc"]), (c.first, raw["first"]), (c.last, raw["last"])):
+                    self.assertEqual((got.mean, got.se, got.n, got.ci), (want["mean"], want["se"], want["n"],
+                                                                         tuple(want["ci"])), (phase, method))
+                    self.assertEqual(got.values, want["values"], (phase, method))
+                    self.assertEqual(len(got.values), self.smoke.summary.trials)
+
+    def test_zero_shot_and_study_values(self):
+        for m, raw in self.raw["zero_shot"].items():
+            for stat in ("reward", "jumpstart"):
+                self.assertEqual(self.smoke.summary.zero_shot(stat)[m].values, raw[stat]["values"])
+        st = self.smoke.summary.study("feature_subsets", "jumpstart")
+        self.assertEqual(st["m+k"]["tadell"].values,
+                         self.raw["studies"]["feature_subsets"]["m+k"]["tadell"]["jumpstart"]["values"])
+
+    def test_zero_shot_vs_trained(self):
+        stored = self.raw["zero_shot_vs_trained"]
+        self.assertEqual(sorted(e["a"] for e in stored), sorted(self.raw["zero_shot"]))
+        for e in stored:
+            c = self.smoke.summary.zero_shot_vs_trained(e["a"])
+            self.assertEqual((c.phase, c.statistic, c.a, c.b), ("zero_shot_vs_trained", "reward-last", e["a"], "pg"))
+            self.assertEqual((c.n, c.mean, c.se, c.sign_flip_p, c.wins, c.losses),
+                             (e["n"], e["mean"], e["se"], e["sign_flip_p"], e["wins"], e["losses"]))
+        self.assertIsNone(self.smoke.summary.zero_shot_vs_trained("nobody"))
+
+    def test_study_comparisons_in_either_order(self):
+        stored = self.raw["study_comparisons"]
+        self.assertTrue(stored)
+        for e in stored:
+            ab = self.smoke.summary.study_comparison(e["study"], e["method"], e["a"], e["b"])
+            ba = self.smoke.summary.study_comparison(e["study"], e["method"], e["b"], e["a"])
+            self.assertEqual((ab.mean, ab.se, ab.sign_flip_p, ab.wins), (e["mean"], e["se"], e["sign_flip_p"],
+                                                                         e["wins"]))
+            self.assertEqual((ba.a, ba.b, ba.mean, ba.wins, ba.losses), (e["b"], e["a"], -e["mean"], e["losses"],
+                                                                         e["wins"]))
+        self.assertIsNone(self.smoke.summary.study_comparison("train_tasks", "tadell", "2", "99"))
 
 
 @unittest.skipUnless(SMOKE, "TADELL_SMOKE_DIR is not set")
