@@ -3,10 +3,11 @@
 
 For every claim of SPEC section 6 it prints the numbers the report shows,
 taken from RESULTS_DIR/<domain>/summary.json (across-trial mean ± standard
-error, ddof = 1, of per-trial task means; paired sign-flip tests across
-trials) and RESULTS_DIR/runtime/meta.json (the runtime summary). The few
-statistics summary.json lacks (listed in
-tadell_results.claims.statistics_summary_lacks) come from the CSVs.
+error, ddof = 1, of per-trial task means, the auc cells included; paired
+sign-flip tests across trials from `comparisons`, `zero_shot_vs_trained` and
+`study_comparisons`) and RESULTS_DIR/runtime/meta.json (the runtime
+summary); no statistic is computed from the CSVs. A summary.json written
+before it held those fields makes it exit 1, naming the missing field.
 
   claims.py RESULTS_DIR              print the markdown table
   claims.py RESULTS_DIR --check DOC  exit 1 unless DOC contains the table
@@ -19,6 +20,7 @@ import argparse
 import sys
 
 from tadell_results import claims
+from tadell_results.io import SummaryFieldMissing
 
 
 def main() -> int:
@@ -26,10 +28,14 @@ def main() -> int:
     ap.add_argument("results")
     ap.add_argument("--check", metavar="DOC")
     args = ap.parse_args()
-    if not args.check:
-        sys.stdout.write(claims.table(args.results))
-        return 0
-    ok, message = claims.check(args.results, args.check)
+    try:
+        if not args.check:
+            sys.stdout.write(claims.table(args.results))
+            return 0
+        ok, message = claims.check(args.results, args.check)
+    except SummaryFieldMissing as e:
+        print("claims.py: %s" % e, file=sys.stderr)
+        return 1
     print(message)
     return 0 if ok else 1
 

@@ -6,10 +6,11 @@
   claims   the claim table of docs/reproduction.md (scripts/claims.py)
 
 The figures and the claim table take their statistics from summary.json (and
-the runtime summary of meta.json), the one place that computes them; the only
-statistics computed here are those summary.json lacks, in
-claims.statistics_summary_lacks. scripts/check_summary.py, the independent
-re-derivation of summary.json, deliberately does not use this package.
+the runtime summary of meta.json), the one place that computes them; nothing
+here computes a mean, standard error or paired test. A summary.json that
+predates a field asked for raises io.SummaryFieldMissing, naming the field.
+scripts/check_summary.py, the independent re-derivation of summary.json,
+deliberately does not use this package.
 
 `io` and `claims` are pure standard library; import `figures` only where
 numpy and matplotlib are available.

@@ -1,9 +1,14 @@
 """The claim table of docs/reproduction.md (SPEC section 6).
 
 Every number comes from the runs' summary.json (means, standard errors and
-paired sign-flip tests across trials, computed once by the C++ summary) and
-from meta.json's runtime summary, except the few statistics summary.json
-does not hold, which statistics_summary_lacks computes from the CSVs.
+paired sign-flip tests across trials, computed once by the C++ summary:
+the auc cells, `comparisons`, `zero_shot_vs_trained`, `study_comparisons`)
+and from meta.json's runtime summary. Computed here are only what a claim
+adds on top: the mean over feature subsets of one size of their summary
+means, and the number of trials where TaDeLL's zero-shot reward is within
+5% of trained PG's, counted on the per-trial `values` of the two cells the
+comparison pairs. A summary.json that predates a field the table needs
+raises io.SummaryFieldMissing naming it; nothing is recomputed from the CSVs.
 
 A claim "holds" when the difference has the claimed sign and p < 0.05
 ("negligible" when it is below 1% of the compared quantity); "not shown"
@@ -15,11 +20,9 @@ Pure Python 3 standard library.
 """
 from __future__ import annotations
 
-import itertools
-import math
 import os
 from collections import defaultdict
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Iterable, Optional, Sequence
 
 from tadell_results.io import Cell, Comparison, RunDir
@@ -38,129 +41,6 @@ class ClaimRow:
     domain: str
     numbers: str
     holds: str
-
-
-# ---------------------------------------------------------------------------
-# Statistics summary.json lacks
-
-
-@dataclass
-class Unsummarised:
-    """What statistics_summary_lacks computes (see its docstring)."""
-    # (phase, method) -> s.e. across trials of the per-trial mean over iterations
-    auc_se: dict[tuple[str, str], float] = field(default_factory=dict)
-    # (study, method, variant a, variant b) -> paired test of a - b, both orders
-    study_pairs: dict[tuple[str, str, str, str], Comparison] = field(default_factory=dict)
-    # zero-shot method -> paired test of its zero-shot reward - warm_start pg's last iteration
-    zero_shot_vs_pg_last: dict[str, Comparison] = field(default_factory=dict)
-    # zero-shot method -> trials whose zero-shot reward is at least pg's last - 5% of |pg's last|
-    zero_shot_within_5pct_of_pg_last: dict[str, int] = field(default_factory=dict)
-
-
-def statistics_summary_lacks(run: RunDir) -> Unsummarised:
-    """The statistics of the claim table that summary.json does not hold,
-    computed from the run's curves.csv, zero_shot.csv and studies.csv:
-
-      1. the standard error across trials of each phase and method's "auc"
-         (per trial: the mean over iterations of the task-mean reward);
-         summary.json holds the auc only inside paired differences, and the
-         auc's mean is the mean of curve.mean, taken from summary.json;
-      2. paired tests between the variants of an appendix study (studies.csv,
-         same method): summary.json's `studies` holds each variant's mean and
-         s.e. only;
-      3. the paired test across phases of a zero-shot reward against the
-         warm-start pg curve's last iteration (PG trained on the test task),
-         and the number of trials where the zero-shot reward is within 5% of
-         it: summary.json pairs methods within one phase only.
-
-    The rules are those of lib/experiment/statistics.h and results.cc, so
-    that the numbers equal what summary.json would hold: per-trial means
-    summed left to right in row (iteration) order; ddof = 1; the exact
-    two-sided sign-flip p-value, a pattern counting when |its mean| >=
-    |mean| - 1e-12. It enumerates all 2^n patterns and so refuses n > 20
-    trials (the C++ switches to a seeded Monte Carlo there).
-    """
-    out = Unsummarised()
-    curves: dict[tuple[str, str], dict[int, dict[int, list[float]]]] = defaultdict(
-        lambda: defaultdict(lambda: defaultdict(list)))
-    for r in run.rows("curves") or []:
-        curves[(r["phase"], r["method"])][int(r["trial"])][int(r["iteration"])].append(float(r["reward"]))
-
-    def task_mean(v: Sequence[float]) -> float:
-        return _sum(v) / len(v)
-
-    def auc(key: tuple[str, str]) -> dict[int, float]:
-        return {t: _sum(task_mean(by_i[i]) for i in sorted(by_i)) / len(by_i) for t, by_i in curves[key].items()}
-
-    for key in curves:
-        out.auc_se[key] = _mean_se([v for _, v in sorted(auc(key).items())])[1]
-
-    studies: dict[tuple[str, str, str], dict[int, list[float]]] = defaultdict(lambda: defaultdict(list))
-    for r in run.rows("studies") or []:
-        studies[(r["study"], r["method"], r["variant"])][int(r["trial"])].append(float(r["reward"]))
-    variants: dict[tuple[str, str], list[str]] = defaultdict(list)
-    for study, method, variant in studies:
-        variants[(study, method)].append(variant)
-    for (study, method), vs in variants.items():
-        for a, b in itertools.combinations(vs, 2):
-            c = _paired(study, "reward", a, b, _trial_means(studies[(study, method, a)]),
-                        _trial_means(studies[(study, method, b)]))
-            out.study_pairs[(study, method, a, b)] = c
-            out.study_pairs[(study, method, b, a)] = c.reversed()
-
-    pg = ("warm_start", "pg")
-    if pg in curves:
-        last = {t: task_mean(by_i[max(by_i)]) for t, by_i in curves[pg].items()}
-        zero_shot: dict[str, dict[int, list[float]]] = defaultdict(lambda: defaultdict(list))
-        for r in run.rows("zero_shot") or []:
-            zero_shot[r["method"]][int(r["trial"])].append(float(r["reward"]))
-        for method, by_trial in zero_shot.items():
-            z = _trial_means(by_trial)
-            out.zero_shot_vs_pg_last[method] = _paired("zero_shot-warm_start", "reward-last", method, "pg", z, last)
-            out.zero_shot_within_5pct_of_pg_last[method] = sum(
-                1 for t in z if t in last and z[t] >= last[t] - 0.05 * abs(last[t]))
-    return out
-
-
-def _sum(xs: Iterable[float]) -> float:
-    """Left to right from 0.0, as the C++ sums (Python 3.12's sum() of floats is compensated)."""
-    s = 0.0
-    for x in xs:
-        s += x
-    return s
-
-
-def _trial_means(by_trial: dict[int, list[float]]) -> dict[int, float]:
-    return {t: _sum(v) / len(v) for t, v in by_trial.items()}
-
-
-def _mean_se(v: Sequence[float]) -> tuple[float, float]:
-    n = len(v)
-    if n == 0:
-        return math.nan, math.nan
-    m = _sum(v) / n
-    if n < 2:
-        return m, math.nan
-    return m, math.sqrt(_sum((x - m) * (x - m) for x in v) / (n - 1)) / math.sqrt(n)
-
-
-def _paired(phase: str, statistic: str, a: str, b: str, va: dict[int, float], vb: dict[int, float]) -> Comparison:
-    """The paired test of a - b on the trials both have (ascending trial order)."""
-    d = [va[t] - vb[t] for t in sorted(va) if t in vb]
-    n = len(d)
-    m, se = _mean_se(d)
-    p = math.nan
-    if n > 20:
-        raise ValueError("statistics_summary_lacks: %d trials; the exact sign-flip test stops at 20" % n)
-    if n > 0 and math.isfinite(m):
-        thr = abs(m) - 1e-12
-        count = 0
-        for signs in itertools.product((1.0, -1.0), repeat=n):
-            if thr <= 0 or abs(_sum(s * x for s, x in zip(signs, d)) / n) >= thr:
-                count += 1
-        p = count / 2 ** n
-    return Comparison(phase, statistic, a, b, n, m, se, p, wins=sum(1 for x in d if x > 0),
-                      losses=sum(1 for x in d if x < 0))
 
 
 # ---------------------------------------------------------------------------
@@ -196,35 +76,56 @@ def verdict(c: Comparison, ref: Optional[float] = None) -> str:
     return "does not hold (n.s.)"
 
 
+def _sum(xs: Iterable[float]) -> float:
+    """Left to right from 0.0 (Python 3.12's sum() of floats is compensated)."""
+    s = 0.0
+    for x in xs:
+        s += x
+    return s
+
+
+def within_5pct_count(zero_shot: Cell, trained: Cell, pair: Comparison) -> int:
+    """Trials whose zero-shot reward is at least trained - 5% of |trained|,
+    on the per-trial `values` of the two cells `pair` compares (they pair
+    trial by trial only when both hold the same trials: the pair's n)."""
+    z, t = zero_shot.values, trained.values
+    if not len(z) == len(t) == pair.n:
+        raise ValueError("cannot pair the per-trial values: %d zero-shot, %d trained, %d paired trials"
+                         % (len(z), len(t), pair.n))
+    return sum(1 for x, y in zip(z, t) if x >= y - 0.05 * abs(y))
+
+
 class _Domain:
-    """One domain's run: summary.json, and what it lacks (computed on first use)."""
+    """One domain's run and the summary.json lookups the table makes."""
 
     def __init__(self, run: RunDir):
         self.run = run
         self.summary = run.summary
-        self._lacking: Optional[Unsummarised] = None
-
-    @property
-    def lacking(self) -> Unsummarised:
-        if self._lacking is None:
-            self._lacking = statistics_summary_lacks(self.run)
-        return self._lacking
 
     def has(self, phase: str, method: str) -> bool:
         return self.summary.curve(phase, method) is not None
 
     def auc(self, phase: str, method: str) -> Cell:
-        """Across trials, the per-trial mean over iterations of the task-mean
-        reward: the mean of curve.mean; its s.e. from statistics_summary_lacks."""
-        c = self.summary.curve(phase, method)
-        return Cell(_sum(c.mean) / len(c.mean), self.lacking.auc_se[(phase, method)], c.first.n)
+        """phases.<phase>.<method>.auc: across trials, the per-trial mean over
+        iterations of the task-mean reward."""
+        return self.summary.curve(phase, method).auc
+
+    def _found(self, c: Optional[Comparison], what: str) -> Comparison:
+        if c is None:
+            raise KeyError("summary.json of %s has no %s" % (self.run.directory, what))
+        return c
 
     def diff(self, phase: str, statistic: str, a: str, b: str) -> Comparison:
-        c = self.summary.comparison(phase, statistic, a, b)
-        if c is None:
-            raise KeyError("summary.json of %s has no comparison %s %s %s - %s"
-                           % (self.run.directory, phase, statistic, a, b))
-        return c
+        return self._found(self.summary.comparison(phase, statistic, a, b),
+                           "comparison %s %s %s - %s" % (phase, statistic, a, b))
+
+    def vs_trained(self, method: str) -> Comparison:
+        return self._found(self.summary.zero_shot_vs_trained(method),
+                           "zero_shot_vs_trained entry for %s" % method)
+
+    def study_diff(self, study: str, method: str, a: str, b: str) -> Comparison:
+        return self._found(self.summary.study_comparison(study, method, a, b),
+                           "study_comparisons entry %s/%s %s - %s" % (study, method, a, b))
 
 
 def rows(results: str) -> list[ClaimRow]:
@@ -290,8 +191,8 @@ def rows(results: str) -> list[ClaimRow]:
     if quad and "tadell" in quad.summary.zero_shot("reward") and quad.has("warm_start", "pg"):
         t = quad.summary.zero_shot("reward")["tadell"]
         pg = quad.summary.curve("warm_start", "pg")
-        diff = quad.lacking.zero_shot_vs_pg_last["tadell"]
-        trials_ok = quad.lacking.zero_shot_within_5pct_of_pg_last["tadell"]
+        diff = quad.vs_trained("tadell")
+        trials_ok = within_5pct_count(t, pg.last, diff)
         close = diff.mean >= -0.05 * abs(pg.last.mean)
         add(c5, "4", "quadrotor", "TaDeLL zero-shot %s; PG after %d iterations %s; difference %s; within 5%% of PG "
             "in %d of %d trials" % (fmt(t), pg.iterations, fmt(pg.last), diff_text(diff), trials_ok, t.n),
@@ -327,7 +228,7 @@ def rows(results: str) -> list[ClaimRow]:
         full = by_size[sizes[-1]][0]
         parts, verdicts = [], []
         for v in by_size[sizes[0]]:
-            diff = run.lacking.study_pairs[("feature_subsets", "tadell", full, v)]
+            diff = run.study_diff("feature_subsets", "tadell", full, v)
             parts.append("%s − %s %s" % (full, v, diff_text(diff)))
             verdicts.append(verdict(diff, study[v]["tadell"].mean))
         monotone = all(means[a] < means[b] for a, b in zip(sizes, sizes[1:]))
@@ -343,7 +244,7 @@ def rows(results: str) -> list[ClaimRow]:
         if len(ns) < 2:
             continue
         vals = {n: study[str(n)]["tadell"] for n in ns}
-        diff = run.lacking.study_pairs[("train_tasks", "tadell", str(ns[-1]), str(ns[0]))]
+        diff = run.study_diff("train_tasks", "tadell", str(ns[-1]), str(ns[0]))
         text = "TaDeLL zero-shot reward at %s tasks: %s; %d − %d tasks %s" % (
             ", ".join(str(n) for n in ns), ", ".join("%.3f" % vals[n].mean for n in ns), ns[-1], ns[0],
             diff_text(diff))

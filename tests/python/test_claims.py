@@ -2,11 +2,17 @@
 
 The table must equal docs/reproduction.md's, and a few of its rows must equal
 an independent recomputation from the CSVs (own reading, own statistics).
+
+The reproduction is read from TADELL_PAPER_DIR, by default results/paper.
+Its tests (PaperTableTest, PaperCliTest) are skipped while its summary.json
+files predate the auc cells, per-trial values, zero_shot_vs_trained and
+study_comparisons, which the table needs.
 """
 import csv
 import gzip
 import io
 import itertools
+import json
 import math
 import os
 import shutil
@@ -20,11 +26,31 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.join(REPO, "scripts"))
 
 from tadell_results import claims  # noqa: E402
-from tadell_results.io import RunDir  # noqa: E402
+from tadell_results.io import Cell, Comparison, RunDir, SummaryFieldMissing  # noqa: E402
 
-PAPER = os.path.join(REPO, "results", "paper")
+PAPER = os.environ.get("TADELL_PAPER_DIR") or os.path.join(REPO, "results", "paper")
 DOC = os.path.join(REPO, "docs", "reproduction.md")
 SMOKE = os.environ.get("TADELL_SMOKE_DIR")
+
+
+def paper_lacks_fields():
+    """Why PAPER's summaries cannot make the table ("" when they can)."""
+    for d in claims.DOMAINS:
+        path = os.path.join(PAPER, d, "summary.json")
+        try:
+            with open(path) as f:
+                s = json.load(f)
+        except FileNotFoundError:
+            return "%s does not exist" % path
+        if "auc" not in s["phases"]["learning"]["tadell"] or "zero_shot_vs_trained" not in s \
+                or "study_comparisons" not in s or "values" not in s["zero_shot"]["tadell"]["reward"]:
+            return ("%s predates summary.json's auc cells, per-trial values, zero_shot_vs_trained and "
+                    "study_comparisons: regenerate %s with the current tadell (or set TADELL_PAPER_DIR to a "
+                    "reproduction that has them)" % (path, PAPER))
+    return ""
+
+
+PAPER_LACKS = paper_lacks_fields()
 
 
 # --- an independent recomputation from the CSVs -----------------------------
@@ -72,6 +98,10 @@ class Recomputed:
         t = self.curves[(phase, method)]
         return [mean([mean(t[r][i]) for i in t[r]]) for r in sorted(t)]
 
+    def iterations(self, phase, method):
+        t = self.curves[(phase, method)]
+        return max(max(t[r]) for r in t)
+
     def last(self, phase, method):
         t = self.curves[(phase, method)]
         return [mean(t[r][max(t[r])]) for r in sorted(t)]
@@ -103,6 +133,7 @@ def row(rows, claim_start, domain):
 
 # --- the tests ----------------------------------------------------------------
 
+@unittest.skipIf(PAPER_LACKS, PAPER_LACKS)
 class PaperTableTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -132,9 +163,10 @@ class PaperTableTest(unittest.TestCase):
                 "PG-ELLA − PG %s" % (cell(t), cell(e), cell(p), diff(t, e)[2], diff(e, p)[2]))
         self.assertEqual(row(self.rows, "TaDeLL's learning curve", "sm").numbers, want)
 
-    def test_rows_of_statistics_summary_lacks_against_the_csvs(self):
-        # Claim 5 pairs a zero-shot reward with a warm-start curve; claim 6
-        # pairs study variants: summary.json holds neither test.
+    def test_quadrotor_and_study_rows_against_the_csvs(self):
+        # Claim 5 pairs a zero-shot reward with a warm-start curve
+        # (zero_shot_vs_trained) and counts trials on the cells' values;
+        # claim 6 pairs study variants (study_comparisons).
         q = self.runs["quadrotor"]
         t, pl = q.zero_shot("tadell"), q.last("warm_start", "pg")
         ok = sum(1 for x, y in zip(t, pl) if x >= y - 0.05 * abs(y))
@@ -151,37 +183,39 @@ class PaperTableTest(unittest.TestCase):
             ", ".join("%.3f" % mean(v) for v in tm)))
         self.assertEqual(row(self.rows, "More training tasks", "cartpole").numbers, want)
 
-    def test_paired_rule_is_summary_jsons(self):
-        # The paired test claims.py computes itself follows the C++ rules: fed
-        # per-trial aucs summed as the C++ sums them (left to right), it
-        # reproduces every auc comparison of summary.json bit for bit.
-        def seq_mean(v):
-            s = 0.0
-            for x in v:
-                s += x
-            return s / len(v)
-
-        run = RunDir(os.path.join(PAPER, "sm"))
-        curves = self.runs["sm"].curves
-        auc = {key: {r: seq_mean([seq_mean(t[r][i]) for i in sorted(t[r])]) for r in t} for key, t in curves.items()}
-        checked = 0
-        for want in run.summary.data["comparisons"]:
-            if want["statistic"] != "auc":
-                continue
-            p, a, b = want["phase"], want["a"], want["b"]
-            got = claims._paired(p, "auc", a, b, auc[(p, a)], auc[(p, b)])
-            self.assertEqual((got.mean, got.se, got.sign_flip_p, got.n, got.wins, got.losses),
-                             (want["mean"], want["se"], want["sign_flip_p"], want["n"], want["wins"], want["losses"]))
-            checked += 1
-        self.assertEqual(checked, 16)
-
-    def test_auc_se_against_the_csvs(self):
-        lacking = claims.statistics_summary_lacks(RunDir(os.path.join(PAPER, "bicycle")))
+    def test_auc_cell_against_the_csvs(self):
+        # The table's auc numbers are phases.<phase>.<method>.auc: its values
+        # are the per-trial means over iterations of curves.csv.
         v = self.runs["bicycle"].auc("warm_start", "tadell")
-        self.assertAlmostEqual(lacking.auc_se[("warm_start", "tadell")], se(v), delta=1e-12)
+        got = RunDir(os.path.join(PAPER, "bicycle")).summary.curve("warm_start", "tadell").auc
+        self.assertEqual(got.n, 7)
+        for g, w in zip(got.values, v):
+            self.assertAlmostEqual(g, w, delta=1e-12 * abs(w))
+        self.assertAlmostEqual(got.mean, mean(v), delta=1e-12)
+        self.assertAlmostEqual(got.se, se(v), delta=1e-12)
 
 
-class CliTest(unittest.TestCase):
+class Within5PctTest(unittest.TestCase):
+    """The one count claims.py makes: on the per-trial values of the cells
+    the comparison pairs."""
+
+    def pair(self, n):
+        return Comparison("zero_shot_vs_trained", "reward-last", "tadell", "pg", n, 0.0, 0.0, 1.0)
+
+    def test_count(self):
+        z = Cell(0, 0, 3, stored_values=(-1.04, -1.06, -0.5))
+        t = Cell(0, 0, 3, stored_values=(-1.0, -1.0, -1.0))
+        self.assertEqual(claims.within_5pct_count(z, t, self.pair(3)), 2)
+
+    def test_values_that_do_not_pair(self):
+        z = Cell(0, 0, 3, stored_values=(-1.0, -1.0, -1.0))
+        t = Cell(0, 0, 2, stored_values=(-1.0, -1.0))
+        with self.assertRaises(ValueError):
+            claims.within_5pct_count(z, t, self.pair(2))
+
+
+@unittest.skipIf(PAPER_LACKS, PAPER_LACKS)
+class PaperCliTest(unittest.TestCase):
     def test_check_passes_on_the_committed_report(self):
         p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "claims.py"), PAPER, "--check", DOC],
                            capture_output=True, text=True)
@@ -203,28 +237,83 @@ class CliTest(unittest.TestCase):
 
 @unittest.skipUnless(SMOKE, "TADELL_SMOKE_DIR is not set")
 class SmokeTest(unittest.TestCase):
-    """A smoke run laid out as a reproduction (sm and runtime are the same run)."""
+    """A smoke run laid out as a reproduction (sm, quadrotor and runtime are
+    the same run)."""
 
     def setUp(self):
         self.tmp = tempfile.mkdtemp(prefix="tadell-claims-smoke-")
         self.addCleanup(shutil.rmtree, self.tmp)
-        for d in ("sm", "runtime"):
+        for d in ("sm", "quadrotor", "runtime"):
             os.symlink(os.path.abspath(SMOKE), os.path.join(self.tmp, d))
 
     def test_table_of_a_smoke_run(self):
         rows = claims.rows(self.tmp)
         claimed = {r.claim for r in rows}
-        for start in ("TaDeLL's learning curve", "TaDeLL's zero-shot", "TaDeLL's per-task runtime",
-                      "More descriptor features", "More training tasks"):
+        for start in ("TaDeLL's learning curve", "TaDeLL's zero-shot", "On the quadrotor",
+                      "TaDeLL's per-task runtime", "More descriptor features", "More training tasks"):
             self.assertTrue(any(c.startswith(start) for c in claimed), start)
         run = Recomputed(SMOKE)
         t, p0, s = run.zero_shot("tadell"), run.zero_shot("pg"), run.zero_shot("sinapov")
         want = ("zero-shot reward: TaDeLL %s, theta_init %s, Sinapov %s; TaDeLL − theta_init %s; "
                 "TaDeLL − Sinapov %s" % (cell(t), cell(p0), cell(s), diff(t, p0)[2], diff(t, s)[2]))
         self.assertEqual(row(rows, "TaDeLL's zero-shot", "sm").numbers, want)
-        v = Recomputed(SMOKE).study("feature_subsets", "m+d+k", "tadell")
-        w = Recomputed(SMOKE).study("feature_subsets", "m", "tadell")
+        v = run.study("feature_subsets", "m+d+k", "tadell")
+        w = run.study("feature_subsets", "m", "tadell")
         self.assertIn("m+d+k − m %s" % diff(v, w)[2], row(rows, "More descriptor", "sm").numbers)
+
+    def test_auc_and_trained_pg_rows_against_the_csvs(self):
+        rows = claims.rows(self.tmp)
+        run = Recomputed(SMOKE)
+        t, p = run.auc("warm_start", "tadell"), run.auc("warm_start", "pg")
+        self.assertTrue(row(rows, "Warm starts", "sm").numbers.startswith(
+            "mean warm-start reward over iterations: TaDeLL %s, PG %s; TaDeLL − PG %s;"
+            % (cell(t), cell(p), diff(t, p)[2])))
+        z, pl = run.zero_shot("tadell"), run.last("warm_start", "pg")
+        ok = sum(1 for x, y in zip(z, pl) if x >= y - 0.05 * abs(y))
+        want = ("TaDeLL zero-shot %s; PG after %d iterations %s; difference %s; within 5%% of PG in %d of %d trials"
+                % (cell(z), run.iterations("warm_start", "pg"), cell(pl), diff(z, pl)[2], ok, len(z)))
+        self.assertEqual(row(rows, "On the quadrotor", "quadrotor").numbers, want)
+
+    def without(self, strip):
+        """The layout of setUp with quadrotor/ a copy of the smoke run whose
+        summary.json went through strip(summary)."""
+        q = os.path.join(self.tmp, "quadrotor")
+        os.remove(q)
+        os.mkdir(q)
+        for name in os.listdir(SMOKE):
+            if name != "summary.json":
+                os.symlink(os.path.join(os.path.abspath(SMOKE), name), os.path.join(q, name))
+        with open(os.path.join(SMOKE, "summary.json")) as f:
+            summary = json.load(f)
+        strip(summary)
+        with open(os.path.join(q, "summary.json"), "w") as f:
+            json.dump(summary, f)
+        return os.path.join(q, "summary.json")
+
+    def test_a_summary_without_a_field_is_an_error(self):
+        cases = [
+            ("phases.learning.tadell.auc", lambda s: s["phases"]["learning"]["tadell"].pop("auc")),
+            ("zero_shot_vs_trained", lambda s: s.pop("zero_shot_vs_trained")),
+            ("zero_shot.tadell.reward.values", lambda s: s["zero_shot"]["tadell"]["reward"].pop("values")),
+            ("phases.warm_start.pg.last.values", lambda s: s["phases"]["warm_start"]["pg"]["last"].pop("values")),
+            ("study_comparisons", lambda s: s.pop("study_comparisons")),
+        ]
+        for field, strip in cases:
+            with self.subTest(field=field):
+                self.setUp()
+                path = self.without(strip)
+                with self.assertRaises(SummaryFieldMissing) as cm:
+                    claims.rows(self.tmp)
+                self.assertEqual((cm.exception.source, cm.exception.field), (path, field))
+
+    def test_cli_names_the_missing_field(self):
+        path = self.without(lambda s: s.pop("study_comparisons"))
+        p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "claims.py"), self.tmp],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 1)
+        self.assertEqual(p.stdout, "")
+        self.assertNotIn("Traceback", p.stderr)
+        self.assertIn("%s has no `study_comparisons`: the run predates" % path, p.stderr)
 
 
 if __name__ == "__main__":

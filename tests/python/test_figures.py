@@ -1,7 +1,10 @@
 """tadell_results.figures and scripts/plot.py: what is drawn is summary.json's.
 
 The data is read back from the matplotlib Axes of each figure (line y-data,
-band vertices, bar heights), not only checked for a PNG.
+band vertices, bar heights), not only checked for a PNG. The figures use no
+field that results/paper's summaries lack (auc cells, per-trial values and
+the added paired tests are the claim table's), so PaperFiguresTest reads
+results/paper as it is.
 """
 import csv
 import gzip
@@ -129,6 +132,26 @@ class SmokeFiguresTest(unittest.TestCase):
         points = figs["policies"].axes[0].collections
         n_rows = len(run.rows("policies"))
         self.assertEqual(sum(len(p.get_offsets()) for p in points), n_rows)
+
+    def test_study_bars_are_the_summary_means(self):
+        # Figure 5's bars: studies.feature_subsets.<subset>.<method>.reward
+        # means, which are the across-trial means of studies.csv's per-trial
+        # task means (computed here independently).
+        run = RunDir(SMOKE)
+        ax = dict(figures.run_figures(figures.run_data(run)))["feature_subsets"].axes[0]
+        st = run.summary.study("feature_subsets")
+        variants = figures.feature_order(sorted(st))
+        acc = defaultdict(lambda: defaultdict(list))
+        with open(os.path.join(SMOKE, "studies.csv"), newline="") as f:
+            for r in csv.DictReader(f):
+                if r["study"] == "feature_subsets":
+                    acc[(r["variant"], r["method"])][int(r["trial"])].append(float(r["reward"]))
+        for method in ("tadell", "tademtl"):
+            bars = [p for p in ax.patches if p.get_gid() == method]
+            self.assertEqual([b.get_height() for b in bars], [st[v][method].mean for v in variants])
+            want = [math.fsum(math.fsum(v) / len(v) for v in acc[(var, method)].values()) / len(acc[(var, method)])
+                    for var in variants]
+            np.testing.assert_allclose([b.get_height() for b in bars], want, rtol=1e-12, atol=0)
 
     def test_plot_cli(self):
         out = tempfile.mkdtemp(prefix="tadell-plot-test-")
