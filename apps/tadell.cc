@@ -180,7 +180,23 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("list")) {
       PrintRegistry("domains", tadell::Domains());
       PrintRegistry("base learners", tadell::BaseLearners());
-      PrintRegistry("methods", tadell::Methods());
+      std::printf("methods:\n");
+      for (const auto& e : tadell::Methods().entries()) {
+        const tadell::MethodInfo& m = e.value;
+        std::string traits;
+        auto add = [&traits](bool on, const char* what) {
+          if (on) traits += (traits.empty() ? "" : ", ") + std::string(what);
+        };
+        add(m.theta_init_baseline, "theta_init baseline");
+        add(m.zero_shot, "zero-shot");
+        add(m.uses_descriptors, "descriptors");
+        add(m.tunable(), "tunable");
+        add(m.studied, "studied");
+        add(m.probes_tasks, "probes tasks");
+        add(!m.learning_curve, "no learning curve");
+        std::printf("  %-12s %s%s\n", e.name.c_str(), e.summary.c_str(),
+                    traits.empty() ? "" : (" [" + traits + "]").c_str());
+      }
       std::printf("experiments (in the order a trial runs them):\n");
       for (const auto* e : tadell::ExperimentsInRunOrder())
         std::printf("  %-16s %s\n", e->name.c_str(), e->summary.c_str());

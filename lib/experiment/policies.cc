@@ -3,6 +3,7 @@
 #include <map>
 
 #include "experiment/trial.h"
+#include "learners/learner.h"
 
 namespace tadell {
 
@@ -20,7 +21,7 @@ void RegisterPolicies(ExperimentRegistry& registry) {
     for (const Presentation& p : ctx.stream) latest[p.task] = &p;
     for (const auto& [t, p] : latest) add("train", t, "alpha", p->alpha);
     for (std::size_t m : ctx.curve_methods)
-      if (config.methods[m] != "pg")
+      if (!Methods().Get(config.methods[m]).theta_init_baseline)
         for (int t = 0; t < config.tasks.train; ++t) add("train", t, config.methods[m], ctx.learners[m]->Policy(t));
     for (std::size_t t = 0; t < ctx.lqr_train.size(); ++t) add("train", static_cast<int>(t), "lqr", ctx.lqr_train[t]);
     for (std::size_t m : ctx.zero_shot_methods)

@@ -56,7 +56,7 @@ MethodSets GetMethodSets(const ExperimentConfig& config) {
     if (info.zero_shot) s.zero_shot.push_back(m);
     // Warm starts: every zero-shot method, and pg from theta_init (the
     // baseline every jumpstart is measured against).
-    if (info.zero_shot || config.methods[m] == "pg") s.warm.push_back(m);
+    if (info.zero_shot || info.theta_init_baseline) s.warm.push_back(m);
   }
   return s;
 }

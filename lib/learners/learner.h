@@ -93,6 +93,10 @@ struct MethodInfo {
   bool probes_tasks = false;      // needs LearnerContext::transfer_probe
   bool uses_descriptors = false;  // learns from the descriptor features phi
   bool studied = false;           // may be studied by the appendix studies (studies.methods)
+  // Its every policy is theta_init (pg): the reference of every jumpstart,
+  // so it warm-starts the test tasks from theta_init beside the zero-shot
+  // methods, and has no learned policy to record.
+  bool theta_init_baseline = false;
   std::string options_section;    // the config section of its options; "" = none
   // The k, mu, lambda that `tadell tune` sets; empty for a method that has
   // none (not tunable).

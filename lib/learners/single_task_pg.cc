@@ -9,6 +9,7 @@ void RegisterSingleTaskPg(MethodRegistry& registry) {
   info.make = [](const LearnerContext& c, const MethodOptions&) -> std::unique_ptr<Learner> {
     return std::make_unique<SingleTaskPg>(c);
   };
+  info.theta_init_baseline = true;
   registry.Add("pg", "single-task policy gradient from theta_init (no transfer)", info);
 }
 
