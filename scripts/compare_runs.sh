@@ -4,13 +4,13 @@
 #   scripts/compare_runs.sh BEFORE AFTER
 # BEFORE and AFTER each hold run directories of the same names (e.g. made by
 # running the same configs with the old and the new binary). Skipped: meta.json
-# (times, host, revision), units/ (their format is internal and carries
-# timings) and the seconds columns of runtime.csv (wall times). Exit 1 on any
+# (times, host, revision), units/ and shards/ (their format is internal and
+# carries timings), plots/ and the seconds columns of runtime.csv (wall times). Exit 1 on any
 # difference, missing or extra file.
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: $0 BEFORE AFTER" >&2; exit 2; }
 A=$1; B=$2; bad=0; n=0
-list() { (cd "$1" && find . -type f ! -name meta.json ! -path '*/units/*' ! -path '*/plots/*' | sort); }
+list() { (cd "$1" && find . -type f ! -name meta.json ! -path '*/units/*' ! -path '*/shards/*' ! -path '*/plots/*' | sort); }
 while read -r f; do
   n=$((n + 1))
   if [ ! -f "$B/$f" ]; then echo "missing in $B: $f"; bad=1; continue; fi

@@ -3,7 +3,7 @@
 // trial (experiment/trial.h): it reads the trial's shared context (tasks,
 // stream, learners, zero-shot policies) and appends rows to the trial's
 // tables. Each lives in its own file pair and registers itself in
-// experiment.cc; docs/CONTRIBUTING.md has the steps to add one.
+// experiment.cc; CONTRIBUTING.md has the steps to add one.
 #pragma once
 
 #include <cstdint>

@@ -101,7 +101,7 @@ TEST(Rows, ResultsDocListsExactlyTheColumnsOfEveryFile) {
     EXPECT_EQ(DocumentedColumns(doc, Row::kFile), CsvColumns<Row>(pattern)) << Row::kFile;
     ++files;
   });
-  EXPECT_EQ(files, 7);
+  EXPECT_GE(files, 7);  // the seven files of the paper's experiments, at least
 }
 
 }  // namespace

@@ -31,10 +31,15 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import domains_ref as ref  # noqa: E402
 
 TOL = 1e-9
-DOMAINS = ("sm", "cartpole", "bicycle", "quadrotor")
+# Every domain of the reference (domains_ref.DOMAINS), so a new domain is
+# checked as soon as it has a reference implementation.
+DOMAINS = tuple(ref.DOMAINS)
 # A typical action size per domain: the quadrotor's torques act on inertias
 # of ~5e-3 kg m^2, so an action of 1 would throw it out within a few steps.
 ACTION_SCALE = {"sm": 1.0, "cartpole": 1.0, "bicycle": 0.5, "quadrotor": 0.02}
+_missing = [d for d in DOMAINS if d not in ACTION_SCALE]
+if _missing:
+    sys.exit("check_simulate.py: add a typical action size for %s to ACTION_SCALE" % ", ".join(_missing))
 
 
 class Checker:
