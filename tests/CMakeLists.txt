@@ -8,6 +8,20 @@ target_compile_definitions(tadell_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURC
 add_dependencies(tadell_tests tadell)
 gtest_discover_tests(tadell_tests DISCOVERY_TIMEOUT 60)
 
+# lib/<module>/ includes only headers of the modules it links (lib/CMakeLists.txt).
+get_property(TADELL_LAYERING GLOBAL PROPERTY TADELL_LAYERING)
+string(REPLACE ";" "|" TADELL_LAYERING "${TADELL_LAYERING}")
+add_test(NAME layering
+  COMMAND ${CMAKE_COMMAND} -DLIB_DIR=${CMAKE_SOURCE_DIR}/lib -DLAYERING=${TADELL_LAYERING}
+    -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
+# ... and the check does catch an upward include (tests/layering/lib/core/).
+add_test(NAME layering_catches_upward_include
+  COMMAND ${CMAKE_COMMAND} -DLIB_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/lib -DLAYERING=${TADELL_LAYERING}
+    -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering layering_catches_upward_include PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(layering_catches_upward_include PROPERTIES
+  PASS_REGULAR_EXPRESSION "lib/core/upward.h: #include \"experiment/runner.h\"")
+
 # `tadell simulate` against the independent pure-Python reference of SPEC
 # section 2 (tests/reference/domains_ref.py): every number to 1e-9.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
