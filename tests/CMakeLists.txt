@@ -1,12 +1,44 @@
+# Labels (a test may carry several; README "Tests"):
+#   unit    fast C++ tests and checks, `ctest -L unit` is the inner loop
+#   e2e     runs the tadell binary end to end
+#   python  the check is a Python script; the sanitizer pass of scripts/test.sh
+#           skips these (they compare numbers the Release pass covers)
+#   slow    tens of seconds or more
+#   root    needs root (installs packages, starts daemons)
 find_package(GTest REQUIRED)
 include(GoogleTest)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# C++ tests, two executables split by source file: the e2e ones run the tadell
+# binary or whole runs; every other *_test.cc, new ones included, is unit. A
+# new end-to-end test file is named *_e2e_test.cc (or added to this list).
+# tune_test.cc is here for RunTune.*, which runs whole smoke runs in-process.
+set(TADELL_E2E_TEST_FILES experiment/cli_test.cc experiment/scale_test.cc experiment/tune_test.cc)
 file(GLOB_RECURSE TADELL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-add_executable(tadell_tests ${TADELL_TEST_SOURCES})
-target_link_libraries(tadell_tests PRIVATE tadell_lib GTest::gtest GTest::gtest_main tadell_warnings)
-target_compile_definitions(tadell_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  TADELL_BINARY="$<TARGET_FILE:tadell>")
-add_dependencies(tadell_tests tadell)
-gtest_discover_tests(tadell_tests DISCOVERY_TIMEOUT 60)
+set(TADELL_E2E_TEST_SOURCES)
+foreach(source IN LISTS TADELL_TEST_SOURCES)
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  if(rel MATCHES "_e2e_test\\.cc$" OR rel IN_LIST TADELL_E2E_TEST_FILES)
+    list(APPEND TADELL_E2E_TEST_SOURCES ${source})
+  endif()
+endforeach()
+set(TADELL_UNIT_TEST_SOURCES ${TADELL_TEST_SOURCES})
+if(TADELL_E2E_TEST_SOURCES)
+  list(REMOVE_ITEM TADELL_UNIT_TEST_SOURCES ${TADELL_E2E_TEST_SOURCES})
+endif()
+
+add_executable(tadell_unit_tests ${TADELL_UNIT_TEST_SOURCES})
+target_link_libraries(tadell_unit_tests PRIVATE tadell_lib GTest::gtest GTest::gtest_main tadell_warnings)
+target_compile_definitions(tadell_unit_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(tadell_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)
+
+if(TADELL_E2E_TEST_SOURCES)
+  add_executable(tadell_e2e_tests ${TADELL_E2E_TEST_SOURCES})
+  target_link_libraries(tadell_e2e_tests PRIVATE tadell_lib GTest::gtest GTest::gtest_main tadell_warnings)
+  target_compile_definitions(tadell_e2e_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    TADELL_BINARY="$<TARGET_FILE:tadell>")
+  add_dependencies(tadell_e2e_tests tadell)
+  gtest_discover_tests(tadell_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 180)
+endif()
 
 # lib/<module>/ includes only headers of the modules it links (lib/CMakeLists.txt).
 get_property(TADELL_LAYERING GLOBAL PROPERTY TADELL_LAYERING)
@@ -24,10 +56,9 @@ set_tests_properties(layering_catches_upward_include PROPERTIES
 
 # `tadell simulate` against the independent pure-Python reference of SPEC
 # section 2 (tests/reference/domains_ref.py): every number to 1e-9.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME simulate_reference
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_simulate.py $<TARGET_FILE:tadell>)
-set_tests_properties(simulate_reference PROPERTIES TIMEOUT 120)
+set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 120)
 
 # Saved models re-computed independently (scripts/check_models.py): the bases
 # are the batch closed form, zero-shot codes are LASSO optima, theta = L s.
@@ -35,7 +66,16 @@ add_test(NAME check_models_smoke
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
     '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
     '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run")
-set_tests_properties(check_models_smoke PROPERTIES TIMEOUT 120)
+set_tests_properties(check_models_smoke PROPERTIES LABELS "e2e;python" TIMEOUT 120)
+
+# summary.json re-computed independently (scripts/check_summary.py, pure
+# Python): means, s.e., bootstrap intervals (same streams) and paired tests
+# from curves.csv and zero_shot.csv.
+add_test(NAME check_summary_smoke
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
+    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_summary.py' $d/run")
+set_tests_properties(check_summary_smoke PROPERTIES LABELS "e2e;python" TIMEOUT 120)
 
 # scripts/plot.py draws every figure a smoke run has data for; then, on a
 # directory of two runs (sm and cart-pole), each run's figures and the
@@ -53,38 +93,30 @@ add_test(NAME plot_smoke
     for f in sm/learning sm/feature_subsets cartpole/learning cartpole/policies fig1_learning fig2_runtime \
       fig3a_zero_shot fig3_warm_start fig5_feature_subsets fig6_train_tasks fig7_policies; do \
       test -s $d/multi/plots/$f.png; done")
-set_tests_properties(plot_smoke PROPERTIES TIMEOUT 120)
-
-# summary.json re-computed independently (scripts/check_summary.py, pure
-# Python): means, s.e., bootstrap intervals (same streams) and paired tests
-# from curves.csv and zero_shot.csv.
-add_test(NAME check_summary_smoke
-  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
-    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_summary.py' $d/run")
-set_tests_properties(check_summary_smoke PROPERTIES TIMEOUT 120)
+set_tests_properties(plot_smoke PROPERTIES LABELS "e2e;python;slow" TIMEOUT 120)
 
 # SIGKILL at unit boundaries and at random moments, then --resume: the
 # resumed files equal an uninterrupted run's (issue 7).
 add_test(NAME kill_resume
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale/kill_resume.py $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
-set_tests_properties(kill_resume PROPERTIES TIMEOUT 300)
+set_tests_properties(kill_resume PROPERTIES LABELS "e2e;python;slow" TIMEOUT 300)
 
 # scripts/slurm/submit.sh on a real one-node Slurm cluster started for the
 # test (Debian's slurm-wlm and munge, installed when missing): 2 array shards
 # and the dependent merge job give the same files as a plain run.
 add_test(NAME slurm_array
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
-set_tests_properties(slurm_array PROPERTIES TIMEOUT 600)
+set_tests_properties(slurm_array PROPERTIES LABELS "e2e;root;slow" TIMEOUT 600)
 
 # docs/reproduction.md's claim table is what scripts/claims.py computes from
 # the committed results/paper/, and every figure regenerates from those files.
 add_test(NAME reproduction_claims
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/claims.py ${CMAKE_SOURCE_DIR}/results/paper
     --check ${CMAKE_SOURCE_DIR}/docs/reproduction.md)
+set_tests_properties(reproduction_claims PROPERTIES LABELS python TIMEOUT 120)
 add_test(NAME reproduction_plots
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
     '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' '${CMAKE_SOURCE_DIR}/results/paper' --out $d/plots >/dev/null; \
     for f in fig1_learning fig2_runtime fig3a_zero_shot fig3_warm_start fig4_quadrotor_warm_start \
              fig5_feature_subsets fig6_train_tasks fig7_policies; do test -s $d/plots/$f.png; done")
-set_tests_properties(reproduction_plots PROPERTIES TIMEOUT 300)
+set_tests_properties(reproduction_plots PROPERTIES LABELS "python;slow" TIMEOUT 300)
