@@ -8,6 +8,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# plot.py and the Python unit tests need numpy and matplotlib, which come from
+# Debian's python3-numpy and python3-matplotlib; the pure-stdlib checks run
+# with whichever Python3 CMake finds.
+if(EXISTS /usr/bin/python3)
+  set(TADELL_PLOT_PYTHON_DEFAULT /usr/bin/python3)
+else()
+  set(TADELL_PLOT_PYTHON_DEFAULT ${Python3_EXECUTABLE})
+endif()
+set(TADELL_PLOT_PYTHON ${TADELL_PLOT_PYTHON_DEFAULT} CACHE FILEPATH "Python with numpy and matplotlib")
+
 # C++ tests, two executables split by source file: the e2e ones run the tadell
 # binary or whole runs; every other *_test.cc, new ones included, is unit. A
 # new end-to-end test file is named *_e2e_test.cc (or added to this list).
@@ -54,6 +64,23 @@ set_tests_properties(layering layering_catches_upward_include PROPERTIES LABELS 
 set_tests_properties(layering_catches_upward_include PROPERTIES
   PASS_REGULAR_EXPRESSION "lib/core/upward.h: #include \"experiment/runner.h\"")
 
+# One smoke run (configs/smoke.yaml) shared by the checks below that read a
+# finished run: FIXTURES_REQUIRED smoke makes CTest run it first, once.
+set(TADELL_SMOKE_DIR ${CMAKE_BINARY_DIR}/fixtures/smoke)
+add_test(NAME smoke_run
+  COMMAND bash -c "set -e; rm -rf '${TADELL_SMOKE_DIR}'; \
+    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out '${TADELL_SMOKE_DIR}' --threads 2")
+set_tests_properties(smoke_run PROPERTIES FIXTURES_SETUP smoke LABELS e2e TIMEOUT 120)
+
+# The Python unit tests (tests/python/), given the smoke run in TADELL_SMOKE_DIR.
+# Exit code 5 (newer Pythons: no test ran) counts as skipped.
+add_test(NAME python_unit
+  COMMAND ${TADELL_PLOT_PYTHON} -m unittest discover -s tests/python -t ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_unit PROPERTIES FIXTURES_REQUIRED smoke LABELS "unit;python" TIMEOUT 120
+  ENVIRONMENT "TADELL_SMOKE_DIR=${TADELL_SMOKE_DIR};MPLCONFIGDIR=${CMAKE_BINARY_DIR}/fixtures/mpl"
+  SKIP_RETURN_CODE 5)
+
 # `tadell simulate` against the independent pure-Python reference of SPEC
 # section 2 (tests/reference/domains_ref.py): every number to 1e-9.
 add_test(NAME simulate_reference
@@ -63,37 +90,32 @@ set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 1
 # Saved models re-computed independently (scripts/check_models.py): the bases
 # are the batch closed form, zero-shot codes are LASSO optima, theta = L s.
 add_test(NAME check_models_smoke
-  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
-    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run")
-set_tests_properties(check_models_smoke PROPERTIES LABELS "e2e;python" TIMEOUT 120)
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_models.py ${TADELL_SMOKE_DIR})
+set_tests_properties(check_models_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python" TIMEOUT 120)
 
 # summary.json re-computed independently (scripts/check_summary.py, pure
 # Python): means, s.e., bootstrap intervals (same streams) and paired tests
 # from curves.csv and zero_shot.csv.
 add_test(NAME check_summary_smoke
-  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
-    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_summary.py' $d/run")
-set_tests_properties(check_summary_smoke PROPERTIES LABELS "e2e;python" TIMEOUT 120)
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_summary.py ${TADELL_SMOKE_DIR})
+set_tests_properties(check_summary_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python" TIMEOUT 120)
 
-# scripts/plot.py draws every figure a smoke run has data for; then, on a
+# scripts/plot.py draws every figure the smoke run has data for; then, on a
 # directory of two runs (sm and cart-pole), each run's figures and the
 # paper's combined ones.
 add_test(NAME plot_smoke
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
-    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' $d/run; \
+    '${TADELL_PLOT_PYTHON}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' '${TADELL_SMOKE_DIR}' --out $d/plots; \
     for f in learning warm_start zero_shot runtime feature_subsets train_tasks policies; do \
-      test -s $d/run/plots/$f.png; done; \
-    mkdir $d/multi; ln -s $d/run $d/multi/sm; \
+      test -s $d/plots/$f.png; done; \
+    mkdir $d/multi; ln -s '${TADELL_SMOKE_DIR}' $d/multi/sm; \
     '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' domain.name=cartpole name=smoke_cartpole \
       'experiments=[learning,zero_shot,warm_start,train_tasks,policies]' --out $d/multi/cartpole --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' $d/multi; \
+    '${TADELL_PLOT_PYTHON}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' $d/multi; \
     for f in sm/learning sm/feature_subsets cartpole/learning cartpole/policies fig1_learning fig2_runtime \
       fig3a_zero_shot fig3_warm_start fig5_feature_subsets fig6_train_tasks fig7_policies; do \
       test -s $d/multi/plots/$f.png; done")
-set_tests_properties(plot_smoke PROPERTIES LABELS "e2e;python;slow" TIMEOUT 120)
+set_tests_properties(plot_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python;slow" TIMEOUT 180)
 
 # SIGKILL at unit boundaries and at random moments, then --resume: the
 # resumed files equal an uninterrupted run's (issue 7).
@@ -116,7 +138,7 @@ add_test(NAME reproduction_claims
 set_tests_properties(reproduction_claims PROPERTIES LABELS python TIMEOUT 120)
 add_test(NAME reproduction_plots
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' '${CMAKE_SOURCE_DIR}/results/paper' --out $d/plots >/dev/null; \
+    '${TADELL_PLOT_PYTHON}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' '${CMAKE_SOURCE_DIR}/results/paper' --out $d/plots >/dev/null; \
     for f in fig1_learning fig2_runtime fig3a_zero_shot fig3_warm_start fig4_quadrotor_warm_start \
              fig5_feature_subsets fig6_train_tasks fig7_policies; do test -s $d/plots/$f.png; done")
 set_tests_properties(reproduction_plots PROPERTIES LABELS "python;slow" TIMEOUT 300)
