@@ -72,6 +72,12 @@ add_test(NAME smoke_run
     '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out '${TADELL_SMOKE_DIR}' --threads 2")
 set_tests_properties(smoke_run PROPERTIES FIXTURES_SETUP smoke LABELS e2e TIMEOUT 120)
 
+# The smoke run's summary.json, curves.csv, zero_shot.csv and sessions.csv are
+# byte for byte the ones in tests/golden/ (scripts/regenerate_golden.sh).
+add_test(NAME golden_smoke
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.sh ${CMAKE_CURRENT_SOURCE_DIR}/golden ${TADELL_SMOKE_DIR})
+set_tests_properties(golden_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS e2e TIMEOUT 60)
+
 # The Python unit tests (tests/python/), given the smoke run in TADELL_SMOKE_DIR.
 # Exit code 5 (newer Pythons: no test ran) counts as skipped.
 add_test(NAME python_unit
