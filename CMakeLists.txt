@@ -47,8 +47,8 @@ endif()
 
 add_subdirectory(lib)
 add_subdirectory(apps)
+enable_testing()  # also for bench/'s bench_smoke when the tests are off
 if(TADELL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(TADELL_BUILD_BENCH)
