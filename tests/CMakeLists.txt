@@ -5,6 +5,12 @@
 #           skips these (they compare numbers the Release pass covers)
 #   slow    tens of seconds or more
 #   root    needs root (installs packages, starts daemons)
+# TIMEOUTs leave at least 3x the time measured under ASan + UBSan (3-10x
+# slower than Release) with ctest -j2 on 2 busy cores, so a loaded CI machine
+# does not time out. Measured there: unit tests <= 3 s each, e2e GoogleTests
+# <= 44 s (ScaleTest.SigtermStopsCleanlyAndTheRunResumes), smoke_run 5 s,
+# simulate_reference 35 s, plot_smoke 16 s, kill_resume 97 s, slurm_array 15 s,
+# reproduction_plots 37 s.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -47,7 +53,7 @@ if(TADELL_E2E_TEST_SOURCES)
   target_compile_definitions(tadell_e2e_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     TADELL_BINARY="$<TARGET_FILE:tadell>")
   add_dependencies(tadell_e2e_tests tadell)
-  gtest_discover_tests(tadell_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 180)
+  gtest_discover_tests(tadell_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 240)
 endif()
 
 # lib/<module>/ includes only headers of the modules it links (lib/CMakeLists.txt).
@@ -91,7 +97,7 @@ set_tests_properties(python_unit PROPERTIES FIXTURES_REQUIRED smoke LABELS "unit
 # section 2 (tests/reference/domains_ref.py): every number to 1e-9.
 add_test(NAME simulate_reference
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_simulate.py $<TARGET_FILE:tadell>)
-set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 120)
+set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 300)
 
 # Saved models re-computed independently (scripts/check_models.py): the bases
 # are the batch closed form, zero-shot codes are LASSO optima, theta = L s.
@@ -127,7 +133,7 @@ set_tests_properties(plot_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;p
 # resumed files equal an uninterrupted run's (issue 7).
 add_test(NAME kill_resume
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale/kill_resume.py $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
-set_tests_properties(kill_resume PROPERTIES LABELS "e2e;python;slow" TIMEOUT 300)
+set_tests_properties(kill_resume PROPERTIES LABELS "e2e;python;slow" TIMEOUT 600)
 
 # scripts/slurm/submit.sh on a real one-node Slurm cluster started for the
 # test (Debian's slurm-wlm and munge, installed when missing): 2 array shards
