@@ -1,77 +1,157 @@
+# Labels (a test may carry several; README "Tests"):
+#   unit    fast C++ tests and checks, `ctest -L unit` is the inner loop
+#   e2e     runs the tadell binary end to end
+#   python  the check is a Python script; the sanitizer pass of scripts/test.sh
+#           skips these (they compare numbers the Release pass covers)
+#   slow    tens of seconds or more
+#   root    needs root (installs packages, starts daemons)
+# TIMEOUTs leave at least 3x the time measured under ASan + UBSan (3-10x
+# slower than Release) with ctest -j2 on 2 busy cores, so a loaded CI machine
+# does not time out. Measured there: unit tests <= 3 s each, e2e GoogleTests
+# <= 44 s (ScaleTest.SigtermStopsCleanlyAndTheRunResumes), smoke_run 5 s,
+# simulate_reference 35 s, plot_smoke 16 s, kill_resume 97 s, slurm_array 15 s,
+# reproduction_plots 37 s.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# plot.py and the Python unit tests need numpy and matplotlib, which come from
+# Debian's python3-numpy and python3-matplotlib; the pure-stdlib checks run
+# with whichever Python3 CMake finds.
+if(EXISTS /usr/bin/python3)
+  set(TADELL_PLOT_PYTHON_DEFAULT /usr/bin/python3)
+else()
+  set(TADELL_PLOT_PYTHON_DEFAULT ${Python3_EXECUTABLE})
+endif()
+set(TADELL_PLOT_PYTHON ${TADELL_PLOT_PYTHON_DEFAULT} CACHE FILEPATH "Python with numpy and matplotlib")
+
+# C++ tests, two executables split by source file: the e2e ones run the tadell
+# binary or whole runs; every other *_test.cc, new ones included, is unit. A
+# new end-to-end test file is named *_e2e_test.cc (or added to this list).
+# tune_test.cc is here for RunTune.*, which runs whole smoke runs in-process.
+set(TADELL_E2E_TEST_FILES experiment/cli_test.cc experiment/scale_test.cc experiment/tune_test.cc)
 file(GLOB_RECURSE TADELL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-add_executable(tadell_tests ${TADELL_TEST_SOURCES})
-target_link_libraries(tadell_tests PRIVATE tadell_lib GTest::gtest GTest::gtest_main tadell_warnings)
-target_compile_definitions(tadell_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  TADELL_BINARY="$<TARGET_FILE:tadell>")
-add_dependencies(tadell_tests tadell)
-gtest_discover_tests(tadell_tests DISCOVERY_TIMEOUT 60)
+set(TADELL_E2E_TEST_SOURCES)
+foreach(source IN LISTS TADELL_TEST_SOURCES)
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  if(rel MATCHES "_e2e_test\\.cc$" OR rel IN_LIST TADELL_E2E_TEST_FILES)
+    list(APPEND TADELL_E2E_TEST_SOURCES ${source})
+  endif()
+endforeach()
+set(TADELL_UNIT_TEST_SOURCES ${TADELL_TEST_SOURCES})
+if(TADELL_E2E_TEST_SOURCES)
+  list(REMOVE_ITEM TADELL_UNIT_TEST_SOURCES ${TADELL_E2E_TEST_SOURCES})
+endif()
+
+add_executable(tadell_unit_tests ${TADELL_UNIT_TEST_SOURCES})
+target_link_libraries(tadell_unit_tests PRIVATE tadell_lib GTest::gtest GTest::gtest_main tadell_warnings)
+target_compile_definitions(tadell_unit_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(tadell_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)
+
+if(TADELL_E2E_TEST_SOURCES)
+  add_executable(tadell_e2e_tests ${TADELL_E2E_TEST_SOURCES})
+  target_link_libraries(tadell_e2e_tests PRIVATE tadell_lib GTest::gtest GTest::gtest_main tadell_warnings)
+  target_compile_definitions(tadell_e2e_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    TADELL_BINARY="$<TARGET_FILE:tadell>")
+  add_dependencies(tadell_e2e_tests tadell)
+  gtest_discover_tests(tadell_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 240)
+endif()
+
+# lib/<module>/ includes only headers of the modules it links (lib/CMakeLists.txt).
+get_property(TADELL_LAYERING GLOBAL PROPERTY TADELL_LAYERING)
+string(REPLACE ";" "|" TADELL_LAYERING "${TADELL_LAYERING}")
+add_test(NAME layering
+  COMMAND ${CMAKE_COMMAND} -DLIB_DIR=${CMAKE_SOURCE_DIR}/lib -DLAYERING=${TADELL_LAYERING}
+    -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
+# ... and the check does catch an upward include (tests/layering/lib/core/).
+add_test(NAME layering_catches_upward_include
+  COMMAND ${CMAKE_COMMAND} -DLIB_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/lib -DLAYERING=${TADELL_LAYERING}
+    -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering layering_catches_upward_include PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(layering_catches_upward_include PROPERTIES
+  PASS_REGULAR_EXPRESSION "lib/core/upward.h: #include \"experiment/runner.h\"")
+
+# One smoke run (configs/smoke.yaml) shared by the checks below that read a
+# finished run: FIXTURES_REQUIRED smoke makes CTest run it first, once.
+set(TADELL_SMOKE_DIR ${CMAKE_BINARY_DIR}/fixtures/smoke)
+add_test(NAME smoke_run
+  COMMAND bash -c "set -e; rm -rf '${TADELL_SMOKE_DIR}'; \
+    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out '${TADELL_SMOKE_DIR}' --threads 2")
+set_tests_properties(smoke_run PROPERTIES FIXTURES_SETUP smoke LABELS e2e TIMEOUT 120)
+
+# The smoke run's summary.json, curves.csv, zero_shot.csv and sessions.csv are
+# byte for byte the ones in tests/golden/ (scripts/regenerate_golden.sh).
+add_test(NAME golden_smoke
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.sh ${CMAKE_CURRENT_SOURCE_DIR}/golden ${TADELL_SMOKE_DIR})
+set_tests_properties(golden_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS e2e TIMEOUT 60)
+
+# The Python unit tests (tests/python/), given the smoke run in TADELL_SMOKE_DIR.
+# Exit code 5 (newer Pythons: no test ran) counts as skipped.
+add_test(NAME python_unit
+  COMMAND ${TADELL_PLOT_PYTHON} -m unittest discover -s tests/python -t ${CMAKE_SOURCE_DIR}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_unit PROPERTIES FIXTURES_REQUIRED smoke LABELS "unit;python" TIMEOUT 120
+  ENVIRONMENT "TADELL_SMOKE_DIR=${TADELL_SMOKE_DIR};MPLCONFIGDIR=${CMAKE_BINARY_DIR}/fixtures/mpl"
+  SKIP_RETURN_CODE 5)
 
 # `tadell simulate` against the independent pure-Python reference of SPEC
 # section 2 (tests/reference/domains_ref.py): every number to 1e-9.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME simulate_reference
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_simulate.py $<TARGET_FILE:tadell>)
-set_tests_properties(simulate_reference PROPERTIES TIMEOUT 120)
+set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 300)
 
 # Saved models re-computed independently (scripts/check_models.py): the bases
 # are the batch closed form, zero-shot codes are LASSO optima, theta = L s.
 add_test(NAME check_models_smoke
-  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
-    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run")
-set_tests_properties(check_models_smoke PROPERTIES TIMEOUT 120)
-
-# scripts/plot.py draws every figure a smoke run has data for; then, on a
-# directory of two runs (sm and cart-pole), each run's figures and the
-# paper's combined ones.
-add_test(NAME plot_smoke
-  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
-    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' $d/run; \
-    for f in learning warm_start zero_shot runtime feature_subsets train_tasks policies; do \
-      test -s $d/run/plots/$f.png; done; \
-    mkdir $d/multi; ln -s $d/run $d/multi/sm; \
-    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' domain.name=cartpole name=smoke_cartpole \
-      'experiments=[learning,zero_shot,warm_start,train_tasks,policies]' --out $d/multi/cartpole --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' $d/multi; \
-    for f in sm/learning sm/feature_subsets cartpole/learning cartpole/policies fig1_learning fig2_runtime \
-      fig3a_zero_shot fig3_warm_start fig5_feature_subsets fig6_train_tasks fig7_policies; do \
-      test -s $d/multi/plots/$f.png; done")
-set_tests_properties(plot_smoke PROPERTIES TIMEOUT 120)
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_models.py ${TADELL_SMOKE_DIR})
+set_tests_properties(check_models_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python" TIMEOUT 120)
 
 # summary.json re-computed independently (scripts/check_summary.py, pure
 # Python): means, s.e., bootstrap intervals (same streams), per-trial values
 # and the three lists of paired tests from curves.csv, zero_shot.csv and
 # studies.csv.
 add_test(NAME check_summary_smoke
-  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
-    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out $d/run --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_summary.py' $d/run")
-set_tests_properties(check_summary_smoke PROPERTIES TIMEOUT 120)
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_summary.py ${TADELL_SMOKE_DIR})
+set_tests_properties(check_summary_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python" TIMEOUT 120)
+
+# scripts/plot.py draws every figure the smoke run has data for; then, on a
+# directory of two runs (sm and cart-pole), each run's figures and the
+# paper's combined ones.
+add_test(NAME plot_smoke
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
+    '${TADELL_PLOT_PYTHON}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' '${TADELL_SMOKE_DIR}' --out $d/plots; \
+    for f in learning warm_start zero_shot runtime feature_subsets train_tasks policies; do \
+      test -s $d/plots/$f.png; done; \
+    mkdir $d/multi; ln -s '${TADELL_SMOKE_DIR}' $d/multi/sm; \
+    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' domain.name=cartpole name=smoke_cartpole \
+      'experiments=[learning,zero_shot,warm_start,train_tasks,policies]' --out $d/multi/cartpole --threads 2 2>/dev/null; \
+    '${TADELL_PLOT_PYTHON}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' $d/multi; \
+    for f in sm/learning sm/feature_subsets cartpole/learning cartpole/policies fig1_learning fig2_runtime \
+      fig3a_zero_shot fig3_warm_start fig5_feature_subsets fig6_train_tasks fig7_policies; do \
+      test -s $d/multi/plots/$f.png; done")
+set_tests_properties(plot_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python;slow" TIMEOUT 180)
 
 # SIGKILL at unit boundaries and at random moments, then --resume: the
 # resumed files equal an uninterrupted run's (issue 7).
 add_test(NAME kill_resume
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale/kill_resume.py $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
-set_tests_properties(kill_resume PROPERTIES TIMEOUT 300)
+set_tests_properties(kill_resume PROPERTIES LABELS "e2e;python;slow" TIMEOUT 600)
 
 # scripts/slurm/submit.sh on a real one-node Slurm cluster started for the
 # test (Debian's slurm-wlm and munge, installed when missing): 2 array shards
 # and the dependent merge job give the same files as a plain run.
 add_test(NAME slurm_array
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
-set_tests_properties(slurm_array PROPERTIES TIMEOUT 600)
+set_tests_properties(slurm_array PROPERTIES LABELS "e2e;root;slow" TIMEOUT 600)
 
 # docs/reproduction.md's claim table is what scripts/claims.py computes from
 # the committed results/paper/, and every figure regenerates from those files.
 add_test(NAME reproduction_claims
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/claims.py ${CMAKE_SOURCE_DIR}/results/paper
     --check ${CMAKE_SOURCE_DIR}/docs/reproduction.md)
+set_tests_properties(reproduction_claims PROPERTIES LABELS python TIMEOUT 120)
 add_test(NAME reproduction_plots
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' '${CMAKE_SOURCE_DIR}/results/paper' --out $d/plots >/dev/null; \
+    '${TADELL_PLOT_PYTHON}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' '${CMAKE_SOURCE_DIR}/results/paper' --out $d/plots >/dev/null; \
     for f in fig1_learning fig2_runtime fig3a_zero_shot fig3_warm_start fig4_quadrotor_warm_start \
              fig5_feature_subsets fig6_train_tasks fig7_policies; do test -s $d/plots/$f.png; done")
-set_tests_properties(reproduction_plots PROPERTIES TIMEOUT 300)
+set_tests_properties(reproduction_plots PROPERTIES LABELS "python;slow" TIMEOUT 300)
