@@ -36,7 +36,7 @@ endfunction()
 
 configure_file(core/version.cc.in ${CMAKE_CURRENT_BINARY_DIR}/version.cc @ONLY)
 tadell_module(core
-  LIBS spdlog::spdlog Threads::Threads
+  LIBS spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads
   SOURCES ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 target_compile_definitions(tadell_core PUBLIC EIGEN_MPL2_ONLY
   PRIVATE TADELL_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
