@@ -27,7 +27,8 @@ constexpr int kInputErrorStatus = 2;
 template <class R>
 void PrintRegistry(const std::string& title, const R& registry) {
   std::printf("%s:\n", title.c_str());
-  for (const auto& e : registry.entries()) std::printf("  %-12s %s\n", e.name.c_str(), e.summary.c_str());
+  for (const auto& e : registry.entries())
+    std::printf("  %-12s %s\n", e.name.c_str(), e.summary.c_str());
 }
 
 }  // namespace
@@ -62,15 +63,18 @@ int main(int argc, char** argv) {
                   "results directory of an interrupted run: keep its complete units, run the rest");
 
   std::vector<std::string> merge_dirs;
-  auto* merge = app.add_subcommand("merge", "combine the units of sharded runs into the result files");
-  merge->add_option("dirs", merge_dirs, "run directories holding units/ (the same config)")->required();
+  auto* merge =
+      app.add_subcommand("merge", "combine the units of sharded runs into the result files");
+  merge->add_option("dirs", merge_dirs, "run directories holding units/ (the same config)")
+      ->required();
   merge->add_option("--out", out_dir, "results directory (default: the first DIR)");
 
   auto* units = app.add_subcommand("units", "print the number of units (trials) of a config");
   units->add_option("config", config_file, "experiment YAML file")->required();
   units->add_option("overrides", overrides, "key.path=value overrides");
 
-  auto* tune = app.add_subcommand("tune", "grid over k, mu, lambda on the tuning tasks (docs/tuning.md)");
+  auto* tune =
+      app.add_subcommand("tune", "grid over k, mu, lambda on the tuning tasks (docs/tuning.md)");
   tune->add_option("config", config_file, "experiment YAML file")->required();
   tune->add_option("overrides", overrides, "key.path=value overrides (e.g. 'tune.k=[1,2]')");
   tune->add_option("--out", out_dir, "tuning directory (default results/<name>-tune/)");
@@ -88,11 +92,14 @@ int main(int argc, char** argv) {
   simulate->add_option("--domain", sim.domain, "domain name")->required();
   simulate->add_option("--task", sim.task, "task parameters, name=value,...")->required();
   simulate->add_option("--x0", sim.x0, "start state, comma-separated")->required();
-  auto* theta_opt = simulate->add_option("--theta", sim.theta, "policy gains, action-major, comma-separated");
-  auto* actions_opt = simulate->add_option("--actions", sim.actions_file, "file of actions, one row per step");
+  auto* theta_opt =
+      simulate->add_option("--theta", sim.theta, "policy gains, action-major, comma-separated");
+  auto* actions_opt =
+      simulate->add_option("--actions", sim.actions_file, "file of actions, one row per step");
   theta_opt->excludes(actions_opt);
   simulate->add_option("--sigma", sim.sigma, "policy noise std (default 0: deterministic)");
-  simulate->add_option("--steps", sim.steps, "steps (default 100 with --theta, all rows with --actions)");
+  simulate->add_option("--steps", sim.steps,
+                       "steps (default 100 with --theta, all rows with --actions)");
   simulate->add_option("--seed", sim.seed, "seed of the policy noise");
   simulate->add_option("--action-cost", sim.action_cost, "c_u of the reward (default 0.1)");
   simulate->add_option("--fail-reward", sim.fail_reward, "r_fail (default -10)");
@@ -106,7 +113,8 @@ int main(int argc, char** argv) {
   try {
     if (show_version) {
       std::printf("tadell %s (git %s, %s build, %s)\n", tadell::Version().c_str(),
-                  tadell::GitRevision().c_str(), tadell::BuildType().c_str(), tadell::Compiler().c_str());
+                  tadell::GitRevision().c_str(), tadell::BuildType().c_str(),
+                  tadell::Compiler().c_str());
       return 0;
     }
     if (*run) {
@@ -115,8 +123,9 @@ int main(int argc, char** argv) {
       options.out_dir = out_dir.empty() ? "results/" + config.name : out_dir;
       if (!resume_dir.empty()) {
         if (!out_dir.empty() && out_dir != resume_dir)
-          throw tadell::InputError("--resume DIR and --out name different directories (" + resume_dir +
-                                   ", " + out_dir + "); --resume is the output directory");
+          throw tadell::InputError("--resume DIR and --out name different directories (" +
+                                   resume_dir + ", " + out_dir +
+                                   "); --resume is the output directory");
         options.out_dir = resume_dir;
         options.resume = true;
       }
@@ -128,17 +137,19 @@ int main(int argc, char** argv) {
           options.shard_index = std::stoi(shard.substr(0, slash), &end_i);
           options.shard_count = std::stoi(shard.substr(slash + 1), &end_n);
         } catch (const std::exception&) {
-          throw tadell::InputError("--shard '" + shard + "': expected I/N with whole numbers, e.g. 0/4");
+          throw tadell::InputError("--shard '" + shard +
+                                   "': expected I/N with whole numbers, e.g. 0/4");
         }
         if (end_i != slash || end_n != shard.size() - slash - 1 || options.shard_count < 1 ||
             options.shard_index < 0 || options.shard_index >= options.shard_count)
-          throw tadell::InputError("--shard '" + shard + "': expected I/N with 0 <= I < N, e.g. 0/4");
+          throw tadell::InputError("--shard '" + shard +
+                                   "': expected I/N with 0 <= I < N, e.g. 0/4");
       }
       options.threads = threads;
       options.command_line = command_line;
       spdlog::info("running {} ({} trials, domain {}{}) into {}", config.name, config.trials,
-                   config.domain.name,
-                   options.shard_count > 1 ? ", shard " + shard : std::string(), options.out_dir);
+                   config.domain.name, options.shard_count > 1 ? ", shard " + shard : std::string(),
+                   options.out_dir);
       tadell::InstallInterruptHandlers();
       tadell::RunExperiment(config, options);
       if (options.shard_count > 1)
@@ -209,7 +220,8 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   } catch (const tadell::Interrupted& e) {
-    std::fprintf(stderr, "tadell: %s; the finished units are kept: rerun with --resume\n", e.what());
+    std::fprintf(stderr, "tadell: %s; the finished units are kept: rerun with --resume\n",
+                 e.what());
     return 128 + e.signal_number();
   } catch (const tadell::InputError& e) {
     std::fprintf(stderr, "tadell: error: %s\n", e.what());

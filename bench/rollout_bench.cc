@@ -14,12 +14,12 @@
 // their full horizon instead of failing early: a failed episode skips its
 // remaining steps and would flatter the steps/s figure. The counter fail_frac
 // reports the fraction of episodes that failed anyway.
-#include <benchmark/benchmark.h>
-
-#include <Eigen/Dense>
 #include <cstdint>
 #include <map>
 #include <string>
+
+#include <Eigen/Dense>
+#include <benchmark/benchmark.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/rng.h"

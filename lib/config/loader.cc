@@ -148,8 +148,9 @@ void Reader::CheckUnknownKeys() {
     std::string msg = "unknown key '" + path + "'";
     const std::string near = ClosestMatch(key, visited_);
     if (!near.empty()) msg += " (did you mean '" + internal::Join(prefix_, near) + "'?)";
-    msg += "; allowed " + (prefix_.empty() ? std::string("top-level keys") : "keys in '" + prefix_ + "'") +
-           ": " + allowed;
+    msg += "; allowed " +
+           (prefix_.empty() ? std::string("top-level keys") : "keys in '" + prefix_ + "'") + ": " +
+           allowed;
     ctx_.Error(path, msg);
   }
 }
@@ -214,12 +215,14 @@ void Reader::operator()(const char* key, std::vector<std::vector<double>>& value
     double lo = 0, hi = 0;
     if (!row.IsSequence() || row.size() != 2 || !row[0].IsScalar() || !row[1].IsScalar() ||
         !internal::ParseScalar(row[0], &lo) || !internal::ParseScalar(row[1], &hi)) {
-      ctx_.Error(path, expected + "; entry " + std::to_string(i) + " is " + internal::Describe(row));
+      ctx_.Error(path,
+                 expected + "; entry " + std::to_string(i) + " is " + internal::Describe(row));
       return;
     }
     if (!(lo <= hi) || !range.Contains(lo) || !range.Contains(hi)) {
       ctx_.Error(path, expected + " with lo <= hi, each " + range.Describe() + "; entry " +
-                           std::to_string(i) + " is [" + row[0].Scalar() + ", " + row[1].Scalar() + "]");
+                           std::to_string(i) + " is [" + row[0].Scalar() + ", " + row[1].Scalar() +
+                           "]");
       return;
     }
     parsed.push_back({lo, hi});
@@ -268,7 +271,8 @@ void Reader::operator()(const char* key, std::vector<std::string>& value, const 
     }
     const std::string name = child[i].Scalar();
     if (!one_of.Contains(name)) {
-      std::string msg = "'" + path + "' entry '" + name + "' is unknown; allowed: " + one_of.Describe();
+      std::string msg =
+          "'" + path + "' entry '" + name + "' is unknown; allowed: " + one_of.Describe();
       const std::string near = ClosestMatch(name, allowed.values);
       if (!near.empty()) msg += " (did you mean '" + near + "'?)";
       ctx_.Error(path, msg);
@@ -301,7 +305,8 @@ YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& ove
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) {
-    ctx.ErrorAtMark(root.Mark(), "a config must be a mapping of keys, got " + internal::Describe(root));
+    ctx.ErrorAtMark(root.Mark(),
+                    "a config must be a mapping of keys, got " + internal::Describe(root));
     return root;
   }
   for (const std::string& text : overrides) {
@@ -328,7 +333,8 @@ YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& ove
     bool ok = true;
     while (true) {
       const auto dot = path.find('.', start);
-      const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      const std::string part =
+          path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
       if (part.empty()) {
         ctx.Error(path, "override '" + text + "' has an empty key");
         ok = false;

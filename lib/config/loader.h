@@ -65,12 +65,18 @@ bool ParseScalar(const YAML::Node& n, std::string* out);
 
 template <class T>
 constexpr const char* TypeName() {
-  if constexpr (std::is_same_v<T, bool>) return "true or false";
-  else if constexpr (std::is_same_v<T, int>) return "an integer";
-  else if constexpr (std::is_same_v<T, std::uint64_t>) return "a non-negative integer";
-  else if constexpr (std::is_same_v<T, double>) return "a number";
-  else if constexpr (std::is_same_v<T, std::string>) return "a string";
-  else return "a value";
+  if constexpr (std::is_same_v<T, bool>)
+    return "true or false";
+  else if constexpr (std::is_same_v<T, int>)
+    return "an integer";
+  else if constexpr (std::is_same_v<T, std::uint64_t>)
+    return "a non-negative integer";
+  else if constexpr (std::is_same_v<T, double>)
+    return "a number";
+  else if constexpr (std::is_same_v<T, std::string>)
+    return "a string";
+  else
+    return "a value";
 }
 
 inline std::string Join(const std::string& prefix, const std::string& key) {
@@ -88,7 +94,8 @@ class Reader {
   template <Visitable T>
   static void Read(const YAML::Node& node, const std::string& prefix, Context& ctx, T& value) {
     if (node && !node.IsNull() && !node.IsMap()) {
-      ctx.Error(prefix, "'" + prefix + "' must be a mapping of keys, got " + internal::Describe(node));
+      ctx.Error(prefix,
+                "'" + prefix + "' must be a mapping of keys, got " + internal::Describe(node));
       return;
     }
     Reader r(node, prefix, ctx);
@@ -106,8 +113,8 @@ class Reader {
 
   // A scalar with a numeric range.
   template <class T>
-    requires(std::is_arithmetic_v<T>)
-  void operator()(const char* key, T& value, const char* /*doc*/, const Range& range) {
+  requires(std::is_arithmetic_v<T>) void operator()(const char* key, T& value, const char* /*doc*/,
+                                                    const Range& range) {
     const YAML::Node child = Child(key);
     if (!child) return;
     const std::string path = internal::Join(prefix_, key);

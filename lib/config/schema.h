@@ -54,7 +54,9 @@ struct Range {
 
 inline Range Positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
 inline Range NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
-inline Range AtLeast(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
+inline Range AtLeast(double lo) {
+  return {lo, std::numeric_limits<double>::infinity(), false, false};
+}
 inline Range Between(double lo, double hi) { return {lo, hi, false, false}; }
 inline Range AnyNumber() { return {}; }
 
@@ -89,6 +91,8 @@ struct AutoNumber {
 
 // An options struct: anything with a Visit(visitor) member template.
 template <class T>
-concept Visitable = requires(T t, int& v) { t.Visit(v); };
+concept Visitable = requires(T t, int& v) {
+  t.Visit(v);
+};
 
 }  // namespace tadell::config

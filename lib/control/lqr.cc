@@ -104,8 +104,8 @@ DareSolution SolveDare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const
     g = Symmetrized(g + a * w_g * a.transpose());
     a = (a * w_a).eval();
     TADELL_CHECK_MSG(h_next.allFinite() && g.allFinite() && a.allFinite(),
-                     "SolveDare: the doubling diverged after " << it
-                         << " steps; is (A, B) stabilisable and (A, Q) detectable?");
+                     "SolveDare: the doubling diverged after "
+                         << it << " steps; is (A, B) stabilisable and (A, Q) detectable?");
     const double change = MaxAbs(h_next - h);
     h = std::move(h_next);
     if (change <= options.tolerance * std::max(1.0, MaxAbs(h))) {

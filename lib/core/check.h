@@ -31,29 +31,29 @@ namespace internal {
 
 }  // namespace tadell
 
-#define TADELL_CHECK(cond)                                                  \
-  do {                                                                      \
+#define TADELL_CHECK(cond)                                                   \
+  do {                                                                       \
     if (!(cond)) ::tadell::internal::CheckFailed(__FILE__, __LINE__, #cond); \
   } while (0)
 
-#define TADELL_CHECK_MSG(cond, msg)                                     \
-  do {                                                                  \
-    if (!(cond)) {                                                      \
-      std::ostringstream tadell_check_os_;                              \
-      tadell_check_os_ << #cond << " (" << msg << ")";                  \
+#define TADELL_CHECK_MSG(cond, msg)                                                \
+  do {                                                                             \
+    if (!(cond)) {                                                                 \
+      std::ostringstream tadell_check_os_;                                         \
+      tadell_check_os_ << #cond << " (" << msg << ")";                             \
       ::tadell::internal::CheckFailed(__FILE__, __LINE__, tadell_check_os_.str()); \
-    }                                                                   \
+    }                                                                              \
   } while (0)
 
-#define TADELL_CHECK_OP(a, op, b)                                              \
-  do {                                                                         \
-    const auto& tadell_a_ = (a);                                               \
-    const auto& tadell_b_ = (b);                                               \
-    if (!(tadell_a_ op tadell_b_)) {                                           \
-      std::ostringstream tadell_check_os_;                                     \
+#define TADELL_CHECK_OP(a, op, b)                                                            \
+  do {                                                                                       \
+    const auto& tadell_a_ = (a);                                                             \
+    const auto& tadell_b_ = (b);                                                             \
+    if (!(tadell_a_ op tadell_b_)) {                                                         \
+      std::ostringstream tadell_check_os_;                                                   \
       tadell_check_os_ << #a " " #op " " #b " (" << tadell_a_ << " vs " << tadell_b_ << ")"; \
-      ::tadell::internal::CheckFailed(__FILE__, __LINE__, tadell_check_os_.str()); \
-    }                                                                          \
+      ::tadell::internal::CheckFailed(__FILE__, __LINE__, tadell_check_os_.str());           \
+    }                                                                                        \
   } while (0)
 
 #define TADELL_CHECK_EQ(a, b) TADELL_CHECK_OP(a, ==, b)

@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 void WriteFileAtomic(const fs::path& path, std::string_view content) {
   const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
   auto fail = [&](const std::string& what) {
-    const std::string msg = "cannot write " + path.string() + ": " + what + ": " + std::strerror(errno);
+    const std::string msg =
+        "cannot write " + path.string() + ": " + what + ": " + std::strerror(errno);
     ::unlink(tmp.c_str());
     throw std::runtime_error(msg);
   };

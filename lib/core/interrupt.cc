@@ -17,7 +17,8 @@ extern "C" void OnSignal(int signal_number) { g_signal.store(signal_number); }
 }  // namespace
 
 Interrupted::Interrupted(int signal_number)
-    : std::runtime_error(std::string("interrupted by ") + (::strsignal(signal_number) ? ::strsignal(signal_number) : "a signal")),
+    : std::runtime_error(std::string("interrupted by ") +
+                         (::strsignal(signal_number) ? ::strsignal(signal_number) : "a signal")),
       signal_(signal_number) {}
 
 void InstallInterruptHandlers() {

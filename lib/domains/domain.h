@@ -38,11 +38,11 @@ struct DomainSpec {
   std::string summary;
   std::vector<std::string> state_names;
   std::vector<std::string> action_names;
-  std::vector<ParamRange> params;  // the task descriptor, in this order
-  std::vector<Interval> start_box; // per state coordinate
+  std::vector<ParamRange> params;   // the task descriptor, in this order
+  std::vector<Interval> start_box;  // per state coordinate
   double dt = 0;
-  std::string failure;             // human-readable failure rule
-  std::string base_learner;        // the paper's choice (eNAC / REINFORCE)
+  std::string failure;       // human-readable failure rule
+  std::string base_learner;  // the paper's choice (eNAC / REINFORCE)
 
   int state_dim() const { return static_cast<int>(state_names.size()); }
   int action_dim() const { return static_cast<int>(action_names.size()); }
@@ -65,9 +65,9 @@ struct RewardOptions {
 
 struct RolloutOptions {
   int horizon = 100;
-  double sigma = 0.5;        // policy noise std (SPEC 1: fixed, not learned)
-  double gamma = 0.99;       // discount inside the estimators (SPEC 3)
-  double start_noise = 0.01; // episodes start at x0 + N(0, start_noise^2 I)
+  double sigma = 0.5;         // policy noise std (SPEC 1: fixed, not learned)
+  double gamma = 0.99;        // discount inside the estimators (SPEC 3)
+  double start_noise = 0.01;  // episodes start at x0 + N(0, start_noise^2 I)
   RewardOptions reward;
   // When non-empty, every episode starts uniformly in this box instead of
   // at x0 + noise (the "whole-box" switch of SPEC section 2).
@@ -87,7 +87,7 @@ struct RolloutBatch {
   // action: the data of the Hessian Gamma (SPEC section 3).
   Eigen::MatrixXd weighted_xx;
   int horizon = 0;
-  long failures = 0;            // episodes that failed
+  long failures = 0;  // episodes that failed
 
   int size() const { return static_cast<int>(reward_sum.size()); }
   // The learning-curve statistic: mean over episodes of (1/H) sum_h r_h.

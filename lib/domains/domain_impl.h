@@ -141,9 +141,8 @@ class DomainImpl final : public Domain {
       auto tail = [&](int h, const State&, double r) {
         const int remaining = o.horizon - h;
         // sum_{i<remaining} gamma^i = (1 - gamma^remaining) / (1 - gamma)
-        const double geometric = o.gamma == 1.0
-                                     ? remaining
-                                     : (1.0 - std::pow(o.gamma, remaining)) / (1.0 - o.gamma);
+        const double geometric =
+            o.gamma == 1.0 ? remaining : (1.0 - std::pow(o.gamma, remaining)) / (1.0 - o.gamma);
         disc += discount * geometric * r;
         sum += remaining * r;
         ++out->failures;

@@ -32,11 +32,11 @@ struct Quadrotor {
   static constexpr int kActionDim = 3;  // (u_roll, u_pitch, u_yaw)
   static constexpr double kDt = 0.01;
   static constexpr double kGravity = 9.81;
-  static constexpr double kMass = 0.65;              // kg
-  static constexpr double kThrustFactor = 3.13e-5;   // b_t
-  static constexpr double kDragFactor = 7.5e-7;      // d_t
-  static constexpr double kRotorInertia = 6.5e-5;    // Jr
-  static constexpr double kHoverThrust = kMass * kGravity;  // U1
+  static constexpr double kMass = 0.65;                        // kg
+  static constexpr double kThrustFactor = 3.13e-5;             // b_t
+  static constexpr double kDragFactor = 7.5e-7;                // d_t
+  static constexpr double kRotorInertia = 6.5e-5;              // Jr
+  static constexpr double kHoverThrust = kMass * kGravity;     // U1
   static constexpr double kAngleBound = std::numbers::pi / 2;  // |roll|, |pitch| > pi/2 fail
 
   struct Params {
@@ -80,8 +80,8 @@ struct Quadrotor {
     dx[2] = yawd;
     dx[3] = pitchd * yawd * (p.Iyy - p.Izz) / p.Ixx - (p.Jr / p.Ixx) * pitchd * wr +
             (p.l / p.Ixx) * u[0];
-    dx[4] = rolld * yawd * (p.Izz - p.Ixx) / p.Iyy + (p.Jr / p.Iyy) * rolld * wr +
-            (p.l / p.Iyy) * u[1];
+    dx[4] =
+        rolld * yawd * (p.Izz - p.Ixx) / p.Iyy + (p.Jr / p.Iyy) * rolld * wr + (p.l / p.Iyy) * u[1];
     dx[5] = rolld * pitchd * (p.Ixx - p.Iyy) / p.Izz + u[2] / p.Izz;
     return dx;
   }

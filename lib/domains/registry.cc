@@ -30,7 +30,8 @@ Task SampleTask(const DomainSpec& spec, const std::vector<Interval>& start_box, 
   Task t;
   for (const auto& p : spec.params) t.params.push_back(rng.Uniform(p.lo, p.hi));
   t.x0.resize(spec.state_dim());
-  for (int i = 0; i < spec.state_dim(); ++i) t.x0[i] = rng.Uniform(start_box[i].lo, start_box[i].hi);
+  for (int i = 0; i < spec.state_dim(); ++i)
+    t.x0[i] = rng.Uniform(start_box[i].lo, start_box[i].hi);
   return t;
 }
 

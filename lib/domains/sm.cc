@@ -10,7 +10,8 @@ DomainSpec SpringMassDamper::Spec() {
   s.summary = "spring-mass-damper: pdot = v, vdot = (F - k p - d v) / m";
   s.state_names = {"p", "v"};
   s.action_names = {"F"};
-  s.params = {{"m", 0.5, 5.0, "mass"}, {"d", 0.01, 0.2, "damping"}, {"k", 1.0, 10.0, "spring constant"}};
+  s.params = {
+      {"m", 0.5, 5.0, "mass"}, {"d", 0.01, 0.2, "damping"}, {"k", 1.0, 10.0, "spring constant"}};
   s.start_box = {{0.0, 2.0}, {0.0, 2.0}};
   s.dt = kDt;
   s.failure = "|p| > 20";

@@ -18,11 +18,11 @@ namespace tadell {
 
 struct DomainOptions {
   std::string name = "sm";
-  int horizon = 100;            // steps per episode (H)
-  double action_cost = 0.1;     // c_u in r = -||x'|| - c_u ||a||
-  double fail_reward = -10.0;   // r_fail, for the failing step and every later one
+  int horizon = 100;               // steps per episode (H)
+  double action_cost = 0.1;        // c_u in r = -||x'|| - c_u ||a||
+  double fail_reward = -10.0;      // r_fail, for the failing step and every later one
   std::string start = "per_task";  // per_task: x0 + noise; box: a fresh draw from the box
-  double start_noise = 0.01;    // std of the per-episode perturbation of x0
+  double start_noise = 0.01;       // std of the per-episode perturbation of x0
   std::vector<std::vector<double>> start_box;  // [[lo, hi], ...]; [] = the domain's box
 
   template <class V>
@@ -34,7 +34,8 @@ struct DomainOptions {
       config::AnyNumber());
     v("start", start, "per_task: episodes start at the task's x0 plus noise; box: fresh draw",
       config::OneOf{{"per_task", "box"}});
-    v("start_noise", start_noise, "std of the per-episode perturbation of x0", config::NonNegative());
+    v("start_noise", start_noise, "std of the per-episode perturbation of x0",
+      config::NonNegative());
     v("start_box", start_box, "start-state box [[lo, hi], ...] per state; [] = the domain's",
       config::AnyNumber());
   }
@@ -87,7 +88,7 @@ struct RuntimeOptions {
 // and train_tasks).
 struct StudyOptions {
   std::vector<std::string> methods = {"tadell", "tademtl"};  // learners studied
-  std::vector<double> train_tasks = {10, 20, 30, 40};         // n of the train_tasks study
+  std::vector<double> train_tasks = {10, 20, 30, 40};        // n of the train_tasks study
 
   template <class V>
   void Visit(V& v) {
@@ -113,7 +114,7 @@ struct ExperimentConfig {
   RuntimeOptions runtime;
   DescriptorOptions descriptor;
   MethodOptions method_options;  // visited as the top-level sections pg_ella:, tadell:
-  TuneOptions tune;  // the grid of `tadell tune` (experiment/tune_options.h)
+  TuneOptions tune;              // the grid of `tadell tune` (experiment/tune_options.h)
   bool lqr = true;  // evaluate the model-based LQR reference (SPEC section 7) as method lqr
   StudyOptions studies;
   std::vector<std::string> methods = {"pg"};

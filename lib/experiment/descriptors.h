@@ -36,7 +36,7 @@ class DescriptorMap {
   int dim() const { return static_cast<int>(index_.size()); }
 
  private:
-  std::vector<int> index_;          // parameter index of each feature
+  std::vector<int> index_;  // parameter index of each feature
   std::vector<double> offset_, scale_;
 };
 

@@ -14,21 +14,28 @@ void RegisterPolicies(ExperimentRegistry& registry) {
   e.files = {PolicyRow::kFile};
   e.run = [](TrialContext& ctx, Tables& out) {
     const ExperimentConfig& config = ctx.config;
-    auto add = [&](const std::string& split, int t, const std::string& method, const Eigen::VectorXd& th) {
-      out.policies.push_back({ctx.trial, split, t, method, std::vector<double>(th.data(), th.data() + th.size())});
+    auto add = [&](const std::string& split, int t, const std::string& method,
+                   const Eigen::VectorXd& th) {
+      out.policies.push_back(
+          {ctx.trial, split, t, method, std::vector<double>(th.data(), th.data() + th.size())});
     };
     std::map<int, const Presentation*> latest;
     for (const Presentation& p : ctx.stream) latest[p.task] = &p;
     for (const auto& [t, p] : latest) add("train", t, "alpha", p->alpha);
     for (std::size_t m : ctx.curve_methods)
       if (!Methods().Get(config.methods[m]).theta_init_baseline)
-        for (int t = 0; t < config.tasks.train; ++t) add("train", t, config.methods[m], ctx.learners[m]->Policy(t));
-    for (std::size_t t = 0; t < ctx.lqr_train.size(); ++t) add("train", static_cast<int>(t), "lqr", ctx.lqr_train[t]);
+        for (int t = 0; t < config.tasks.train; ++t)
+          add("train", t, config.methods[m], ctx.learners[m]->Policy(t));
+    for (std::size_t t = 0; t < ctx.lqr_train.size(); ++t)
+      add("train", static_cast<int>(t), "lqr", ctx.lqr_train[t]);
     for (std::size_t m : ctx.zero_shot_methods)
-      for (int t = 0; t < config.tasks.test; ++t) add("test", t, config.methods[m], ctx.zero_shot[m][t].theta);
-    for (std::size_t t = 0; t < ctx.lqr_test.size(); ++t) add("test", static_cast<int>(t), "lqr", ctx.lqr_test[t]);
+      for (int t = 0; t < config.tasks.test; ++t)
+        add("test", t, config.methods[m], ctx.zero_shot[m][t].theta);
+    for (std::size_t t = 0; t < ctx.lqr_test.size(); ++t)
+      add("test", static_cast<int>(t), "lqr", ctx.lqr_test[t]);
   };
-  registry.Add("policies", "every learned policy, for the scatter of its first two parameters (Figure 7)", e);
+  registry.Add("policies",
+               "every learned policy, for the scatter of its first two parameters (Figure 7)", e);
 }
 
 }  // namespace tadell

@@ -21,7 +21,8 @@ std::uint64_t U(int v) { return static_cast<std::uint64_t>(v); }
 }  // namespace
 
 std::uint64_t LearnerSeed(std::uint64_t seed, int trial, const std::string& method) {
-  return Rng::ForStream(seed, {static_cast<std::uint64_t>(trial), StreamLabel("method"), StreamLabel(method)})
+  return Rng::ForStream(
+             seed, {static_cast<std::uint64_t>(trial), StreamLabel("method"), StreamLabel(method)})
       .NextU64();
 }
 
@@ -31,7 +32,8 @@ TrialTasks SampleTrialTasks(const ExperimentConfig& config, int trial) {
   TrialTasks tasks;
   auto draw = [&](Split split, int first, int count, std::vector<Task>& out) {
     for (int i = first; i < first + count; ++i) {
-      Rng rng = Rng::ForStream(config.seed, {U(trial), kTaskLabel, U(static_cast<int>(split)), U(i)});
+      Rng rng =
+          Rng::ForStream(config.seed, {U(trial), kTaskLabel, U(static_cast<int>(split)), U(i)});
       out.push_back(SampleTask(spec, box, rng));
     }
   };
@@ -74,7 +76,8 @@ std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
   const Eigen::VectorXd theta_init = config.pg.ThetaInit(domain.spec().policy_dim());
   std::vector<Presentation> stream(schedule.size());
   std::vector<std::vector<int>> by_task(train.size());
-  for (std::size_t p = 0; p < schedule.size(); ++p) by_task[schedule[p]].push_back(static_cast<int>(p));
+  for (std::size_t p = 0; p < schedule.size(); ++p)
+    by_task[schedule[p]].push_back(static_cast<int>(p));
 
   ParallelFor(train.size(), threads, [&](std::size_t t) {
     const PolicyGradient pg(domain, train[t], config.pg, rollout);
@@ -101,8 +104,8 @@ std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
 }
 
 std::vector<double> PgCurve(const ExperimentConfig& config, int trial, CurvePhase phase,
-                            int task_index, const Task& task, Eigen::VectorXd theta,
-                            int iterations, const std::function<void(std::uint64_t)>& progress) {
+                            int task_index, const Task& task, Eigen::VectorXd theta, int iterations,
+                            const std::function<void(std::uint64_t)>& progress) {
   const Domain& domain = GetDomain(config.domain.name);
   const PolicyGradient pg(domain, task, config.pg, config.Rollout());
   const bool learning = phase == CurvePhase::kLearning;

@@ -55,11 +55,11 @@ std::vector<int> LifelongSchedule(std::uint64_t seed, int trial, int n);
 // One presentation of the lifelong stream (step 3).
 struct Presentation {
   int task = 0;
-  int visit = 0;                 // 0 on the task's first presentation
-  Eigen::VectorXd alpha;         // alpha(t) after the session
-  Eigen::MatrixXd gamma;         // Gamma(t) at that alpha
-  double reward_first = 0;       // mean per-step reward of the session's first batch
-  double reward_last = 0;        // ... and of its last batch
+  int visit = 0;            // 0 on the task's first presentation
+  Eigen::VectorXd alpha;    // alpha(t) after the session
+  Eigen::MatrixXd gamma;    // Gamma(t) at that alpha
+  double reward_first = 0;  // mean per-step reward of the session's first batch
+  double reward_last = 0;   // ... and of its last batch
 };
 
 // Step 3: runs every session of a trial. Sessions of different tasks are
@@ -81,8 +81,8 @@ enum class CurvePhase { kLearning, kWarmStart };
 // iteration between measurements. Streams: {trial, "<phase>", task, i} for
 // the PG batch, {trial, "<phase>-eval", task, i} for the measurement.
 std::vector<double> PgCurve(const ExperimentConfig& config, int trial, CurvePhase phase,
-                            int task_index, const Task& task, Eigen::VectorXd theta,
-                            int iterations, const std::function<void(std::uint64_t)>& progress);
+                            int task_index, const Task& task, Eigen::VectorXd theta, int iterations,
+                            const std::function<void(std::uint64_t)>& progress);
 
 // A transferability probe (Sinapov et al.): `iterations` PG iterations on
 // training task `task_index` from theta; returns the mean of the batches'

@@ -41,7 +41,9 @@ std::vector<CurveSet> CurveSets(const std::vector<CurveRow>& rows, int trials) {
   std::map<std::pair<std::string, std::string>, std::size_t> index;
   for (const CurveRow& row : rows) {
     auto [it, added] = index.emplace(std::make_pair(row.phase, row.method), sets.size());
-    if (added) sets.push_back({row.phase, row.method, std::vector<std::vector<std::vector<double>>>(trials)});
+    if (added)
+      sets.push_back(
+          {row.phase, row.method, std::vector<std::vector<std::vector<double>>>(trials)});
     auto& trial = sets[it->second].values.at(static_cast<std::size_t>(row.trial));
     if (trial.size() <= static_cast<std::size_t>(row.task)) trial.resize(row.task + 1);
     auto& task = trial[row.task];
@@ -51,9 +53,10 @@ std::vector<CurveSet> CurveSets(const std::vector<CurveRow>& rows, int trials) {
   return sets;
 }
 
-nlohmann::json PairedComparisonJson(const std::string& phase, const std::string& statistic, nlohmann::json iteration,
-                              const std::string& a, const std::string& b, const std::map<int, double>& va,
-                              const std::map<int, double>& vb, std::uint64_t seed) {
+nlohmann::json PairedComparisonJson(const std::string& phase, const std::string& statistic,
+                                    nlohmann::json iteration, const std::string& a,
+                                    const std::string& b, const std::map<int, double>& va,
+                                    const std::map<int, double>& vb, std::uint64_t seed) {
   std::vector<double> xa, xb;
   for (const auto& [trial, x] : va) {
     const auto it = vb.find(trial);
@@ -61,8 +64,8 @@ nlohmann::json PairedComparisonJson(const std::string& phase, const std::string&
     xa.push_back(x);
     xb.push_back(it->second);
   }
-  Rng rng = Rng::ForStream(seed, {StreamLabel("sign_flip"), StreamLabel(phase), StreamLabel(statistic),
-                                  StreamLabel(a), StreamLabel(b)});
+  Rng rng = Rng::ForStream(seed, {StreamLabel("sign_flip"), StreamLabel(phase),
+                                  StreamLabel(statistic), StreamLabel(a), StreamLabel(b)});
   const PairedTest p = PairedCompare(xa, xb, rng);
   return {{"phase", phase},
           {"statistic", statistic},
@@ -81,14 +84,14 @@ nlohmann::json PairedComparisonJson(const std::string& phase, const std::string&
           {"sign_flip_patterns", p.sign_flip_patterns}};
 }
 
-
 namespace {
 
 // {"mean", "se", "n", "ci": [lo, hi], "values": [...]} of per-trial values,
 // the interval from `rng` (its cell's own stream, results.h).
 nlohmann::json CellJson(const std::vector<double>& v, Rng rng) {
   nlohmann::json j = ToJson(ComputeMeanSe(v));
-  const ConfidenceInterval ci = BootstrapMeanInterval(v, rng, kSummaryBootstrapResamples, kSummaryBootstrapLevel);
+  const ConfidenceInterval ci =
+      BootstrapMeanInterval(v, rng, kSummaryBootstrapResamples, kSummaryBootstrapLevel);
   j["ci"] = {Number(ci.lo), Number(ci.hi)};
   nlohmann::json values = nlohmann::json::array();
   for (double x : v) values.push_back(Number(x));
@@ -161,8 +164,8 @@ std::vector<double> Values(const std::map<int, double>& m) {
 }
 
 nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, int trials,
-                           const std::vector<CurveSet>& curves, const std::vector<ZeroShotRow>* zero_shot,
-                           std::uint64_t seed) {
+                           const std::vector<CurveSet>& curves,
+                           const std::vector<ZeroShotRow>* zero_shot, std::uint64_t seed) {
   nlohmann::json phases = nlohmann::json::object();
   // Phases and their methods in the order of `curves` (= curves.csv).
   std::vector<std::pair<std::string, std::vector<const CurveSet*>>> order;
@@ -172,8 +175,8 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
     entry["iterations"] = iterations == 0 ? 0 : iterations - 1;
     if (iterations > 0) {
       const auto stream = [&](std::size_t i) {
-        return Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel(c.phase), StreamLabel(c.method),
-                                     static_cast<std::uint64_t>(i)});
+        return Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel(c.phase),
+                                     StreamLabel(c.method), static_cast<std::uint64_t>(i)});
       };
       entry["first"] = CellJson(TrialMeans(c, 0), stream(0));
       entry["last"] = CellJson(TrialMeans(c, iterations - 1), stream(iterations - 1));
@@ -186,7 +189,8 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
         const std::vector<double> v = TrialMeans(c, i);
         const MeanSe s = ComputeMeanSe(v);
         Rng rng = stream(i);
-        const ConfidenceInterval ci = BootstrapMeanInterval(v, rng, kSummaryBootstrapResamples, kSummaryBootstrapLevel);
+        const ConfidenceInterval ci =
+            BootstrapMeanInterval(v, rng, kSummaryBootstrapResamples, kSummaryBootstrapLevel);
         mean.push_back(Number(s.mean));
         se.push_back(Number(s.se));
         ci_lo.push_back(Number(ci.lo));
@@ -195,7 +199,8 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
       entry["curve"] = {{"mean", mean}, {"se", se}, {"ci_lo", ci_lo}, {"ci_hi", ci_hi}};
     }
     phases[c.phase][c.method] = entry;
-    auto it = std::find_if(order.begin(), order.end(), [&c](const auto& p) { return p.first == c.phase; });
+    auto it = std::find_if(order.begin(), order.end(),
+                           [&c](const auto& p) { return p.first == c.phase; });
     if (it == order.end()) it = order.insert(order.end(), {c.phase, {}});
     it->second.push_back(&c);
   }
@@ -210,9 +215,10 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
         const std::array<std::pair<const char*, int>, 3> statistics = {
             {{"first", 0}, {"last", static_cast<int>(length) - 1}, {"auc", -1}}};
         for (const auto& [statistic, at] : statistics)
-          comparisons.push_back(PairedComparisonJson(phase, statistic, at >= 0 ? nlohmann::json(at) : nlohmann::json(),
-                                               sets[i]->method, sets[j]->method, PerTrial(*sets[i], length, at),
-                                               PerTrial(*sets[j], length, at), seed));
+          comparisons.push_back(PairedComparisonJson(
+              phase, statistic, at >= 0 ? nlohmann::json(at) : nlohmann::json(), sets[i]->method,
+              sets[j]->method, PerTrial(*sets[i], length, at), PerTrial(*sets[j], length, at),
+              seed));
       }
 
   nlohmann::json out = {
@@ -227,7 +233,8 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
         {"level", kSummaryBootstrapLevel},
         {"seed", seed},
         {"rule",
-         "k = floor((B - 1) * (1 - level) / 2 + 1e-9); [m_(k), m_(B-1-k)] of the B sorted resample means "
+         "k = floor((B - 1) * (1 - level) / 2 + 1e-9); [m_(k), m_(B-1-k)] of the B sorted resample "
+         "means "
          "(experiment/statistics.h)"}}},
       {"phases", phases}};
   if (zero_shot) {
@@ -235,23 +242,26 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
     const ZeroShotTrialMeans z = ComputeZeroShotTrialMeans(*zero_shot);
     for (std::size_t i = 0; i < z.order.size(); ++i)
       for (std::size_t j = i + 1; j < z.order.size(); ++j)
-        comparisons.push_back(PairedComparisonJson("zero_shot", "reward", nullptr, z.order[i], z.order[j],
-                                             z.reward.at(z.order[i]), z.reward.at(z.order[j]), seed));
+        comparisons.push_back(PairedComparisonJson("zero_shot", "reward", nullptr, z.order[i],
+                                                   z.order[j], z.reward.at(z.order[i]),
+                                                   z.reward.at(z.order[j]), seed));
   }
   out["comparisons"] = comparisons;
   // Each zero-shot policy against PG trained on the test task (the
   // warm-start pg curve's last iteration): the quadrotor claim of SPEC 6.
   if (zero_shot) {
     nlohmann::json trained = nlohmann::json::array();
-    const auto pg = std::find_if(curves.begin(), curves.end(),
-                                 [](const CurveSet& c) { return c.phase == "warm_start" && c.method == "pg"; });
+    const auto pg = std::find_if(curves.begin(), curves.end(), [](const CurveSet& c) {
+      return c.phase == "warm_start" && c.method == "pg";
+    });
     if (pg != curves.end() && CurveLength(*pg) > 0) {
       const std::size_t length = CurveLength(*pg);
       const std::map<int, double> last = PerTrial(*pg, length, static_cast<int>(length) - 1);
       const ZeroShotTrialMeans z = ComputeZeroShotTrialMeans(*zero_shot);
       for (const auto& method : z.order)
-        trained.push_back(PairedComparisonJson("zero_shot_vs_trained", "reward-last", static_cast<int>(length) - 1,
-                                               method, "pg", z.reward.at(method), last, seed));
+        trained.push_back(PairedComparisonJson("zero_shot_vs_trained", "reward-last",
+                                               static_cast<int>(length) - 1, method, "pg",
+                                               z.reward.at(method), last, seed));
     }
     out["zero_shot_vs_trained"] = trained;
   }
@@ -261,8 +271,8 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
 }  // namespace
 
 nlohmann::json Summary(const std::string& name, const std::string& domain, int trials,
-                       const std::vector<CurveSet>& curves, const std::vector<ZeroShotRow>& zero_shot,
-                       std::uint64_t seed) {
+                       const std::vector<CurveSet>& curves,
+                       const std::vector<ZeroShotRow>& zero_shot, std::uint64_t seed) {
   return SummaryImpl(name, domain, trials, curves, &zero_shot, seed);
 }
 
@@ -271,8 +281,8 @@ nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows, std::uint64
   nlohmann::json out = nlohmann::json::object();
   for (const auto& method : z.order) {
     const auto stream = [&](const char* statistic) {
-      return Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel("zero_shot"), StreamLabel(method),
-                                   StreamLabel(statistic)});
+      return Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel("zero_shot"),
+                                   StreamLabel(method), StreamLabel(statistic)});
     };
     out[method] = {{"reward", CellJson(Values(z.reward.at(method)), stream("reward"))},
                    {"jumpstart", CellJson(Values(z.jumpstart.at(method)), stream("jumpstart"))}};
@@ -281,7 +291,8 @@ nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows, std::uint64
 }
 
 nlohmann::json Coherence(const LearnedModel& model, int trial) {
-  nlohmann::json j = {{"trial", trial}, {"L", MutualCoherence(model.l)}, {"D", nullptr}, {"K", nullptr}};
+  nlohmann::json j = {
+      {"trial", trial}, {"L", MutualCoherence(model.l)}, {"D", nullptr}, {"K", nullptr}};
   if (model.d.size() > 0) {
     Eigen::MatrixXd k(model.l.rows() + model.d.rows(), model.l.cols());
     k << model.l, model.d;

@@ -47,9 +47,9 @@ inline constexpr double kSummaryBootstrapLevel = 0.95;
 // and the sign-flip p from Rng::ForStream(seed, {StreamLabel("sign_flip"),
 // StreamLabel(phase), StreamLabel(statistic), StreamLabel(a), StreamLabel(b)}).
 nlohmann::json PairedComparisonJson(const std::string& phase, const std::string& statistic,
-                                    nlohmann::json iteration, const std::string& a, const std::string& b,
-                                    const std::map<int, double>& va, const std::map<int, double>& vb,
-                                    std::uint64_t seed);
+                                    nlohmann::json iteration, const std::string& a,
+                                    const std::string& b, const std::map<int, double>& va,
+                                    const std::map<int, double>& vb, std::uint64_t seed);
 
 // summary.json (docs/results.md): per phase and method, the across-trial
 // mean, standard error (ddof = 1) and bootstrap interval of the per-trial
@@ -62,8 +62,8 @@ nlohmann::json PairedComparisonJson(const std::string& phase, const std::string&
 // reward and jumpstart) also lists its per-trial `values` (trials with rows,
 // in trial order). `seed` is the run's root seed.
 nlohmann::json Summary(const std::string& name, const std::string& domain, int trials,
-                       const std::vector<CurveSet>& curves, const std::vector<ZeroShotRow>& zero_shot,
-                       std::uint64_t seed);
+                       const std::vector<CurveSet>& curves,
+                       const std::vector<ZeroShotRow>& zero_shot, std::uint64_t seed);
 
 // Per method: across-trial mean, s.e. and bootstrap interval (streams above)
 // of the per-trial task-mean reward and jumpstart; `seed` is the run's root seed.

@@ -28,8 +28,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/format.h"
-#include "domains/domain.h"
 #include "core/json_number.h"
+#include "domains/domain.h"
 
 namespace tadell {
 
@@ -37,7 +37,7 @@ namespace tadell {
 struct TaskRow {
   static constexpr const char* kFile = "tasks.csv";
   int trial = 0;
-  std::string split;           // train | tune | test
+  std::string split;  // train | tune | test
   int task = 0;
   std::vector<double> params;  // one column per task parameter, named by the domain
   std::vector<double> x0;      // the task's start state, columns x0_<state>
@@ -59,9 +59,9 @@ struct SessionRow {
   int trial = 0;
   int presentation = 0;
   int task = 0;
-  int visit = 0;             // 0 on the task's first presentation
-  double reward_first = 0;   // mean per-step reward of the session's first batch
-  double reward_last = 0;    // ... and of its last batch
+  int visit = 0;            // 0 on the task's first presentation
+  double reward_first = 0;  // mean per-step reward of the session's first batch
+  double reward_last = 0;   // ... and of its last batch
 
   static std::vector<std::string> GroupBy() { return {}; }
   template <class Row, class V>
@@ -168,7 +168,7 @@ struct StudyRow {
 struct PolicyRow {
   static constexpr const char* kFile = "policies.csv";
   int trial = 0;
-  std::string split;          // train | test
+  std::string split;  // train | test
   int task = 0;
   std::string method;         // alpha (PG after the sessions), a learner, or lqr
   std::vector<double> theta;  // columns theta_<action>_<state> (action-major, theta's layout)
@@ -253,7 +253,8 @@ std::string WriteCsv(const std::vector<Row>& rows, const DomainSpec& spec) {
         sep();
         out += field;
       } else {
-        static_assert(std::is_same_v<T, std::vector<double>>, "a row column is int, double, string or vector");
+        static_assert(std::is_same_v<T, std::vector<double>>,
+                      "a row column is int, double, string or vector");
         for (double x : field) {
           sep();
           AppendDouble(out, x);
@@ -306,11 +307,13 @@ template <class Row>
 std::vector<Row> TableFromJson(const nlohmann::json& j) {
   const std::vector<std::string> columns = UnitColumns<Row>();
   if (j.at("columns").get<std::vector<std::string>>() != columns)
-    throw std::runtime_error(std::string("the columns of ") + Row::kFile + " differ from this version's");
+    throw std::runtime_error(std::string("the columns of ") + Row::kFile +
+                             " differ from this version's");
   std::vector<Row> rows;
   for (const auto& cells : j.at("rows")) {
     if (cells.size() != columns.size())
-      throw std::runtime_error(std::string("a row of ") + Row::kFile + " has the wrong number of cells");
+      throw std::runtime_error(std::string("a row of ") + Row::kFile +
+                               " has the wrong number of cells");
     Row row;
     std::size_t i = 0;
     auto cell = [&](const char*, auto& field) {

@@ -94,7 +94,8 @@ struct Meta {
   }
   void Finish(const std::string& status) {
     j["end_time"] = IsoTime(std::chrono::system_clock::now());
-    j["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    j["wall_seconds"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     Write(status);
   }
 };
@@ -146,7 +147,8 @@ void WithMeta(Meta& meta, F&& body) {
 std::set<std::string> SelectedFiles(const ExperimentConfig& config) {
   std::set<std::string> files = {TaskRow::kFile, SessionRow::kFile, CurveRow::kFile};
   for (const auto* e : ExperimentsInRunOrder())
-    if (std::find(config.experiments.begin(), config.experiments.end(), e->name) != config.experiments.end())
+    if (std::find(config.experiments.begin(), config.experiments.end(), e->name) !=
+        config.experiments.end())
       files.insert(e->value.files.begin(), e->value.files.end());
   return files;
 }
@@ -154,7 +156,8 @@ std::set<std::string> SelectedFiles(const ExperimentConfig& config) {
 // Writes the result files of the units (in trial order) into `dir`; returns
 // the summary and records the timings (and the runtime summary) in `meta`.
 nlohmann::json WriteResults(const fs::path& dir, const ExperimentConfig& config,
-                            const std::vector<TrialResult>& units, Meta& meta, std::vector<std::string>* written) {
+                            const std::vector<TrialResult>& units, Meta& meta,
+                            std::vector<std::string>* written) {
   RemoveStaleResults(dir);
   const DomainSpec& spec = GetDomain(config.domain.name).spec();
   std::vector<const Tables*> parts;
@@ -168,7 +171,7 @@ nlohmann::json WriteResults(const fs::path& dir, const ExperimentConfig& config,
     written->push_back(Row::kFile);
   });
   bool any_model = false;
-  json timings = json::object();  // summed over units
+  json timings = json::object();    // summed over units
   json coherence = json::object();  // method -> per-trial M(L), M(D), M(K)
   for (const auto& u : units) {
     for (const auto& [file, model] : u.models) {
@@ -177,7 +180,8 @@ nlohmann::json WriteResults(const fs::path& dir, const ExperimentConfig& config,
       WriteFileAtomic(dir / "models" / file, DumpJson(model));
       written->push_back("models/" + file);
     }
-    for (const auto& [k, v] : u.timings.items()) timings[k] = timings.value(k, 0.0) + v.get<double>();
+    for (const auto& [k, v] : u.timings.items())
+      timings[k] = timings.value(k, 0.0) + v.get<double>();
   }
   if (!units.empty())
     for (const auto& [method, _] : units[0].coherence.items()) {
@@ -185,8 +189,9 @@ nlohmann::json WriteResults(const fs::path& dir, const ExperimentConfig& config,
       for (const auto& u : units) per_trial.push_back(u.coherence.at(method));
       coherence[method] = per_trial;
     }
-  json summary = Summary(config.name, config.domain.name, config.trials,
-                         CurveSets(data.curves, static_cast<int>(units.size())), data.zero_shot, config.seed);
+  json summary =
+      Summary(config.name, config.domain.name, config.trials,
+              CurveSets(data.curves, static_cast<int>(units.size())), data.zero_shot, config.seed);
   summary["coherence"] = coherence;
   if (!data.studies.empty()) {
     summary["studies"] = StudiesSummary(data.studies);
@@ -222,13 +227,15 @@ void RemoveTemporaries(const fs::path& dir, const std::set<int>& mine, bool shar
       if (is_tmp_of(name, f)) return true;
     return is_tmp_of(name, "meta.json") || (!sharded && is_tmp_of(name, "config.yaml"));
   });
-  clean(dir / "models", [](const std::string& name) { return name.find(".tmp.") != std::string::npos; });
+  clean(dir / "models",
+        [](const std::string& name) { return name.find(".tmp.") != std::string::npos; });
   clean(dir / "units", [&](const std::string& name) {
     for (int u : mine)
       if (is_tmp_of(name, "trial" + std::to_string(u) + ".json")) return true;
     return false;
   });
-  if (sharded) clean(dir / "shards", [&](const std::string& name) { return is_tmp_of(name, shard_record); });
+  if (sharded)
+    clean(dir / "shards", [&](const std::string& name) { return is_tmp_of(name, shard_record); });
 }
 
 }  // namespace
@@ -237,8 +244,8 @@ int CountUnits(const ExperimentConfig& config) { return config.trials; }
 
 RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
   TADELL_CHECK_MSG(options.shard_count >= 1 && options.shard_index >= 0 &&
-                   options.shard_index < options.shard_count,
-               "--shard I/N needs 0 <= I < N");
+                       options.shard_index < options.shard_count,
+                   "--shard I/N needs 0 <= I < N");
   const fs::path dir(options.out_dir);
   fs::create_directories(dir);
   const bool sharded = options.shard_count > 1;
@@ -248,7 +255,8 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   for (int u = options.shard_index; u < n_units; u += options.shard_count) mine.push_back(u);
 
   Meta meta;
-  const std::string shard_name = std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count);
+  const std::string shard_name =
+      std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count);
   if (sharded) {
     fs::create_directories(dir / "shards");
     meta.path = dir / "shards" / (shard_name + ".json");
@@ -256,7 +264,10 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
     meta.path = dir / "meta.json";
   }
   meta.j = NewMeta(config, options);
-  meta.j["shard"] = sharded ? json(std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count)) : json();
+  meta.j["shard"] =
+      sharded
+          ? json(std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count))
+          : json();
   meta.j["resume"] = options.resume;
   meta.j["units_computed"] = json::array();
   meta.j["units_reused"] = json::array();
@@ -296,8 +307,8 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
       todo.push_back(u);
     }
     if (options.resume)
-      spdlog::info("resume: {} of {} units complete, {} to run", mine.size() - todo.size(), mine.size(),
-                   todo.size());
+      spdlog::info("resume: {} of {} units complete, {} to run", mine.size() - todo.size(),
+                   mine.size(), todo.size());
 
     const ExperimentConfig effective = EffectiveConfig(config);
     std::uint64_t total = 0;
@@ -310,7 +321,8 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
       };
       for (int u : todo) {
         ThrowIfInterrupted();
-        const TrialResult result = RunTrial(effective, u, std::max(1, options.threads), tick, progress);
+        const TrialResult result =
+            RunTrial(effective, u, std::max(1, options.threads), tick, progress);
         WriteUnit(dir, result, hash);
         meta.j["units_computed"].push_back(u);
         run.units_computed.push_back(u);
@@ -324,7 +336,8 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
     std::vector<TrialResult> units;
     for (int u = 0; u < n_units; ++u) {
       std::optional<TrialResult> r = ReadUnit(dir, u, hash);
-      TADELL_CHECK_MSG(r.has_value(), "unit " + std::to_string(u) + " vanished from " + dir.string());
+      TADELL_CHECK_MSG(r.has_value(),
+                       "unit " + std::to_string(u) + " vanished from " + dir.string());
       units.push_back(std::move(*r));
     }
     run.summary = WriteResults(dir, effective, units, meta, &run.files);
@@ -335,7 +348,8 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   return run;
 }
 
-void MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir, const RunOptions& options) {
+void MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
+               const RunOptions& options) {
   if (dirs.empty()) throw InputError("merge: name at least one run directory");
   auto load = [](const fs::path& d) {
     const fs::path file = d / "config.yaml";
@@ -373,8 +387,9 @@ void MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
   if (!missing.empty()) {
     std::string list;
     for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
-    std::string msg = "merge: " + std::to_string(missing.size()) + " of " + std::to_string(n_units) +
-                      " units are missing (" + list + "); run them with `tadell run CONFIG --resume DIR`"
+    std::string msg = "merge: " + std::to_string(missing.size()) + " of " +
+                      std::to_string(n_units) + " units are missing (" + list +
+                      "); run them with `tadell run CONFIG --resume DIR`"
                       " or the missing --shard";
     for (const auto& n : notes) msg += "\n  " + n;
     throw InputError(msg);

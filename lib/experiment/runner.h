@@ -13,10 +13,10 @@
 namespace tadell {
 
 struct RunOptions {
-  std::string out_dir;        // results directory (created)
-  int threads = 1;            // worker threads; results do not depend on it
-  std::string command_line;   // recorded in meta.json
-  bool progress = true;       // progress display / log lines on stderr
+  std::string out_dir;       // results directory (created)
+  int threads = 1;           // worker threads; results do not depend on it
+  std::string command_line;  // recorded in meta.json
+  bool progress = true;      // progress display / log lines on stderr
   // --shard I/N: compute only the units whose index modulo N is I, and leave
   // the merge to `tadell merge`. N = 1 is a whole run.
   int shard_index = 0;
@@ -29,7 +29,7 @@ struct RunOptions {
 // What a run returns (Ceres' Summary): how it ended, where its files are,
 // and what it measured.
 struct RunSummary {
-  std::string status;      // completed (a failed or interrupted run throws)
+  std::string status;  // completed (a failed or interrupted run throws)
   std::string out_dir;
   double wall_seconds = 0;
   nlohmann::json timings = nlohmann::json::object();  // seconds per stage, summed over units

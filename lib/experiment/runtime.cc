@@ -53,7 +53,8 @@ std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config, int trial,
 
       // TaDeLL: the sessions (30 PG iterations and Gamma per task) and the updates.
       auto t0 = std::chrono::steady_clock::now();
-      const std::vector<Presentation> stream = RunSessions(config, trial, train, order, 1, progress);
+      const std::vector<Presentation> stream =
+          RunSessions(config, trial, train, order, 1, progress);
       MakeLearners({"tadell"}, setup, config.method_options, stream, phi);
       const double tadell_seconds = Since(t0);
 
@@ -76,9 +77,10 @@ nlohmann::json RuntimeSummary(const std::vector<RuntimeRow>& rows) {
   for (const auto& [method, by_n] : per)
     for (const auto& [n, v] : by_n) {
       const MeanSe s = ComputeMeanSe(v);
-      out[method][std::to_string(n)] = {{"seconds_per_task_mean", s.mean},
-                                        {"seconds_per_task_se", std::isfinite(s.se) ? nlohmann::json(s.se) : nlohmann::json()},
-                                        {"trials", s.n}};
+      out[method][std::to_string(n)] = {
+          {"seconds_per_task_mean", s.mean},
+          {"seconds_per_task_se", std::isfinite(s.se) ? nlohmann::json(s.se) : nlohmann::json()},
+          {"trials", s.n}};
     }
   if (per.count("tadell") && per.count("sinapov")) {
     nlohmann::json ratio = nlohmann::json::object();
@@ -106,7 +108,8 @@ void RegisterRuntime(ExperimentRegistry& registry) {
   e.run = [](TrialContext& ctx, Tables& out) {
     out.runtime = RunRuntime(ctx.config, ctx.trial, ctx.tasks, ctx.tick);
   };
-  registry.Add("runtime", "per-task wall time of TaDeLL and Sinapov et al. for 5..40 tasks (Figure 2)", e);
+  registry.Add("runtime",
+               "per-task wall time of TaDeLL and Sinapov et al. for 5..40 tasks (Figure 2)", e);
 }
 
 }  // namespace tadell

@@ -64,7 +64,8 @@ Eigen::MatrixXd ReadActions(const std::string& file, int action_dim) {
     }
     if (!numeric) {
       if (rows.empty()) continue;  // a header line
-      throw InputError(file + ":" + std::to_string(line_no) + ": not a row of numbers: '" + t + "'");
+      throw InputError(file + ":" + std::to_string(line_no) + ": not a row of numbers: '" + t +
+                       "'");
     }
     if (static_cast<int>(row.size()) != action_dim)
       throw InputError(file + ":" + std::to_string(line_no) + ": expected " +
@@ -85,13 +86,14 @@ Eigen::VectorXd ToVector(const std::vector<double>& v) {
 }  // namespace
 
 std::vector<std::pair<std::string, double>> ParseNamedNumbers(const std::string& text,
-                                                             const std::string& what) {
+                                                              const std::string& what) {
   std::vector<std::pair<std::string, double>> out;
   if (Trim(text).empty()) return out;
   for (const auto& part : Split(text, ',')) {
     const auto eq = part.find('=');
     double v = 0;
-    if (eq == std::string::npos || Trim(part.substr(0, eq)).empty() || !ToDouble(part.substr(eq + 1), &v))
+    if (eq == std::string::npos || Trim(part.substr(0, eq)).empty() ||
+        !ToDouble(part.substr(eq + 1), &v))
       throw InputError(what + ": '" + part + "' is not name=number");
     out.emplace_back(Trim(part.substr(0, eq)), v);
   }
@@ -116,14 +118,17 @@ std::string SimulateCsv(const SimulateRequest& req) {
   const std::vector<double> x0 = ParseNumbers(req.x0, "--x0");
   if (static_cast<int>(x0.size()) != spec.state_dim())
     throw InputError("--x0 has " + std::to_string(x0.size()) + " values; domain '" + spec.name +
-                     "' has state (" + [&] {
+                     "' has state (" +
+                     [&] {
                        std::string s;
                        for (const auto& n : spec.state_names) s += (s.empty() ? "" : ",") + n;
                        return s;
-                     }() + ")");
+                     }() +
+                     ")");
   task.x0 = ToVector(x0);
   if (domain.Failed(task.x0))
-    throw InputError("--x0 is outside the bounds of domain '" + spec.name + "' (" + spec.failure + ")");
+    throw InputError("--x0 is outside the bounds of domain '" + spec.name + "' (" + spec.failure +
+                     ")");
   if (req.theta.empty() == req.actions_file.empty())
     throw InputError("give exactly one of --theta and --actions");
   if (req.sigma < 0) throw InputError("--sigma must be >= 0");

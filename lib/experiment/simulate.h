@@ -29,7 +29,7 @@ std::string SimulateCsv(const SimulateRequest& request);
 
 // "a=1,b=2" -> {{"a",1},{"b",2}}; throws InputError naming `what`.
 std::vector<std::pair<std::string, double>> ParseNamedNumbers(const std::string& text,
-                                                             const std::string& what);
+                                                              const std::string& what);
 // "1,2,3" -> {1,2,3}; throws InputError naming `what`.
 std::vector<double> ParseNumbers(const std::string& text, const std::string& what);
 

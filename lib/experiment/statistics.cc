@@ -38,10 +38,12 @@ std::int64_t ExactSignFlipCount(const std::vector<double>& d, double thr) {
   for (double a : left) {
     const auto f = [a, dn](double b) { return (a + b) / dn; };
     // First B with f(B) >= thr.
-    const auto upper = std::partition_point(right.begin(), right.end(), [&](double b) { return f(b) < thr; });
+    const auto upper =
+        std::partition_point(right.begin(), right.end(), [&](double b) { return f(b) < thr; });
     count += right.end() - upper;
     // First B with f(B) > -thr: everything before it has f <= -thr.
-    const auto lower = std::partition_point(right.begin(), right.end(), [&](double b) { return f(b) <= -thr; });
+    const auto lower =
+        std::partition_point(right.begin(), right.end(), [&](double b) { return f(b) <= -thr; });
     count += lower - right.begin();
   }
   return count;
@@ -95,17 +97,19 @@ double IncompleteBeta(double a, double b, double x, double y) {
   if (x <= 0) return 0;
   if (y <= 0) return 1;
   // x^a y^b / B(a, b)
-  const double front =
-      std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log(y));
+  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
+                                a * std::log(x) + b * std::log(y));
   if (x < (a + 1) / (a + b + 2)) return front * BetaContinuedFraction(a, b, x) / a;
   return 1 - front * BetaContinuedFraction(b, a, y) / b;
 }
 
 }  // namespace
 
-ConfidenceInterval BootstrapMeanInterval(const std::vector<double>& v, Rng& rng, int resamples, double level) {
+ConfidenceInterval BootstrapMeanInterval(const std::vector<double>& v, Rng& rng, int resamples,
+                                         double level) {
   if (resamples < 1) throw std::invalid_argument("BootstrapMeanInterval: resamples must be >= 1");
-  if (!(level > 0 && level < 1)) throw std::invalid_argument("BootstrapMeanInterval: level must lie in (0, 1)");
+  if (!(level > 0 && level < 1))
+    throw std::invalid_argument("BootstrapMeanInterval: level must lie in (0, 1)");
   ConfidenceInterval out;
   if (v.size() < 2) return out;
   for (double x : v)
@@ -118,8 +122,8 @@ ConfidenceInterval BootstrapMeanInterval(const std::vector<double>& v, Rng& rng,
     m = sum / static_cast<double>(n);
   }
   std::sort(means.begin(), means.end());
-  const auto k =
-      static_cast<std::size_t>(std::floor(static_cast<double>(resamples - 1) * (1.0 - level) / 2.0 + 1e-9));
+  const auto k = static_cast<std::size_t>(
+      std::floor(static_cast<double>(resamples - 1) * (1.0 - level) / 2.0 + 1e-9));
   out.lo = means[k];
   out.hi = means[means.size() - 1 - k];
   return out;
@@ -163,8 +167,10 @@ PairedTest PairedCompare(const std::vector<double>& a, const std::vector<double>
 }
 
 double RegularizedIncompleteBeta(double a, double b, double x) {
-  if (!(a > 0 && b > 0)) throw std::invalid_argument("RegularizedIncompleteBeta: a and b must be > 0");
-  if (!(x >= 0 && x <= 1)) throw std::invalid_argument("RegularizedIncompleteBeta: x must lie in [0, 1]");
+  if (!(a > 0 && b > 0))
+    throw std::invalid_argument("RegularizedIncompleteBeta: a and b must be > 0");
+  if (!(x >= 0 && x <= 1))
+    throw std::invalid_argument("RegularizedIncompleteBeta: x must lie in [0, 1]");
   return IncompleteBeta(a, b, x, 1 - x);
 }
 

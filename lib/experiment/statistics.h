@@ -33,7 +33,8 @@ inline MeanSe ComputeMeanSe(const std::vector<double>& v) {
   if (v.size() >= 2) {
     double ss = 0;
     for (double x : v) ss += (x - out.mean) * (x - out.mean);
-    out.se = std::sqrt(ss / static_cast<double>(v.size() - 1)) / std::sqrt(static_cast<double>(v.size()));
+    out.se = std::sqrt(ss / static_cast<double>(v.size() - 1)) /
+             std::sqrt(static_cast<double>(v.size()));
   }
   return out;
 }
@@ -56,7 +57,8 @@ struct ConfidenceInterval {
 // NaN bounds with fewer than 2 values or any non-finite value (then no draws
 // are made). Throws std::invalid_argument unless resamples >= 1 and
 // 0 < level < 1.
-ConfidenceInterval BootstrapMeanInterval(const std::vector<double>& v, Rng& rng, int resamples, double level);
+ConfidenceInterval BootstrapMeanInterval(const std::vector<double>& v, Rng& rng, int resamples,
+                                         double level);
 
 // Up to this many pairs the sign-flip p-value enumerates all 2^n patterns.
 inline constexpr int kSignFlipExactMaxN = 20;
@@ -68,15 +70,15 @@ inline constexpr double kSignFlipTolerance = 1e-12;
 
 // A paired comparison of a and b across trials, on d_i = a_i - b_i.
 struct PairedTest {
-  int n = 0;                                                // pairs
-  double mean = std::numeric_limits<double>::quiet_NaN();   // mean of d (ComputeMeanSe)
-  double se = std::numeric_limits<double>::quiet_NaN();     // s.e. of d, ddof = 1
-  double t = std::numeric_limits<double>::quiet_NaN();      // mean / se; NaN unless se > 0
-  double t_p = std::numeric_limits<double>::quiet_NaN();    // two-sided Student-t p, df = n - 1
-  int wins = 0;                                             // #{d_i > 0}
-  int losses = 0;                                           // #{d_i < 0}
+  int n = 0;                                               // pairs
+  double mean = std::numeric_limits<double>::quiet_NaN();  // mean of d (ComputeMeanSe)
+  double se = std::numeric_limits<double>::quiet_NaN();    // s.e. of d, ddof = 1
+  double t = std::numeric_limits<double>::quiet_NaN();     // mean / se; NaN unless se > 0
+  double t_p = std::numeric_limits<double>::quiet_NaN();   // two-sided Student-t p, df = n - 1
+  int wins = 0;                                            // #{d_i > 0}
+  int losses = 0;                                          // #{d_i < 0}
   double sign_flip_p = std::numeric_limits<double>::quiet_NaN();  // two-sided; NaN if n = 0
-  bool sign_flip_exact = true;  // all 2^n patterns (else Monte Carlo)
+  bool sign_flip_exact = true;          // all 2^n patterns (else Monte Carlo)
   std::int64_t sign_flip_patterns = 0;  // patterns counted: 2^n, or kSignFlipSamples
 };
 

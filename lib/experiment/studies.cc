@@ -20,7 +20,6 @@ namespace tadell {
 
 namespace {
 
-
 // Trains `method` on `stream` (tasks < n_train only) with descriptor
 // `options` fitted on the first n_train tasks; returns its zero-shot
 // policies of the test tasks.
@@ -40,11 +39,14 @@ std::vector<Eigen::VectorXd> ZeroShotPolicies(const ExperimentConfig& config, in
   // The learner's own stream, the same as in the main run: variants differ
   // only in what the study varies (common random numbers), and the full
   // setting reproduces the zero-shot experiment exactly.
-  setup.seed = [&config, trial](const std::string& m) { return LearnerSeed(config.seed, trial, m); };
+  setup.seed = [&config, trial](const std::string& m) {
+    return LearnerSeed(config.seed, trial, m);
+  };
   setup.threads = 1;
   std::vector<Eigen::VectorXd> phi;
   for (const Task& t : train) phi.push_back(descriptors.Phi(t));
-  const auto learner = std::move(MakeLearners({method}, setup, config.method_options, stream, phi).front());
+  const auto learner =
+      std::move(MakeLearners({method}, setup, config.method_options, stream, phi).front());
   std::vector<Eigen::VectorXd> out;
   for (const Task& t : tasks.test) {
     const auto z = learner->ZeroShot(descriptors.Phi(t));
@@ -61,8 +63,8 @@ struct Variant {
 
 // Trains every variant (in parallel: each is independent) and measures its
 // zero-shot policies with the zero-shot experiment's streams.
-std::vector<StudyRow> RunVariants(const ExperimentConfig& config, int trial, const TrialTasks& tasks,
-                                  const std::vector<Presentation>& stream,
+std::vector<StudyRow> RunVariants(const ExperimentConfig& config, int trial,
+                                  const TrialTasks& tasks, const std::vector<Presentation>& stream,
                                   const std::vector<double>& baseline,
                                   const std::vector<Variant>& variants, int threads) {
   const int n_test = static_cast<int>(tasks.test.size());
@@ -136,7 +138,9 @@ std::vector<StudyRow> TrainTasksStudy(const ExperimentConfig& config, int trial,
 
 nlohmann::json StudiesSummary(const std::vector<StudyRow>& rows) {
   // (study, variant, method) -> trial -> (sum reward, sum jumpstart, count)
-  std::map<std::string, std::map<std::string, std::map<std::string, std::map<int, std::array<double, 3>>>>> acc;
+  std::map<std::string,
+           std::map<std::string, std::map<std::string, std::map<int, std::array<double, 3>>>>>
+      acc;
   for (const auto& r : rows) {
     auto& a = acc[r.study][r.variant][r.method][r.trial];
     a[0] += r.reward;
@@ -159,9 +163,16 @@ nlohmann::json StudiesSummary(const std::vector<StudyRow>& rows) {
           for (double x : v) a.push_back(number(x));
           return a;
         };
-        out[study][variant][method] = {
-            {"reward", {{"mean", number(rs.mean)}, {"se", number(rs.se)}, {"n", rs.n}, {"values", values(reward)}}},
-            {"jumpstart", {{"mean", number(js.mean)}, {"se", number(js.se)}, {"n", js.n}, {"values", values(jump)}}}};
+        out[study][variant][method] = {{"reward",
+                                        {{"mean", number(rs.mean)},
+                                         {"se", number(rs.se)},
+                                         {"n", rs.n},
+                                         {"values", values(reward)}}},
+                                       {"jumpstart",
+                                        {{"mean", number(js.mean)},
+                                         {"se", number(js.se)},
+                                         {"n", js.n},
+                                         {"values", values(jump)}}}};
       }
   return out;
 }
@@ -191,8 +202,9 @@ nlohmann::json StudyComparisons(const std::vector<StudyRow>& rows, std::uint64_t
     const auto& vs = variants.at({study, method});
     for (std::size_t i = 0; i < vs.size(); ++i)
       for (std::size_t j = i + 1; j < vs.size(); ++j) {
-        nlohmann::json c = PairedComparisonJson(study + "/" + method, "reward", nullptr, vs[i], vs[j],
-                                                means({study, method, vs[i]}), means({study, method, vs[j]}), seed);
+        nlohmann::json c = PairedComparisonJson(study + "/" + method, "reward", nullptr, vs[i],
+                                                vs[j], means({study, method, vs[i]}),
+                                                means({study, method, vs[j]}), seed);
         c["study"] = study;
         c["method"] = method;
         out.push_back(std::move(c));
@@ -207,10 +219,12 @@ void RegisterFeatureSubsets(ExperimentRegistry& registry) {
   e.stage = "feature subsets";
   e.files = {StudyRow::kFile};
   e.run = [](TrialContext& ctx, Tables& out) {
-    auto rows = FeatureSubsetStudy(ctx.config, ctx.trial, ctx.tasks, ctx.stream, ctx.Baseline(), ctx.threads);
+    auto rows = FeatureSubsetStudy(ctx.config, ctx.trial, ctx.tasks, ctx.stream, ctx.Baseline(),
+                                   ctx.threads);
     out.studies.insert(out.studies.end(), rows.begin(), rows.end());
   };
-  registry.Add("feature_subsets", "zero-shot reward with every subset of the descriptor features (Figure 5)", e);
+  registry.Add("feature_subsets",
+               "zero-shot reward with every subset of the descriptor features (Figure 5)", e);
 }
 
 void RegisterTrainTasks(ExperimentRegistry& registry) {
@@ -219,10 +233,12 @@ void RegisterTrainTasks(ExperimentRegistry& registry) {
   e.stage = "training-task study";
   e.files = {StudyRow::kFile};
   e.run = [](TrialContext& ctx, Tables& out) {
-    auto rows = TrainTasksStudy(ctx.config, ctx.trial, ctx.tasks, ctx.stream, ctx.Baseline(), ctx.threads);
+    auto rows =
+        TrainTasksStudy(ctx.config, ctx.trial, ctx.tasks, ctx.stream, ctx.Baseline(), ctx.threads);
     out.studies.insert(out.studies.end(), rows.begin(), rows.end());
   };
-  registry.Add("train_tasks", "zero-shot reward against the number of training tasks (Figure 6)", e);
+  registry.Add("train_tasks", "zero-shot reward against the number of training tasks (Figure 6)",
+               e);
 }
 
 }  // namespace tadell

@@ -17,7 +17,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-
 #include <nlohmann/json.hpp>
 
 #include "experiment/config.h"

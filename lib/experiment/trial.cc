@@ -61,7 +61,8 @@ MethodSets GetMethodSets(const ExperimentConfig& config) {
   return s;
 }
 
-TrialContext::TrialContext(const ExperimentConfig& config_in, int trial_in, int threads_in, Tick tick_in)
+TrialContext::TrialContext(const ExperimentConfig& config_in, int trial_in, int threads_in,
+                           Tick tick_in)
     : config(config_in),
       trial(trial_in),
       threads(threads_in),
@@ -106,22 +107,25 @@ void AppendCurves(TrialContext& ctx, CurvePhase phase, const std::vector<std::st
   ParallelFor(values.size(), ctx.threads, [&](std::size_t item) {
     const std::size_t c = item / n;
     const int t = static_cast<int>(item % n);
-    values[item] = PgCurve(ctx.config, ctx.trial, phase, t, tasks[t], start(c, t), iterations, ctx.tick);
+    values[item] =
+        PgCurve(ctx.config, ctx.trial, phase, t, tasks[t], start(c, t), iterations, ctx.tick);
   });
   for (std::size_t c = 0; c < methods.size(); ++c)
     for (std::size_t t = 0; t < n; ++t) {
       const std::vector<double>& curve = values[c * n + t];
       for (std::size_t i = 0; i < curve.size(); ++i)
-        rows->push_back({phase_name, methods[c], ctx.trial, static_cast<int>(t), static_cast<int>(i), curve[i]});
+        rows->push_back({phase_name, methods[c], ctx.trial, static_cast<int>(t),
+                         static_cast<int>(i), curve[i]});
     }
 }
 
 std::uint64_t TrialWork(const ExperimentConfig& config, int trial) {
-  std::uint64_t total =
-      LifelongSchedule(config.seed, trial, config.tasks.train).size() * (config.session_iterations + 1ull);
+  std::uint64_t total = LifelongSchedule(config.seed, trial, config.tasks.train).size() *
+                        (config.session_iterations + 1ull);
   const std::uint64_t n = U(config.tasks.train);
   for (const auto& m : config.methods)
-    if (Methods().Get(m).probes_tasks) total += n * n * U(config.method_options.sinapov.pg_iterations);
+    if (Methods().Get(m).probes_tasks)
+      total += n * n * U(config.method_options.sinapov.pg_iterations);
   for (const auto* e : ExperimentsInRunOrder())
     if (Selected(config, e->name) && e->value.work) total += e->value.work(config, trial);
   return total;
@@ -142,8 +146,9 @@ TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const T
   for (std::size_t s = 0; s < kSplitNames.size(); ++s) {
     const std::vector<Task>& tasks = ctx.tasks.Get(static_cast<Split>(s));
     for (std::size_t i = 0; i < tasks.size(); ++i)
-      out.tables.tasks.push_back({r, kSplitNames[s], static_cast<int>(i), tasks[i].params,
-                                  std::vector<double>(tasks[i].x0.data(), tasks[i].x0.data() + tasks[i].x0.size())});
+      out.tables.tasks.push_back(
+          {r, kSplitNames[s], static_cast<int>(i), tasks[i].params,
+           std::vector<double>(tasks[i].x0.data(), tasks[i].x0.data() + tasks[i].x0.size())});
   }
 
   // Step 3: the lifelong sessions; the stream is the same for every method.
@@ -152,7 +157,8 @@ TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const T
   ctx.stream = RunSessions(config, r, ctx.tasks.train, ctx.schedule, threads, tick);
   for (std::size_t p = 0; p < ctx.stream.size(); ++p) {
     const Presentation& s = ctx.stream[p];
-    out.tables.sessions.push_back({r, static_cast<int>(p), s.task, s.visit, s.reward_first, s.reward_last});
+    out.tables.sessions.push_back(
+        {r, static_cast<int>(p), s.task, s.visit, s.reward_first, s.reward_last});
   }
   out.timings["sessions_seconds"] = seconds_since(t0);
 
@@ -164,15 +170,20 @@ TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const T
   setup.train_tasks = config.tasks.train;
   setup.theta_init = ctx.theta_init;
   setup.threads = threads;
-  setup.seed = [&config, r](const std::string& method) { return LearnerSeed(config.seed, r, method); };
+  setup.seed = [&config, r](const std::string& method) {
+    return LearnerSeed(config.seed, r, method);
+  };
   // PG on a training task; streams {trial, "probe", target, i} do not depend
   // on the start policy, so warm and scratch runs share them.
-  setup.transfer_probe = [&config, &ctx, &tick, r](int target, const Eigen::VectorXd& theta, int iterations) {
+  setup.transfer_probe = [&config, &ctx, &tick, r](int target, const Eigen::VectorXd& theta,
+                                                   int iterations) {
     return ProbeTask(config, r, target, ctx.tasks.train[target], theta, iterations, tick);
   };
-  ctx.learners = MakeLearners(config.methods, setup, config.method_options, ctx.stream, ctx.train_phi);
+  ctx.learners =
+      MakeLearners(config.methods, setup, config.method_options, ctx.stream, ctx.train_phi);
   for (std::size_t m = 0; m < config.methods.size(); ++m)
-    if (const auto model = ctx.learners[m]->Model()) out.coherence[config.methods[m]] = Coherence(*model, r);
+    if (const auto model = ctx.learners[m]->Model())
+      out.coherence[config.methods[m]] = Coherence(*model, r);
   out.timings["learners_seconds"] = seconds_since(t0);
 
   // The model-based reference (SPEC section 7): each task's LQR controller.
@@ -207,14 +218,15 @@ TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const T
     const std::string file = method + "_trial" + std::to_string(r) + ".json";
     const std::vector<ZeroShotPolicy>& zs = ctx.zero_shot[m];
     if (const auto model = ctx.learners[m]->Model()) {
-      out.models.emplace_back(file, ModelJson(method, r, *model, ctx.stream, ctx.train_phi, ctx.test_phi,
-                                              zs.empty() ? nullptr : &zs));
+      out.models.emplace_back(file, ModelJson(method, r, *model, ctx.stream, ctx.train_phi,
+                                              ctx.test_phi, zs.empty() ? nullptr : &zs));
     } else if (nlohmann::json report = ctx.learners[m]->Report(); !report.is_null()) {
       report["method"] = method;
       report["trial"] = r;
       if (!zs.empty()) {
         nlohmann::json test = nlohmann::json::array();
-        for (std::size_t t = 0; t < zs.size(); ++t) test.push_back({{"task", t}, {"source", zs[t].source}});
+        for (std::size_t t = 0; t < zs.size(); ++t)
+          test.push_back({{"task", t}, {"source", zs[t].source}});
         report["test"] = test;
       }
       out.models.emplace_back(file, report);

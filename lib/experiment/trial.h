@@ -115,7 +115,7 @@ void AppendCurves(TrialContext& ctx, CurvePhase phase, const std::vector<std::st
 struct TrialResult {
   int trial = 0;
   Tables tables;
-  nlohmann::json coherence = nlohmann::json::object();        // method -> this trial's M(L), M(D), M(K)
+  nlohmann::json coherence = nlohmann::json::object();  // method -> this trial's M(L), M(D), M(K)
   std::vector<std::pair<std::string, nlohmann::json>> models;  // file name -> model
   nlohmann::json timings = nlohmann::json::object();           // seconds per stage
 };

@@ -124,7 +124,8 @@ const nlohmann::json& At(const nlohmann::json& j, const std::vector<std::string>
 double AsNumber(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : kNaN; }
 
 // Mean over iterations 0..N of a phase's mean curve.
-double CurveMean(const nlohmann::json& summary, const std::string& phase, const std::string& method) {
+double CurveMean(const nlohmann::json& summary, const std::string& phase,
+                 const std::string& method) {
   const nlohmann::json& curve = At(summary, {"phases", phase, method, "curve", "mean"});
   if (!curve.is_array() || curve.empty()) return kNaN;
   double sum = 0.0;
@@ -139,10 +140,12 @@ TuneScore ScoreSummary(const nlohmann::json& summary, const ExperimentConfig& co
   // docs/tuning.md: the learning curve of every method that has one, then
   // the zero-shot reward and the warm-start curve of every zero-shot method.
   for (const std::string& m : config.methods)
-    if (Methods().Get(m).learning_curve) s.parts.emplace_back(m + "_learning", CurveMean(summary, "learning", m));
+    if (Methods().Get(m).learning_curve)
+      s.parts.emplace_back(m + "_learning", CurveMean(summary, "learning", m));
   for (const std::string& m : config.methods) {
     if (!Methods().Get(m).zero_shot) continue;
-    s.parts.emplace_back(m + "_zero_shot", AsNumber(At(summary, {"zero_shot", m, "reward", "mean"})));
+    s.parts.emplace_back(m + "_zero_shot",
+                         AsNumber(At(summary, {"zero_shot", m, "reward", "mean"})));
     s.parts.emplace_back(m + "_warm_start", CurveMean(summary, "warm_start", m));
   }
   TADELL_CHECK(!s.parts.empty());

@@ -13,8 +13,8 @@ namespace tadell {
 
 // The config section `tune:`. An empty list keeps each method's own value.
 struct TuneOptions {
-  std::vector<double> k = {1, 2, 4};             // basis sizes (whole numbers)
-  std::vector<double> mu = {0.1, 1, 100};        // sparsity weights mu
+  std::vector<double> k = {1, 2, 4};              // basis sizes (whole numbers)
+  std::vector<double> mu = {0.1, 1, 100};         // sparsity weights mu
   std::vector<double> lambda = {0.001, 0.1, 10};  // ridge weights lambda
   std::vector<std::string> methods = {"pg_ella", "tadell", "go_mtl", "tademtl"};
   int trials = 0;  // trials per grid point; 0 = the config's `trials`

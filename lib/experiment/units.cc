@@ -47,7 +47,8 @@ TrialResult TrialResultFromJson(const json& j) {
     rows = TableFromJson<Row>(tables.at(Row::kFile));
   });
   r.coherence = j.at("coherence");
-  for (const auto& m : j.at("models")) r.models.emplace_back(m.at("file").get<std::string>(), m.at("model"));
+  for (const auto& m : j.at("models"))
+    r.models.emplace_back(m.at("file").get<std::string>(), m.at("model"));
   r.timings = j.at("timings");
   return r;
 }
@@ -58,7 +59,9 @@ fs::path UnitPath(const fs::path& dir, int unit) {
 
 void WriteUnit(const fs::path& dir, const TrialResult& result, const std::string& config_hash) {
   fs::create_directories(dir / "units");
-  const json j = {{"format", kUnitFormat}, {"config_hash", config_hash}, {"unit", result.trial},
+  const json j = {{"format", kUnitFormat},
+                  {"config_hash", config_hash},
+                  {"unit", result.trial},
                   {"result", TrialResultToJson(result)}};
   // dump(-1): compact; nlohmann writes each double as a text that reads back exactly.
   WriteFileAtomic(UnitPath(dir, result.trial), j.dump() + "\n");
@@ -81,8 +84,8 @@ std::optional<TrialResult> ReadUnit(const fs::path& dir, int unit, const std::st
   if (j.value("format", 0) != kUnitFormat || j.value("config_hash", "") != config_hash ||
       j.value("unit", -1) != unit) {
     if (mismatch)
-      *mismatch = path.string() + " belongs to another config (hash " + j.value("config_hash", "?") +
-                  ", this run " + config_hash + ")";
+      *mismatch = path.string() + " belongs to another config (hash " +
+                  j.value("config_hash", "?") + ", this run " + config_hash + ")";
     return std::nullopt;
   }
   try {

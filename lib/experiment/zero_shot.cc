@@ -19,8 +19,9 @@ void RegisterZeroShot(ExperimentRegistry& registry) {
     ParallelFor(reward.size(), ctx.threads, [&](std::size_t item) {
       const std::size_t w = item / n;
       const int t = static_cast<int>(item % n);
-      const Eigen::VectorXd& theta =
-          w < ctx.warm_methods.size() ? ctx.zero_shot[ctx.warm_methods[w]][t].theta : ctx.lqr_test[t];
+      const Eigen::VectorXd& theta = w < ctx.warm_methods.size()
+                                         ? ctx.zero_shot[ctx.warm_methods[w]][t].theta
+                                         : ctx.lqr_test[t];
       reward[item] = ZeroShotReward(ctx.config, ctx.trial, t, ctx.tasks.test[t], theta);
     });
     for (std::size_t w = 0; w < methods.size(); ++w)
@@ -29,7 +30,8 @@ void RegisterZeroShot(ExperimentRegistry& registry) {
         out.zero_shot.push_back({ctx.trial, static_cast<int>(t), methods[w], r, r - baseline[t]});
       }
   };
-  registry.Add("zero_shot", "zero-shot policies on the test tasks from their descriptors (Figure 3a)", e);
+  registry.Add("zero_shot",
+               "zero-shot policies on the test tasks from their descriptors (Figure 3a)", e);
 }
 
 }  // namespace tadell

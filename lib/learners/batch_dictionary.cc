@@ -23,7 +23,8 @@ BatchDictionary::BatchDictionary(const LearnerContext& ctx, const BatchOptions& 
 
 void BatchDictionary::Observe(const Observation& obs) {
   // The batch learners use each task's latest session.
-  tasks_[obs.task] = {obs.alpha, obs.phi, obs.gamma, use_descriptors_ ? Rho(options_, obs.gamma) : 0.0};
+  tasks_[obs.task] = {obs.alpha, obs.phi, obs.gamma,
+                      use_descriptors_ ? Rho(options_, obs.gamma) : 0.0};
 }
 
 double BatchDictionary::Objective() const {

@@ -19,8 +19,8 @@
 namespace tadell {
 
 struct BatchOptions : DictionaryOptions {
-  double tolerance = 1e-8;  // stop when (J_prev - J) / |J_prev| < tolerance
-  int max_iterations = 100; // alternations at most
+  double tolerance = 1e-8;   // stop when (J_prev - J) / |J_prev| < tolerance
+  int max_iterations = 100;  // alternations at most
 
   template <class V>
   void Visit(V& v, bool with_rho) {

@@ -39,7 +39,8 @@ double ZeroShotMu(const DictionaryOptions& options, const std::map<int, double>&
 }
 
 ZeroShotPolicy ZeroShotFromBases(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
-                                 const Eigen::VectorXd& phi, double mu0, const LassoOptions& lasso) {
+                                 const Eigen::VectorXd& phi, double mu0,
+                                 const LassoOptions& lasso) {
   TADELL_CHECK_EQ(phi.size(), d.rows());
   ZeroShotPolicy z;
   z.code = SolveLassoGram(d.transpose() * d, d.transpose() * phi, mu0, lasso).s;

@@ -26,11 +26,11 @@
 namespace tadell {
 
 struct DictionaryOptions {
-  int k = 4;                 // number of basis columns (latent components)
-  double mu = 1.0;           // LASSO weight of ||s||_1
-  double lambda = 1e-3;      // ridge on the bases (Eq. 5)
-  double init_scale = 1.0;   // L (and D) start N(0, init_scale^2); zero columns are redrawn so
-  config::AutoNumber rho;    // TaDeLL's descriptor weight: auto = mean(diag(Gamma(t)))
+  int k = 4;                // number of basis columns (latent components)
+  double mu = 1.0;          // LASSO weight of ||s||_1
+  double lambda = 1e-3;     // ridge on the bases (Eq. 5)
+  double init_scale = 1.0;  // L (and D) start N(0, init_scale^2); zero columns are redrawn so
+  config::AutoNumber rho;   // TaDeLL's descriptor weight: auto = mean(diag(Gamma(t)))
   // TaDeLL's mu in the zero-shot LASSO (Alg. 2). auto = mu / mean_t rho(t):
   // the training objective divided by rho is ||phi - D s||^2 + (mu/rho)||s||_1
   // plus the policy term, so this keeps the trade-off the codes were learned
@@ -41,7 +41,8 @@ struct DictionaryOptions {
   template <class V>
   void Visit(V& v, bool with_rho) {
     v("k", k, "basis size (latent components)", config::AtLeast(1));
-    v("mu", mu, "sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)", config::NonNegative());
+    v("mu", mu, "sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)",
+      config::NonNegative());
     v("lambda", lambda, "ridge lambda on the bases", config::Positive());
     v("init_scale", init_scale, "std of the random initial bases", config::Positive());
     if (with_rho) {

@@ -11,7 +11,9 @@ void RegisterGoMtl(MethodRegistry& registry) {
   };
   info.options_section = "go_mtl";
   info.tuned_options = [](MethodOptions& o) -> DictionaryOptions* { return &o.go_mtl; };
-  registry.Add("go_mtl", "GO-MTL: batch shared basis over all tasks' alpha, Gamma (Kumar & Daume 2012)", info);
+  registry.Add("go_mtl",
+               "GO-MTL: batch shared basis over all tasks' alpha, Gamma (Kumar & Daume 2012)",
+               info);
 }
 
 }  // namespace tadell

@@ -11,11 +11,10 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "core/registry.h"
 #include "core/rng.h"
-
-#include <nlohmann/json.hpp>
 
 namespace tadell {
 
@@ -30,12 +29,12 @@ struct Observation {
 
 // What a learner is built with.
 struct LearnerContext {
-  int policy_dim = 0;       // d = ds * da
-  int descriptor_dim = 0;   // dm
-  int train_tasks = 0;      // number of training tasks
+  int policy_dim = 0;      // d = ds * da
+  int descriptor_dim = 0;  // dm
+  int train_tasks = 0;     // number of training tasks
   Eigen::VectorXd theta_init;
-  std::uint64_t seed = 0;   // the learner's own stream root (trial, method)
-  int threads = 1;          // for learners with parallel inner work (Sinapov)
+  std::uint64_t seed = 0;  // the learner's own stream root (trial, method)
+  int threads = 1;         // for learners with parallel inner work (Sinapov)
   // PG on training task `target` from `theta` for `iterations` iterations;
   // returns the mean per-step reward of those iterations' batches. Its
   // random numbers depend on (trial, target, iteration) only. Set by the
@@ -45,9 +44,9 @@ struct LearnerContext {
 
 // A zero-shot policy from a descriptor alone (Alg. 2): the code and theta.
 struct ZeroShotPolicy {
-  Eigen::VectorXd code;   // the sparse code (empty for methods without one)
+  Eigen::VectorXd code;  // the sparse code (empty for methods without one)
   Eigen::VectorXd theta;
-  int source = -1;        // Sinapov: the training task whose policy is reused
+  int source = -1;  // Sinapov: the training task whose policy is reused
 };
 
 // What a dictionary learner has learned, for saving and re-computation.
@@ -57,7 +56,7 @@ struct LearnedModel {
   std::map<int, Eigen::VectorXd> codes;  // s(t) of every seen training task
   std::map<int, double> rhos;            // rho(t) used for D (TaDeLL)
   double mu = 0;
-  double zero_shot_mu = 0;  // mu of the zero-shot LASSO (TaDeLL, TaDeMTL)
+  double zero_shot_mu = 0;        // mu of the zero-shot LASSO (TaDeLL, TaDeMTL)
   std::vector<double> objective;  // batch learners: J after each alternation
   double lambda = 0;
 };
@@ -97,7 +96,7 @@ struct MethodInfo {
   // so it warm-starts the test tasks from theta_init beside the zero-shot
   // methods, and has no learned policy to record.
   bool theta_init_baseline = false;
-  std::string options_section;    // the config section of its options; "" = none
+  std::string options_section;  // the config section of its options; "" = none
   // The k, mu, lambda that `tadell tune` sets; empty for a method that has
   // none (not tunable).
   std::function<DictionaryOptions*(MethodOptions&)> tuned_options;

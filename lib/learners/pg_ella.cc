@@ -11,7 +11,8 @@ void RegisterPgElla(MethodRegistry& registry) {
   };
   info.options_section = "pg_ella";
   info.tuned_options = [](MethodOptions& o) -> DictionaryOptions* { return &o.pg_ella; };
-  registry.Add("pg_ella", "PG-ELLA: online shared basis L, sparse codes (Bou Ammar et al. 2014)", info);
+  registry.Add("pg_ella", "PG-ELLA: online shared basis L, sparse codes (Bou Ammar et al. 2014)",
+               info);
 }
 
 }  // namespace tadell

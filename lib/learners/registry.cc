@@ -3,8 +3,8 @@
 #include "learners/go_mtl.h"
 #include "learners/learner.h"
 #include "learners/pg_ella.h"
-#include "learners/single_task_pg.h"
 #include "learners/sinapov.h"
+#include "learners/single_task_pg.h"
 #include "learners/tadell.h"
 #include "learners/tademtl.h"
 

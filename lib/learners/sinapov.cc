@@ -101,7 +101,8 @@ Eigen::VectorXd Sinapov::Policy(int task) const {
 
 std::optional<ZeroShotPolicy> Sinapov::ZeroShot(const Eigen::VectorXd& phi) const {
   if (sources_.empty()) return std::nullopt;
-  if (weights_.size() == 0) return ZeroShotPolicy{Eigen::VectorXd(), alpha_.at(sources_[0]), sources_[0]};
+  if (weights_.size() == 0)
+    return ZeroShotPolicy{Eigen::VectorXd(), alpha_.at(sources_[0]), sources_[0]};
   int best = 0;
   double best_value = -std::numeric_limits<double>::infinity();
   for (int s = 0; s < static_cast<int>(sources_.size()); ++s) {
@@ -149,7 +150,9 @@ void RegisterSinapov(MethodRegistry& registry) {
   info.probes_tasks = true;
   info.uses_descriptors = true;
   info.options_section = "sinapov";
-  registry.Add("sinapov", "Sinapov et al. 2015: learned transferability, warm start from the best source", info);
+  registry.Add("sinapov",
+               "Sinapov et al. 2015: learned transferability, warm start from the best source",
+               info);
 }
 
 }  // namespace tadell

@@ -24,9 +24,9 @@
 namespace tadell {
 
 struct SinapovOptions {
-  int pg_iterations = 10;          // PG iterations of each transferability probe
-  double ridge = 1e-3;             // ridge of the regression (intercept included)
-  double holdout_fraction = 0.2;   // pairs held out to report the fit's R^2
+  int pg_iterations = 10;         // PG iterations of each transferability probe
+  double ridge = 1e-3;            // ridge of the regression (intercept included)
+  double holdout_fraction = 0.2;  // pairs held out to report the fit's R^2
 
   template <class V>
   void Visit(V& v) {
@@ -56,9 +56,9 @@ class Sinapov final : public Learner {
   LearnerContext ctx_;
   Rng rng_;
   std::map<int, Eigen::VectorXd> alpha_, phi_;
-  std::vector<int> sources_;            // task ids in order
-  Eigen::MatrixXd transfer_;            // transfer_(s, t), NaN on the diagonal
-  Eigen::VectorXd scratch_;             // mean reward from theta_init per target
+  std::vector<int> sources_;  // task ids in order
+  Eigen::MatrixXd transfer_;  // transfer_(s, t), NaN on the diagonal
+  Eigen::VectorXd scratch_;   // mean reward from theta_init per target
   Eigen::VectorXd weights_;
   double r2_heldout_ = 0;
   int heldout_pairs_ = 0;

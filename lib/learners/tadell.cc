@@ -14,7 +14,8 @@ void RegisterTadell(MethodRegistry& registry) {
   info.studied = true;
   info.options_section = "tadell";
   info.tuned_options = [](MethodOptions& o) -> DictionaryOptions* { return &o.tadell; };
-  registry.Add("tadell", "TaDeLL: coupled dictionaries [L; D] over policies and task descriptors (Alg. 1)",
+  registry.Add("tadell",
+               "TaDeLL: coupled dictionaries [L; D] over policies and task descriptors (Alg. 1)",
                info);
 }
 

@@ -52,8 +52,7 @@ Eigen::VectorXd ReinforceGradient(const RolloutBatch& batch) {
   const Eigen::ArrayXd den = psi2.colwise().sum().transpose();
   const Eigen::ArrayXd b = (den > 0).select(num / den.max(1e-300), 0.0);
   Eigen::VectorXd g(psi.cols());
-  for (Eigen::Index i = 0; i < psi.cols(); ++i)
-    g[i] = (psi.col(i) * (r.array() - b[i])).mean();
+  for (Eigen::Index i = 0; i < psi.cols(); ++i) g[i] = (psi.col(i) * (r.array() - b[i])).mean();
   return g;
 }
 

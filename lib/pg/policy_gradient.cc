@@ -34,7 +34,8 @@ double PolicyGradient::Iterate(Eigen::VectorXd& theta, Rng& rng) const {
   return batch.MeanAverageReward();
 }
 
-void PolicyGradient::Run(Eigen::VectorXd& theta, int iterations, const IterationStream& stream) const {
+void PolicyGradient::Run(Eigen::VectorXd& theta, int iterations,
+                         const IterationStream& stream) const {
   for (int i = 0; i < iterations; ++i) {
     Rng rng = stream(i);
     Iterate(theta, rng);

@@ -15,15 +15,15 @@
 namespace tadell {
 
 struct PgOptions {
-  std::string learner = "enac";   // registered base learner
-  double sigma = 0.5;             // policy noise standard deviation
-  double learning_rate = 0.5;     // eta
-  bool normalize_step = true;     // scale the step to unit length before eta
-  int trajectories = 20;          // episodes per iteration (N)
-  double gamma = 0.99;            // discount inside the estimators
-  std::vector<double> theta_init; // initial policy, empty = zeros (shared by every method)
-  std::string hessian = "full";   // full | diagonal
-  double hessian_ridge = 1e-6;    // relative ridge on Gamma
+  std::string learner = "enac";    // registered base learner
+  double sigma = 0.5;              // policy noise standard deviation
+  double learning_rate = 0.5;      // eta
+  bool normalize_step = true;      // scale the step to unit length before eta
+  int trajectories = 20;           // episodes per iteration (N)
+  double gamma = 0.99;             // discount inside the estimators
+  std::vector<double> theta_init;  // initial policy, empty = zeros (shared by every method)
+  std::string hessian = "full";    // full | diagonal
+  double hessian_ridge = 1e-6;     // relative ridge on Gamma
 
   template <class V>
   void Visit(V& v) {

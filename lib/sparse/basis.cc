@@ -10,7 +10,10 @@
 namespace tadell {
 
 OnlineBasis::OnlineBasis(int rows, int k, double lambda)
-    : rows_(rows), k_(k), lambda_(lambda), a_(Eigen::MatrixXd::Zero(rows * k, rows * k)),
+    : rows_(rows),
+      k_(k),
+      lambda_(lambda),
+      a_(Eigen::MatrixXd::Zero(rows * k, rows * k)),
       b_(Eigen::VectorXd::Zero(rows * k)) {
   TADELL_CHECK_GT(rows, 0);
   TADELL_CHECK_GT(k, 0);
@@ -49,8 +52,8 @@ void OnlineBasis::SetContribution(int task, const Eigen::VectorXd& s, const Eige
 }
 
 namespace {
-Eigen::MatrixXd SolveSystem(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, int tasks,
-                            int rows, int k, double lambda) {
+Eigen::MatrixXd SolveSystem(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, int tasks, int rows,
+                            int k, double lambda) {
   const double inv_t = 1.0 / std::max(tasks, 1);
   Eigen::MatrixXd m = a * inv_t;
   m.diagonal().array() += lambda;
@@ -60,7 +63,9 @@ Eigen::MatrixXd SolveSystem(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, 
 }
 }  // namespace
 
-Eigen::MatrixXd OnlineBasis::Solve() const { return SolveSystem(a_, b_, tasks(), rows_, k_, lambda_); }
+Eigen::MatrixXd OnlineBasis::Solve() const {
+  return SolveSystem(a_, b_, tasks(), rows_, k_, lambda_);
+}
 
 Eigen::MatrixXd OnlineBasis::BatchSolve(const std::map<int, Triple>& triples, int rows, int k,
                                         double lambda) {

@@ -18,7 +18,7 @@
 namespace tadell {
 
 struct LassoOptions {
-  double tolerance = 1e-12;  // stop when max |change of s_i| * sqrt(G_ii) <= tol * (1 + ||s||_G)
+  double tolerance = 1e-12;     // stop when max |change of s_i| * sqrt(G_ii) <= tol * (1 + ||s||_G)
   int max_iterations = 100000;  // full sweeps over the coordinates (each costs O(k^2))
 
   template <class V>
@@ -27,9 +27,9 @@ struct LassoOptions {
 
 struct LassoResult {
   Eigen::VectorXd s;
-  int iterations = 0;        // coordinate-descent sweeps done
+  int iterations = 0;  // coordinate-descent sweeps done
   bool converged = false;
-  bool polished = false;     // finished by the exact active-set step
+  bool polished = false;  // finished by the exact active-set step
 };
 
 // Solves min s'Gs - 2 s'c + mu ||s||_1 for symmetric positive semi-definite G.

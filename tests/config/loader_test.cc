@@ -4,7 +4,6 @@
 // so every line:column below can be counted by eye.
 #include "config/loader.h"
 
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,6 +13,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/files.h"
 #include "experiment/config.h"

@@ -54,8 +54,8 @@ double ClosedLoopCost(const DiscreteSystem& sys, const Eigen::MatrixXd& Q, const
 TEST(ZeroOrderHoldTest, ScalarSystemIsTheClosedForm) {
   for (const double a : {-0.7, 1.3, -25.0, 1e-3}) {
     const double b = 2.5, dt = 0.05;
-    const DiscreteSystem d = ZeroOrderHold(Eigen::MatrixXd::Constant(1, 1, a),
-                                           Eigen::MatrixXd::Constant(1, 1, b), dt);
+    const DiscreteSystem d =
+        ZeroOrderHold(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b), dt);
     const double ad = std::exp(a * dt);
     const double bd = std::expm1(a * dt) * b / a;
     EXPECT_NEAR(d.A(0, 0), ad, 1e-14 * ad) << "a = " << a;
@@ -108,14 +108,18 @@ TEST(SolveDareTest, DefaultOptionsAreValid) {
 // (r + b^2 p): b^2 p^2 + (r (1 - a^2) - q b^2) p - q r = 0, whose positive
 // root is the stabilising solution; k = a b p / (r + b^2 p).
 TEST(SolveDareTest, ScalarProblemIsThePositiveRootOfTheQuadratic) {
-  struct Case { double a, b, q, r; };
-  for (const Case c : {Case{0.5, 1.0, 1.0, 1.0}, Case{1.2, 0.5, 1.0, 0.1}, Case{-2.0, 0.3, 2.0, 0.5},
-                       Case{1.0, 0.05, 1.0, 0.1}, Case{0.0, 1.0, 3.0, 1.0}}) {
+  struct Case {
+    double a, b, q, r;
+  };
+  for (const Case c :
+       {Case{0.5, 1.0, 1.0, 1.0}, Case{1.2, 0.5, 1.0, 0.1}, Case{-2.0, 0.3, 2.0, 0.5},
+        Case{1.0, 0.05, 1.0, 0.1}, Case{0.0, 1.0, 3.0, 1.0}}) {
     const double lin = c.r * (1 - c.a * c.a) - c.q * c.b * c.b;
     const double p = (-lin + std::sqrt(lin * lin + 4 * c.b * c.b * c.q * c.r)) / (2 * c.b * c.b);
     const double k = c.a * c.b * p / (c.r + c.b * c.b * p);
-    const DareSolution s = SolveDare(Eigen::MatrixXd::Constant(1, 1, c.a), Eigen::MatrixXd::Constant(1, 1, c.b),
-                                     Eigen::MatrixXd::Constant(1, 1, c.q), Eigen::MatrixXd::Constant(1, 1, c.r));
+    const DareSolution s =
+        SolveDare(Eigen::MatrixXd::Constant(1, 1, c.a), Eigen::MatrixXd::Constant(1, 1, c.b),
+                  Eigen::MatrixXd::Constant(1, 1, c.q), Eigen::MatrixXd::Constant(1, 1, c.r));
     EXPECT_NEAR(s.P(0, 0), p, 1e-12 * p) << "a = " << c.a;
     EXPECT_NEAR(s.K(0, 0), k, 1e-12 * std::max(1.0, std::abs(k))) << "a = " << c.a;
     EXPECT_LT(std::abs(c.a - c.b * s.K(0, 0)), 1.0);
@@ -155,7 +159,9 @@ void ExpectSolvedAndStable(const Domain& domain, const Task& task, double action
   EXPECT_LE(MaxAbs(s.P - s.P.transpose()), 1e-12 * MaxAbs(s.P));
   // P >= Q = I: the cost from x includes x'Qx.
   const Eigen::MatrixXd excess = s.P - p.Q;
-  EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(excess, Eigen::EigenvaluesOnly).eigenvalues().minCoeff(),
+  EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(excess, Eigen::EigenvaluesOnly)
+                .eigenvalues()
+                .minCoeff(),
             -1e-9 * MaxAbs(s.P));
   EXPECT_LT(SpectralRadius(p.system.A - p.system.B * s.K), 1.0) << domain.spec().name;
 }
@@ -165,8 +171,8 @@ TEST(LqrTest, SpringMassDamperTasksAreSolvedAndStable) {
   Rng rng(2024);
   for (int n = 0; n < 20; ++n) {
     const Task t = SampleTask(sm.spec(), sm.spec().start_box, rng);
-    SCOPED_TRACE(::testing::Message() << "m=" << t.params[0] << " d=" << t.params[1]
-                                      << " k=" << t.params[2]);
+    SCOPED_TRACE(::testing::Message()
+                 << "m=" << t.params[0] << " d=" << t.params[1] << " k=" << t.params[2]);
     ExpectSolvedAndStable(sm, t, 0.1, 1e-9);
   }
   // The corners of the ranges, with the default and a large action cost.
@@ -231,12 +237,13 @@ TEST(LqrTest, ClosedLoopCostIsTheQuadraticFormOfPAndMinimal) {
     const Task t = SampleTask(sm.spec(), sm.spec().start_box, rng);
     const LqrProblem p = MakeLqrProblem(sm, t, 0.1);
     const DareSolution s = SolveDare(p.system.A, p.system.B, p.Q, p.R);
-    for (const Eigen::Vector2d& x0 : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(t.x0)}) {
+    for (const Eigen::Vector2d& x0 :
+         {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(t.x0)}) {
       const double value = x0.dot(s.P * x0);
       const double cost = ClosedLoopCost(p.system, p.Q, p.R, s.K, x0);
       EXPECT_NEAR(cost, value, 1e-8 * value);
-      for (const Eigen::RowVector2d& dk : {Eigen::RowVector2d(1, 0), Eigen::RowVector2d(0, 1),
-                                          Eigen::RowVector2d(-1, 1)}) {
+      for (const Eigen::RowVector2d& dk :
+           {Eigen::RowVector2d(1, 0), Eigen::RowVector2d(0, 1), Eigen::RowVector2d(-1, 1)}) {
         const Eigen::MatrixXd k_perturbed = s.K + 0.02 * MaxAbs(s.K) * Eigen::MatrixXd(dk);
         ASSERT_LT(SpectralRadius(p.system.A - p.system.B * k_perturbed), 1.0);
         EXPECT_GT(ClosedLoopCost(p.system, p.Q, p.R, k_perturbed, x0), cost);

@@ -14,8 +14,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/rng.h"
-#include "domains/domain.h"
 #include "domain_test_util.h"
+#include "domains/domain.h"
 
 namespace tadell {
 namespace {
@@ -34,8 +34,8 @@ struct Bike {
 };
 
 Bike RandomBike(Rng& rng) {
-  return {rng.Uniform(10, 14),   rng.Uniform(0.2, 0.6),  rng.Uniform(0.4, 0.8),
-          rng.Uniform(1, 3),     rng.Uniform(0.05, 0.1), rng.Uniform(60, 80)};
+  return {rng.Uniform(10, 14), rng.Uniform(0.2, 0.6),  rng.Uniform(0.4, 0.8),
+          rng.Uniform(1, 3),   rng.Uniform(0.05, 0.1), rng.Uniform(60, 80)};
 }
 
 Task BikeTask(const Bike& k, const Eigen::Vector2d& x0 = Eigen::Vector2d::Zero()) {
@@ -70,8 +70,8 @@ Eigen::Matrix4d Augmented(const Bike& k) {
 }
 
 // The exact state after holding u for time t: the top of exp(M t) [x; u].
-Eigen::Vector2d ExactHold(const Eigen::Matrix4d& m, const Eigen::Vector2d& x, const Eigen::Vector2d& u,
-                          double t) {
+Eigen::Vector2d ExactHold(const Eigen::Matrix4d& m, const Eigen::Vector2d& x,
+                          const Eigen::Vector2d& u, double t) {
   Eigen::Vector4d z;
   z << x, u;
   const Eigen::Matrix4d e = (m * t).exp();
@@ -147,7 +147,8 @@ TEST(BicycleTest, StepIsTheQuarticTaylorPolynomialOfTheHoldExponential) {
     const Eigen::Vector2d u(rng.Uniform(-3, 3), rng.Uniform(-3, 3));
     Eigen::Vector4d z;
     z << x, u;
-    EXPECT_TRUE(MatricesNear(BicycleDomain().Step(BikeTask(k), x, u), (taylor * z).head<2>(), 1e-14));
+    EXPECT_TRUE(
+        MatricesNear(BicycleDomain().Step(BikeTask(k), x, u), (taylor * z).head<2>(), 1e-14));
   }
 }
 

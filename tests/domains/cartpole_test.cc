@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
-#include "domains/domain.h"
 #include "domain_test_util.h"
+#include "domains/domain.h"
 
 namespace tadell {
 namespace {
@@ -36,7 +36,8 @@ Task PoleTask(const Pole& p, const Eigen::Vector4d& x0 = Eigen::Vector4d::Zero()
 }
 
 Pole RandomPole(Rng& rng) {
-  return {rng.Uniform(0.5, 1.5), rng.Uniform(0.1, 0.2), rng.Uniform(0.2, 0.8), rng.Uniform(0.01, 0.09)};
+  return {rng.Uniform(0.5, 1.5), rng.Uniform(0.1, 0.2), rng.Uniform(0.2, 0.8),
+          rng.Uniform(0.01, 0.09)};
 }
 
 Eigen::VectorXd Force(double f) { return Eigen::VectorXd::Constant(1, f); }
@@ -70,7 +71,8 @@ TEST(CartPoleTest, DerivativeSatisfiesTheSpecEquationsOfMotion) {
     const double rhs1 = f - p.d * s[1] + p.m_p * p.l * thdot * thdot * std::sin(th);
     const double rhs2 = p.m_p * kG * p.l * std::sin(th);
     const double eq1 = (p.m_c + p.m_p) * xdd + p.m_p * p.l * std::cos(th) * thdd - rhs1;
-    const double eq2 = p.m_p * p.l * std::cos(th) * xdd + (inertia + p.m_p * p.l * p.l) * thdd - rhs2;
+    const double eq2 =
+        p.m_p * p.l * std::cos(th) * xdd + (inertia + p.m_p * p.l * p.l) * thdd - rhs2;
     const double scale = 1 + std::abs(rhs1) + std::abs(rhs2) + std::abs(xdd) + std::abs(thdd);
     EXPECT_NEAR(eq1, 0.0, 1e-12 * scale);
     EXPECT_NEAR(eq2, 0.0, 1e-12 * scale);
@@ -108,8 +110,10 @@ TEST(CartPoleTest, FrictionlessUnforcedStepConservesEnergy) {
   // the fall of the shortest pole on the lightest cart whips through the
   // bottom (measured worst 1.4e-2 of m_p g l), hence a tolerance per start.
   const std::vector<std::pair<Eigen::Vector4d, double>> starts = {
-      {Eigen::Vector4d(0, 0.3, std::numbers::pi - 0.6, 0.5), 2e-3}, {Eigen::Vector4d(0, 0, 0.2, 0), 3e-2}};
-  for (const Pole& p : {Pole{1.0, 0.15, 0.5, 0.0}, Pole{0.5, 0.2, 0.2, 0.0}, Pole{1.5, 0.1, 0.8, 0.0}}) {
+      {Eigen::Vector4d(0, 0.3, std::numbers::pi - 0.6, 0.5), 2e-3},
+      {Eigen::Vector4d(0, 0, 0.2, 0), 3e-2}};
+  for (const Pole& p :
+       {Pole{1.0, 0.15, 0.5, 0.0}, Pole{0.5, 0.2, 0.2, 0.0}, Pole{1.5, 0.1, 0.8, 0.0}}) {
     for (const auto& [s0, tolerance] : starts) {
       const Task t = PoleTask(p, s0);
       const double e0 = PoleEnergy(p, s0);
@@ -194,9 +198,9 @@ TEST(CartPoleTest, LinearizeMatchesSpecFormula) {
     const double jj = inertia + c.m_p * c.l * c.l;
     // Rows: d/dt of (x, xdot, th, thdot); columns (x, xdot, th, thdot).
     Eigen::MatrixXd a(4, 4), b(4, 1);
-    a << 0, 1, 0, 0,                                       //
+    a << 0, 1, 0, 0,                                                 //
         0, -jj * c.d / pp, -c.m_p * c.m_p * kG * c.l * c.l / pp, 0,  //
-        0, 0, 0, 1,                                        //
+        0, 0, 0, 1,                                                  //
         0, c.m_p * c.l * c.d / pp, (c.m_c + c.m_p) * c.m_p * kG * c.l / pp, 0;
     b << 0, jj / pp, 0, -c.m_p * c.l / pp;
     const Linearization lin = CartPoleDomain().Linearize(PoleTask(c));
@@ -272,8 +276,8 @@ TEST(CartPoleTest, RolloutsOfFallingPolicyMatchManualLoop) {
   RolloutBatch batch;
   CartPoleDomain().Rollouts(t, theta, o, 3, rng, &batch);
   EXPECT_EQ(batch.failures, 3);
-  domain_test::ExpectBatchesNear(batch, domain_test::ManualRollouts(CartPoleDomain(), t, theta, o, 3, mirror),
-                                 1e-12);
+  domain_test::ExpectBatchesNear(
+      batch, domain_test::ManualRollouts(CartPoleDomain(), t, theta, o, 3, mirror), 1e-12);
   EXPECT_EQ(rng.Normal(), mirror.Normal());
 }
 

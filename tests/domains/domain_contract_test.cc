@@ -16,8 +16,8 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
-#include "domains/domain.h"
 #include "domain_test_util.h"
+#include "domains/domain.h"
 
 namespace tadell {
 namespace {
@@ -66,7 +66,12 @@ const std::map<std::string, SpecRow>& SpecTable() {
       {"bicycle",
        {{"phi", "phidot"},
         {"T", "Tdot"},
-        {{"m", 10, 14}, {"a", 0.2, 0.6}, {"h", 0.4, 0.8}, {"b", 1, 3}, {"c", 0.05, 0.1}, {"lambda", 60, 80}},
+        {{"m", 10, 14},
+         {"a", 0.2, 0.6},
+         {"h", 0.4, 0.8},
+         {"b", 1, 3},
+         {"c", 0.05, 0.1},
+         {"lambda", 60, 80}},
         {{0, 1}, {0, 1}},
         0.01,
         "enac",
@@ -75,7 +80,10 @@ const std::map<std::string, SpecRow>& SpecTable() {
       {"quadrotor",
        {{"roll", "pitch", "yaw", "rolldot", "pitchdot", "yawdot"},
         {"u_roll", "u_pitch", "u_yaw"},
-        {{"Ixx", 4.5e-3, 6.5e-3}, {"Iyy", 4.2e-3, 5.2e-3}, {"Izz", 1.5e-2, 2.1e-2}, {"l", 0.27, 0.30}},
+        {{"Ixx", 4.5e-3, 6.5e-3},
+         {"Iyy", 4.2e-3, 5.2e-3},
+         {"Izz", 1.5e-2, 2.1e-2},
+         {"l", 0.27, 0.30}},
         {{-0.5, 0.5}, {-0.5, 0.5}, {-0.5, 0.5}, {-1, 1}, {-1, 1}, {-1, 1}},
         0.01,
         "reinforce",
@@ -249,7 +257,8 @@ TEST(DomainContractTest, LqrOfTheLinearisationStabilisesFromTheStartBox) {
     for (int n = 0; n < 5; ++n) {
       const Task t = SampleTask(domain.spec(), domain.spec().start_box, rng);
       const Eigen::VectorXd theta = domain_test::LqrTheta(domain, t);
-      const Trajectory traj = domain.SimulatePolicy(t, t.x0, theta, 0.0, steps, RewardOptions{}, rng);
+      const Trajectory traj =
+          domain.SimulatePolicy(t, t.x0, theta, 0.0, steps, RewardOptions{}, rng);
       EXPECT_EQ(traj.failed_at, -1) << "theta " << theta.transpose();
       EXPECT_LT(traj.states.row(steps - 1).norm(), 0.05 * t.x0.norm() + 1e-9);
     }
@@ -265,8 +274,8 @@ TEST(DomainContractTest, StepIsRk4OfDerivativeAtSpecDt) {
       const Task t = SampleTask(domain.spec(), domain.spec().start_box, rng);
       Eigen::VectorXd u(domain.spec().action_dim());
       for (int j = 0; j < u.size(); ++j) u[j] = rng.Normal();
-      EXPECT_TRUE(MatricesNear(domain.Step(t, t.x0, u), Rk4Step(domain, t, t.x0, u, domain.spec().dt),
-                               1e-13));
+      EXPECT_TRUE(MatricesNear(domain.Step(t, t.x0, u),
+                               Rk4Step(domain, t, t.x0, u, domain.spec().dt), 1e-13));
     }
   }
 }
@@ -285,7 +294,7 @@ TEST(DomainContractTest, RandomTrajectoriesHaveHRewardsAndPadFailures) {
     for (int n = 0; n < 16; ++n) {
       const Task t = SampleTask(domain.spec(), domain.spec().start_box, rng);
       // Stabilising, gentle and violent gains, so both outcomes occur.
-      const Eigen::VectorXd theta = n < 4   ? domain_test::LqrTheta(domain, t)
+      const Eigen::VectorXd theta = n < 4    ? domain_test::LqrTheta(domain, t)
                                     : n < 10 ? RandomTheta(domain.spec(), 0.3, rng)
                                              : RandomTheta(domain.spec(), 30.0, rng);
       const Trajectory traj = domain.SimulatePolicy(t, t.x0, theta, 0.5, horizon, reward, rng);
@@ -370,7 +379,8 @@ TEST(DomainContractTest, OneEpisodeRolloutMatchesSimulatePolicy) {
       RolloutBatch batch;
       domain.Rollouts(t, theta, o, 1, rng, &batch);
       for (int i = 0; i < ds; ++i) sim_rng.Normal();
-      const Trajectory traj = domain.SimulatePolicy(t, t.x0, theta, o.sigma, o.horizon, o.reward, sim_rng);
+      const Trajectory traj =
+          domain.SimulatePolicy(t, t.x0, theta, o.sigma, o.horizon, o.reward, sim_rng);
       EXPECT_EQ(rng.Normal(), sim_rng.Normal()) << "different numbers of normals drawn";
       const int acted = traj.failed_at < 0 ? o.horizon : traj.failed_at + 1;
       double reward_sum = 0, disc = 0;
@@ -421,8 +431,8 @@ TEST(DomainContractTest, RolloutsMatchManualLoopOverSeveralEpisodes) {
     Rng rng(73), mirror(73);
     RolloutBatch batch;
     domain.Rollouts(t, theta, o, 5, rng, &batch);
-    domain_test::ExpectBatchesNear(batch, domain_test::ManualRollouts(domain, t, theta, o, 5, mirror),
-                                   1e-10);
+    domain_test::ExpectBatchesNear(
+        batch, domain_test::ManualRollouts(domain, t, theta, o, 5, mirror), 1e-10);
   }
 }
 

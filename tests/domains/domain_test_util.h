@@ -42,12 +42,14 @@ inline Linearization FiniteDifferenceLinearization(const Domain& domain, const T
   for (int i = 0; i < ds; ++i) {
     Eigen::VectorXd e = Eigen::VectorXd::Zero(ds);
     e[i] = h;
-    lin.A.col(i) = (domain.Derivative(task, x0 + e, u0) - domain.Derivative(task, x0 - e, u0)) / (2 * h);
+    lin.A.col(i) =
+        (domain.Derivative(task, x0 + e, u0) - domain.Derivative(task, x0 - e, u0)) / (2 * h);
   }
   for (int j = 0; j < da; ++j) {
     Eigen::VectorXd e = Eigen::VectorXd::Zero(da);
     e[j] = h;
-    lin.B.col(j) = (domain.Derivative(task, x0, u0 + e) - domain.Derivative(task, x0, u0 - e)) / (2 * h);
+    lin.B.col(j) =
+        (domain.Derivative(task, x0, u0 + e) - domain.Derivative(task, x0, u0 - e)) / (2 * h);
   }
   return lin;
 }
@@ -56,13 +58,15 @@ inline Linearization FiniteDifferenceLinearization(const Domain& domain, const T
 inline ::testing::AssertionResult MatricesNear(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                                double rel) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
-    return ::testing::AssertionFailure() << "shape " << a.rows() << "x" << a.cols() << " vs "
-                                         << b.rows() << "x" << b.cols();
+    return ::testing::AssertionFailure()
+           << "shape " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x" << b.cols();
   const double scale = std::max(1.0, b.size() ? b.cwiseAbs().maxCoeff() : 0.0);
   const double err = a.size() ? (a - b).cwiseAbs().maxCoeff() : 0.0;
   if (err <= rel * scale) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "max error " << err << " > " << rel << " * " << scale
-                                       << "\nactual:\n" << a << "\nexpected:\n" << b;
+  return ::testing::AssertionFailure()
+         << "max error " << err << " > " << rel << " * " << scale << "\nactual:\n"
+         << a << "\nexpected:\n"
+         << b;
 }
 
 // The RolloutBatch that SPEC sections 1-3 define, computed step by step with
@@ -123,7 +127,8 @@ inline RolloutBatch ManualRollouts(const Domain& domain, const Task& task,
   return b;
 }
 
-inline void ExpectBatchesNear(const RolloutBatch& actual, const RolloutBatch& expected, double rel) {
+inline void ExpectBatchesNear(const RolloutBatch& actual, const RolloutBatch& expected,
+                              double rel) {
   EXPECT_EQ(actual.horizon, expected.horizon);
   EXPECT_EQ(actual.failures, expected.failures);
   EXPECT_TRUE(MatricesNear(actual.reward_sum, expected.reward_sum, rel)) << "reward_sum";

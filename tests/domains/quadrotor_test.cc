@@ -5,6 +5,8 @@
 //   rolldd  = pitchd yawd (Iyy - Izz)/Ixx - (Jr/Ixx) pitchd Wr + (l/Ixx) u_roll
 //   pitchdd = rolld yawd (Izz - Ixx)/Iyy + (Jr/Iyy) rolld Wr + (l/Iyy) u_pitch
 //   yawdd   = rolld pitchd (Ixx - Iyy)/Izz + u_yaw/Izz
+#include "domains/quadrotor.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,9 +17,8 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
-#include "domains/domain.h"
-#include "domains/quadrotor.h"
 #include "domain_test_util.h"
+#include "domains/domain.h"
 
 namespace tadell {
 namespace {

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
-#include "domains/domain.h"
 #include "domain_test_util.h"
+#include "domains/domain.h"
 
 namespace tadell {
 namespace {
@@ -67,7 +67,8 @@ TEST(SmTest, DerivativeIsTheSpecEquation) {
 TEST(SmTest, StepIsRk4OfDerivative) {
   const Task t = SmTask(1.3, 0.07, 4.2);
   const Eigen::Vector2d x(0.8, -1.1);
-  EXPECT_TRUE(MatricesNear(Sm().Step(t, x, Vec1(0.6)), Rk4Step(Sm(), t, x, Vec1(0.6), 0.05), 1e-14));
+  EXPECT_TRUE(
+      MatricesNear(Sm().Step(t, x, Vec1(0.6)), Rk4Step(Sm(), t, x, Vec1(0.6), 0.05), 1e-14));
 }
 
 // For the undamped, unforced spring, w = v - i omega p obeys w' = -i omega w,
@@ -86,8 +87,8 @@ TEST(SmTest, UndampedUnforcedEnergyFollowsTheRk4AmplificationFactor) {
     for (int h = 0; h < steps; ++h) x = Sm().Step(t, x, Vec1(0.0));
     const double e = SpringEnergy(t, x);
     EXPECT_NEAR(e / e0, std::pow(r2, steps), 1e-12) << "m=" << m << " k=" << k;
-    EXPECT_LT(e, e0);                      // RK4 is dissipative here...
-    EXPECT_LT((e0 - e) / e0, 1e-3);        // ...but only at RK4 accuracy
+    EXPECT_LT(e, e0);                // RK4 is dissipative here...
+    EXPECT_LT((e0 - e) / e0, 1e-3);  // ...but only at RK4 accuracy
   }
 }
 
@@ -256,7 +257,8 @@ TEST(SmTest, RolloutsWithDestabilisingPolicyCountFailures) {
   // The failure comes early, so most of the horizon is charged r_fail. (No
   // lower bound: the steps before it, far from the origin with large forces,
   // each cost more than r_fail.)
-  for (int e = 0; e < 4; ++e) EXPECT_LT(batch.reward_sum[e], 0.5 * o.horizon * o.reward.fail_reward);
+  for (int e = 0; e < 4; ++e)
+    EXPECT_LT(batch.reward_sum[e], 0.5 * o.horizon * o.reward.fail_reward);
 }
 
 // One episode, start_noise 0 (the ds start normals are still drawn), against

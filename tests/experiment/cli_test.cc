@@ -3,10 +3,8 @@
 // config.yaml, and that bad input stops before anything is run or written.
 // Expected counts come from configs/smoke.yaml itself, so the tests follow
 // the smoke config if it changes.
-#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -15,14 +13,17 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "core/files.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
 #include "cli_util.h"
+#include "core/files.h"
 #include "core/version.h"
 #include "experiment/config.h"
 #include "learners/learner.h"
@@ -414,16 +415,19 @@ TEST(AppendixStudies, FullSettingReproducesTheZeroShotExperiment) {
   int full = 0;
   for (const auto& r : CsvRows(SmokeDir(1) / "studies.csv")) {
     ++per_variant[r.at("study") + " " + r.at("variant") + " " + r.at("method")];
-    const bool is_full = (r.at("study") == "feature_subsets" && r.at("variant") == "m+d+k") ||
-                         (r.at("study") == "train_tasks" && r.at("variant") == std::to_string(c.tasks.train));
+    const bool is_full =
+        (r.at("study") == "feature_subsets" && r.at("variant") == "m+d+k") ||
+        (r.at("study") == "train_tasks" && r.at("variant") == std::to_string(c.tasks.train));
     if (!is_full) continue;
     ++full;
-    EXPECT_EQ(r.at("reward"), zero_shot.at(r.at("trial") + "/" + r.at("task") + "/" + r.at("method")));
+    EXPECT_EQ(r.at("reward"),
+              zero_shot.at(r.at("trial") + "/" + r.at("task") + "/" + r.at("method")));
   }
   EXPECT_EQ(full, 2 * c.trials * c.tasks.test * static_cast<int>(c.studies.methods.size()));
   // 7 feature subsets of {m, d, k} and every n of studies.train_tasks, per method.
   EXPECT_EQ(per_variant.size(), (7 + c.studies.train_tasks.size()) * c.studies.methods.size());
-  for (const auto& [variant, rows] : per_variant) EXPECT_EQ(rows, c.trials * c.tasks.test) << variant;
+  for (const auto& [variant, rows] : per_variant)
+    EXPECT_EQ(rows, c.trials * c.tasks.test) << variant;
 }
 
 // policies.csv holds the same policies as the saved models: theta = L s of
@@ -433,7 +437,8 @@ TEST(AppendixStudies, PoliciesAreTheModelsPolicies) {
   int checked = 0;
   for (const auto& r : CsvRows(SmokeDir(1) / "policies.csv")) {
     if (r.at("method") != "tadell") continue;
-    const json model = json::parse(ReadFile(SmokeDir(1) / "models" / ("tadell_trial" + r.at("trial") + ".json")));
+    const json model =
+        json::parse(ReadFile(SmokeDir(1) / "models" / ("tadell_trial" + r.at("trial") + ".json")));
     const int task = std::stoi(r.at("task"));
     const json& entry = model.at(r.at("split")).at(task);
     ASSERT_EQ(entry.at("task").get<int>(), task);

@@ -3,11 +3,11 @@
 // in-memory run, and docs/results.md lists exactly the columns of every file.
 #include "experiment/rows.h"
 
-#include <gtest/gtest.h>
-
 #include <limits>
 #include <regex>
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "core/files.h"
 #include "domains/domain.h"
@@ -30,11 +30,14 @@ TEST(Rows, CsvIsTheHandWrittenText) {
   EXPECT_EQ(WriteCsv(tasks, spec),
             "trial,split,task,m,k,x0_p,x0_v\n"
             "0,train,1,1.5,0.30000000000000004,-0,1e-300\n");
-  const std::vector<ZeroShotRow> zs = {{2, 0, "tadell", -0.5, std::numeric_limits<double>::quiet_NaN()},
-                                       {2, 1, "pg", -std::numeric_limits<double>::infinity(), 0}};
-  EXPECT_EQ(WriteCsv(zs, spec), "trial,task,method,reward,jumpstart\n2,0,tadell,-0.5,nan\n2,1,pg,-inf,0\n");
+  const std::vector<ZeroShotRow> zs = {
+      {2, 0, "tadell", -0.5, std::numeric_limits<double>::quiet_NaN()},
+      {2, 1, "pg", -std::numeric_limits<double>::infinity(), 0}};
+  EXPECT_EQ(WriteCsv(zs, spec),
+            "trial,task,method,reward,jumpstart\n2,0,tadell,-0.5,nan\n2,1,pg,-inf,0\n");
   const std::vector<PolicyRow> policies = {{1, "test", 0, "lqr", {-1, 0.25}}};
-  EXPECT_EQ(WriteCsv(policies, spec), "trial,split,task,method,theta_F_p,theta_F_v\n1,test,0,lqr,-1,0.25\n");
+  EXPECT_EQ(WriteCsv(policies, spec),
+            "trial,split,task,method,theta_F_p,theta_F_v\n1,test,0,lqr,-1,0.25\n");
   EXPECT_EQ(WriteCsv(std::vector<CurveRow>{}, spec), "phase,method,trial,task,iteration,reward\n");
 }
 
@@ -46,14 +49,16 @@ TEST(Rows, MergeGroupsByKeyInFirstSeenOrderThenByUnit) {
   for (int trial = 0; trial < 2; ++trial) {
     Tables& u = trial == 0 ? u0 : u1;
     for (const char* m : {"pg", "tadell"})
-      for (int task = 0; task < 2; ++task) u.curves.push_back({"learning", m, trial, task, 0, trial + 0.1 * task});
+      for (int task = 0; task < 2; ++task)
+        u.curves.push_back({"learning", m, trial, task, 0, trial + 0.1 * task});
     u.curves.push_back({"warm_start", "pg", trial, 0, 0, -1.0 * trial});
     u.tasks.push_back({trial, "train", 0, {1}, {0}});
   }
   const Tables merged = MergeTables({&u0, &u1});
   std::vector<std::string> got;
   for (const CurveRow& r : merged.curves)
-    got.push_back(r.phase + "/" + r.method + "/" + std::to_string(r.trial) + "/" + std::to_string(r.task));
+    got.push_back(r.phase + "/" + r.method + "/" + std::to_string(r.trial) + "/" +
+                  std::to_string(r.task));
   const std::vector<std::string> want = {
       "learning/pg/0/0",     "learning/pg/0/1",     "learning/pg/1/0",     "learning/pg/1/1",
       "learning/tadell/0/0", "learning/tadell/0/1", "learning/tadell/1/0", "learning/tadell/1/1",
@@ -70,7 +75,8 @@ std::vector<std::string> DocumentedColumns(const std::string& doc, const std::st
   const std::size_t start = doc.find(heading);
   if (start == std::string::npos) return {"<no section " + heading + ">"};
   std::size_t end = doc.find("\n#", start + heading.size());
-  const std::string section = doc.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  const std::string section =
+      doc.substr(start, end == std::string::npos ? std::string::npos : end - start);
   const std::size_t table = section.find("| column | meaning |");
   if (table == std::string::npos) return {"<no column table in " + heading + ">"};
   std::vector<std::string> names;
@@ -80,7 +86,8 @@ std::vector<std::string> DocumentedColumns(const std::string& doc, const std::st
     const std::string row = section.substr(line, eol - line);
     const std::string first = row.substr(1, row.find('|', 1) - 1);
     static const std::regex name("`([^`]+)`");
-    for (std::sregex_iterator it(first.begin(), first.end(), name), e; it != e; ++it) names.push_back((*it)[1]);
+    for (std::sregex_iterator it(first.begin(), first.end(), name), e; it != e; ++it)
+      names.push_back((*it)[1]);
     if (eol == std::string::npos) break;
     line = eol + 1;
   }

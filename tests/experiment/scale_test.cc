@@ -3,7 +3,6 @@
 // write anything while a unit is missing, and SIGTERM stops a run cleanly
 // with status `interrupted` and its finished units reusable. (The SIGKILL
 // test at random moments is tests/scale/kill_resume.py.)
-#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli_util.h"
@@ -43,7 +43,8 @@ json Meta(const fs::path& path) { return json::parse(ReadFile(path)); }
 class ScaleTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::make_unique<TempDir>(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        std::make_unique<TempDir>(::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   // A plain run of the three-trial smoke config, the reference of each test.
   fs::path Plain() {

@@ -3,14 +3,14 @@
 // (brute-force or closed-form) computation.
 #include "experiment/statistics.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/rng.h"
 #include "experiment/results.h"
@@ -51,9 +51,9 @@ TEST(BootstrapTest, AllEqualDataGiveAZeroWidthIntervalAtTheMean) {
 }
 
 TEST(BootstrapTest, FewerThanTwoOrNonFiniteValuesGiveNaN) {
-  for (const std::vector<double>& v : {std::vector<double>{}, std::vector<double>{1.0},
-                                       std::vector<double>{1.0, std::nan("")},
-                                       std::vector<double>{1.0, INFINITY}}) {
+  for (const std::vector<double>& v :
+       {std::vector<double>{}, std::vector<double>{1.0}, std::vector<double>{1.0, std::nan("")},
+        std::vector<double>{1.0, INFINITY}}) {
     const ConfidenceInterval ci = Bootstrap(v, 2);
     EXPECT_TRUE(std::isnan(ci.lo) && std::isnan(ci.hi)) << v.size();
   }
@@ -77,7 +77,8 @@ TEST(BootstrapTest, TwoValuesGiveTheirRange) {
 // The documented rule, re-done by hand from a copy of the same stream.
 TEST(BootstrapTest, FollowsTheDocumentedPercentileRule) {
   const std::vector<double> v = RandomData(5, 7);
-  for (const auto& [resamples, level] : {std::pair{2000, 0.95}, std::pair{1, 0.95}, std::pair{101, 0.8}}) {
+  for (const auto& [resamples, level] :
+       {std::pair{2000, 0.95}, std::pair{1, 0.95}, std::pair{101, 0.8}}) {
     Rng rng = Stream(5);
     std::vector<double> means;
     for (int b = 0; b < resamples; ++b) {
@@ -140,8 +141,8 @@ TEST(BootstrapTest, ShiftScaleAndNegationCarryOverExactly) {
   for (auto& x : doubled) x *= 2;
   for (auto& x : negated) x = -x;
   for (auto& x : general_shift) x += 0.37;
-  const ConfidenceInterval c = Bootstrap(v, 9), d = Bootstrap(doubled, 9), e = Bootstrap(negated, 9),
-                           f = Bootstrap(general_shift, 9);
+  const ConfidenceInterval c = Bootstrap(v, 9), d = Bootstrap(doubled, 9),
+                           e = Bootstrap(negated, 9), f = Bootstrap(general_shift, 9);
   EXPECT_EQ(d.lo, 2 * c.lo);
   EXPECT_EQ(d.hi, 2 * c.hi);
   EXPECT_EQ(e.lo, -c.hi);
@@ -230,8 +231,10 @@ TEST(PairedCompareTest, ExactSignFlipAgreesWithBruteForce) {
     }
     return static_cast<double>(count) / static_cast<double>(std::uint64_t{1} << n);
   };
-  const std::vector<std::vector<double>> integer_cases = {
-      {1, 2, 3, 4, -2, 5}, {1, -1, 2, -2, 3}, {3, 3, 3, -3, 1, 1, 0, 2}, {5, -1, -1, -1, -1, -1, 4, 2, -3, 1, 1}};
+  const std::vector<std::vector<double>> integer_cases = {{1, 2, 3, 4, -2, 5},
+                                                          {1, -1, 2, -2, 3},
+                                                          {3, 3, 3, -3, 1, 1, 0, 2},
+                                                          {5, -1, -1, -1, -1, -1, 4, 2, -3, 1, 1}};
   for (const auto& d : integer_cases) {
     const std::vector<double> zeros(d.size(), 0.0);
     EXPECT_EQ(PairedCompare(d, zeros).sign_flip_p, brute(d, true)) << d.size();
@@ -277,9 +280,11 @@ TEST(IncompleteBetaTest, ClosedForms) {
     EXPECT_NEAR(RegularizedIncompleteBeta(1, 1, x), x, 1e-14);
     EXPECT_NEAR(RegularizedIncompleteBeta(3.5, 1, x), std::pow(x, 3.5), 1e-14);
     EXPECT_NEAR(RegularizedIncompleteBeta(1, 2.5, x), 1 - std::pow(1 - x, 2.5), 1e-14);
-    EXPECT_NEAR(RegularizedIncompleteBeta(2.5, 4, x) + RegularizedIncompleteBeta(4, 2.5, 1 - x), 1.0, 1e-14);
+    EXPECT_NEAR(RegularizedIncompleteBeta(2.5, 4, x) + RegularizedIncompleteBeta(4, 2.5, 1 - x),
+                1.0, 1e-14);
   }
-  for (double a : {0.5, 1.0, 3.0, 17.5}) EXPECT_NEAR(RegularizedIncompleteBeta(a, a, 0.5), 0.5, 1e-14);
+  for (double a : {0.5, 1.0, 3.0, 17.5})
+    EXPECT_NEAR(RegularizedIncompleteBeta(a, a, 0.5), 0.5, 1e-14);
   EXPECT_THROW(RegularizedIncompleteBeta(0, 1, 0.5), std::invalid_argument);
   EXPECT_THROW(RegularizedIncompleteBeta(1, 1, 1.5), std::invalid_argument);
 }
@@ -293,7 +298,8 @@ TEST(StudentTTest, ClosedForms) {
     EXPECT_NEAR(StudentTTwoSidedP(t, 1), 1 - 2 * std::atan(u) / pi, 1e-13) << t;
     EXPECT_NEAR(StudentTTwoSidedP(t, 2), 1 - u / std::sqrt(2 + u * u), 1e-13) << t;
     const double th = std::atan(u / std::sqrt(3.0));
-    EXPECT_NEAR(StudentTTwoSidedP(t, 3), 1 - 2 / pi * (th + std::sin(th) * std::cos(th)), 1e-13) << t;
+    EXPECT_NEAR(StudentTTwoSidedP(t, 3), 1 - 2 / pi * (th + std::sin(th) * std::cos(th)), 1e-13)
+        << t;
   }
   EXPECT_NEAR(StudentTTwoSidedP(1.959963984540054, 1e7), 0.05, 1e-6);
   EXPECT_EQ(StudentTTwoSidedP(0, 4), 1.0);
@@ -319,8 +325,10 @@ class SummaryTest : public ::testing::Test {
   std::vector<CurveSet> curves_ = {Curves("learning", "pg", 0), Curves("learning", "tadell", 1),
                                    Curves("learning", "go_mtl", 0.5), Curves("warm_start", "pg", 0),
                                    Curves("warm_start", "tadell", 2)};
-  std::vector<ZeroShotRow> rows_ = {{0, 0, "tadell", -1.0, 0.5}, {0, 0, "pg", -1.5, 0},
-                                    {1, 0, "tadell", -0.8, 0.6}, {1, 0, "pg", -1.4, 0}};
+  std::vector<ZeroShotRow> rows_ = {{0, 0, "tadell", -1.0, 0.5},
+                                    {0, 0, "pg", -1.5, 0},
+                                    {1, 0, "tadell", -0.8, 0.6},
+                                    {1, 0, "pg", -1.4, 0}};
 };
 
 TEST_F(SummaryTest, IntervalsBesideEveryMeanAndSe) {
@@ -343,8 +351,9 @@ TEST_F(SummaryTest, IntervalsBesideEveryMeanAndSe) {
   // pg's jumpstart is 0 in every trial.
   EXPECT_EQ(s["zero_shot"]["pg"]["jumpstart"]["ci"], nlohmann::json::array({0.0, 0.0}));
   // Another seed, other resamples.
-  EXPECT_NE(Summary("x", "sm", 4, curves_, rows_, 8)["phases"]["learning"]["tadell"]["curve"]["ci_lo"],
-            e["curve"]["ci_lo"]);
+  EXPECT_NE(
+      Summary("x", "sm", 4, curves_, rows_, 8)["phases"]["learning"]["tadell"]["curve"]["ci_lo"],
+      e["curve"]["ci_lo"]);
 }
 
 TEST_F(SummaryTest, ComparisonsCoverEveryPairInOrder) {

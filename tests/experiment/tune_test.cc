@@ -4,19 +4,20 @@
 // best point round-trips as overrides and that no test task is ever touched.
 #include "experiment/tune.h"
 
-#include <gtest/gtest.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "config/loader.h"
 #include "core/files.h"
@@ -231,8 +232,8 @@ TEST(ScoreSummary, IsTheMeanOfEveryLearningCurveAndEachZeroShotMethodsRewardAndW
   // pg's zero-shot and warm start (theta_init) are not parts: pg is not a
   // zero-shot method; sinapov has no learning curve.
   const std::vector<std::pair<std::string, double>> expected = {
-      {"pg_learning", -1.5},    {"pg_ella_learning", -0.5}, {"tadell_learning", -0.6},
-      {"tadell_zero_shot", -0.7}, {"tadell_warm_start", -0.4}, {"sinapov_zero_shot", -0.9},
+      {"pg_learning", -1.5},        {"pg_ella_learning", -0.5},  {"tadell_learning", -0.6},
+      {"tadell_zero_shot", -0.7},   {"tadell_warm_start", -0.4}, {"sinapov_zero_shot", -0.9},
       {"sinapov_warm_start", -0.75}};
   ASSERT_EQ(s.parts.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -332,9 +333,9 @@ std::map<std::string, std::multiset<std::string>> TasksBySplit(const fs::path& f
 
 TEST(RunTune, SmokeGridWritesASortedTableABestThatRoundTripsAndNeverTouchesTestTasks) {
   TempDir dir("e2e");
-  const std::vector<std::string> common = {"tasks.tune=4", "session_iterations=2",
-                                           "evaluation.iterations=2", "evaluation.episodes=3",
-                                           "warm_start.iterations=2", "sinapov.pg_iterations=1"};
+  const std::vector<std::string> common = {
+      "tasks.tune=4",          "session_iterations=2",    "evaluation.iterations=2",
+      "evaluation.episodes=3", "warm_start.iterations=2", "sinapov.pg_iterations=1"};
   std::vector<std::string> overrides = common;
   for (const char* o : {"tune.k=[1,2]", "tune.mu=[1]", "tune.lambda=[0.001]", "tune.trials=1"})
     overrides.push_back(o);
@@ -379,7 +380,8 @@ TEST(RunTune, SmokeGridWritesASortedTableABestThatRoundTripsAndNeverTouchesTestT
   plain.out_dir = (dir / "plain").string();
   plain.progress = false;
   std::vector<std::string> plain_overrides = common;
-  for (const char* o : {"trials=1", "methods=[pg]", "experiments=[learning]"}) plain_overrides.push_back(o);
+  for (const char* o : {"trials=1", "methods=[pg]", "experiments=[learning]"})
+    plain_overrides.push_back(o);
   RunExperiment(LoadExperimentConfig(kSmoke, plain_overrides), plain);
   auto reference = TasksBySplit(dir / "plain" / "tasks.csv");
   ASSERT_EQ(reference["tune"].size(), 4u);

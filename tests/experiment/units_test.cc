@@ -2,11 +2,11 @@
 // trip exactly, and ReadUnit never returns a unit of another config.
 #include "experiment/units.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "core/files.h"
 #include "experiment/config.h"
@@ -25,8 +25,10 @@ TrialResult Example() {
   r.tables.curves = {{"learning", "pg", 3, 0, 0, -1.0 / 7.0}, {"learning", "pg", 3, 0, 1, -0.0}};
   r.tables.zero_shot = {{3, 0, "tadell", -0.5, std::numeric_limits<double>::quiet_NaN()}};
   r.tables.runtime = {{"tadell", 5, 3, 0.0123, 4.9e-324}};
-  r.tables.studies = {{"train_tasks", "10", "tademtl", 3, 0, -0.7, std::numeric_limits<double>::infinity()}};
-  r.tables.policies = {{3, "test", 0, "lqr", {-1.0, 2.0 / 9.0, -std::numeric_limits<double>::infinity()}}};
+  r.tables.studies = {
+      {"train_tasks", "10", "tademtl", 3, 0, -0.7, std::numeric_limits<double>::infinity()}};
+  r.tables.policies = {
+      {3, "test", 0, "lqr", {-1.0, 2.0 / 9.0, -std::numeric_limits<double>::infinity()}}};
   r.coherence["tadell"] = {{"trial", 3}, {"L", 0.5}};
   r.models.emplace_back("tadell_trial3.json", nlohmann::json{{"mu", 0.1}, {"k", 2}});
   r.timings["sessions_seconds"] = 1.5;
@@ -55,7 +57,8 @@ TEST(Units, RoundTripIsExact) {
   EXPECT_EQ(b.tables.zero_shot[0].trial, 3);
   EXPECT_EQ(b.tables.studies[0].jumpstart, std::numeric_limits<double>::infinity());
   ASSERT_EQ(b.tables.policies[0].theta.size(), 3u);
-  for (int i = 0; i < 3; ++i) EXPECT_TRUE(SameDouble(b.tables.policies[0].theta[i], a.tables.policies[0].theta[i]));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_TRUE(SameDouble(b.tables.policies[0].theta[i], a.tables.policies[0].theta[i]));
   EXPECT_EQ(b.tables.runtime[0].seconds_per_task, 4.9e-324);
   EXPECT_EQ(b.coherence, a.coherence);
   EXPECT_EQ(b.models, a.models);

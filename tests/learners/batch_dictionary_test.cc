@@ -2,7 +2,6 @@
 // increases its objective, on random problems and on a real lifelong stream,
 // and its result is a fixed point of both blocks.
 #include "learners/batch_dictionary.h"
-#include "learners/tademtl.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -11,6 +10,7 @@
 #include "experiment/config.h"
 #include "experiment/descriptors.h"
 #include "experiment/protocol.h"
+#include "learners/tademtl.h"
 #include "sparse/lasso.h"
 
 namespace tadell {
@@ -70,7 +70,8 @@ TEST(BatchDictionary, ObjectiveNeverIncreasesOnARealStream) {
   config.session_iterations = 5;
   const TrialTasks tasks = SampleTrialTasks(config, 0);
   const std::vector<int> schedule = LifelongSchedule(config.seed, 0, 6);
-  const std::vector<Presentation> stream = RunSessions(config, 0, tasks.train, schedule, 1, nullptr);
+  const std::vector<Presentation> stream =
+      RunSessions(config, 0, tasks.train, schedule, 1, nullptr);
   const DescriptorMap descriptors(GetDomain("sm").spec(), config.descriptor, tasks.train);
   for (bool with_descriptors : {false, true}) {
     TadeMtlOptions o;

@@ -2,14 +2,14 @@
 // the batch closed form of each task's latest contribution, zero-shot codes
 // are LASSO optima on the final D, and theta = L s.
 #include "learners/dictionary.h"
-#include "learners/pg_ella.h"
-#include "learners/tadell.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
 #include "learners/method_options.h"
+#include "learners/pg_ella.h"
+#include "learners/tadell.h"
 #include "sparse/lasso.h"
 
 namespace tadell {

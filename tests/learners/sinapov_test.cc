@@ -36,7 +36,8 @@ TEST(Sinapov, RecoversALinearTransferabilityAndPicksTheBestSource) {
   SinapovOptions o;
   o.ridge = 1e-9;
   Sinapov learner(ctx, o);
-  for (int t = 0; t < n; ++t) learner.Observe({t, phis[t], Eigen::MatrixXd::Identity(d, d), phis[t]});
+  for (int t = 0; t < n; ++t)
+    learner.Observe({t, phis[t], Eigen::MatrixXd::Identity(d, d), phis[t]});
   learner.Finish();
   calls = atomic_calls;
   EXPECT_EQ(calls, n * n) << "one scratch run per target and one warm run per ordered pair";

@@ -6,14 +6,14 @@
 //   - Gamma against the SPEC formula recomputed from per-step trajectories.
 #include "pg/estimators.h"
 
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unsupported/Eigen/KroneckerProduct>
 #include <vector>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+#include <unsupported/Eigen/KroneckerProduct>
 
 #include "core/rng.h"
 #include "domains/domain.h"

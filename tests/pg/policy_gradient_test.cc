@@ -3,12 +3,12 @@
 // REINFORCE learn sm with the settings of SPEC section 2.
 #include "pg/policy_gradient.h"
 
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 #include <cstdint>
 #include <cstring>
 #include <string>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include "core/check.h"
 #include "core/rng.h"

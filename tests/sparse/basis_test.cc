@@ -52,7 +52,8 @@ TEST(OnlineBasis, BatchSolveMinimisesTheObjective) {
   const double lambda = 0.1;
   Rng rng(5);
   std::map<int, OnlineBasis::Triple> triples;
-  for (int t = 0; t < 5; ++t) triples[t] = {RandomVector(k, rng), RandomVector(d, rng), RandomSpd(d, rng)};
+  for (int t = 0; t < 5; ++t)
+    triples[t] = {RandomVector(k, rng), RandomVector(d, rng), RandomSpd(d, rng)};
   const Eigen::MatrixXd l = OnlineBasis::BatchSolve(triples, d, k, lambda);
   Eigen::MatrixXd grad = 2.0 * lambda * l;
   for (const auto& [task, t] : triples)
@@ -77,14 +78,12 @@ TEST(OnlineBasis, UnusedColumnSolvesToExactZero) {
 
 TEST(MutualCoherence, KnownValues) {
   Eigen::MatrixXd q(2, 3);
-  q << 1, 0, 1,
-       0, 1, 1;
+  q << 1, 0, 1, 0, 1, 1;
   EXPECT_NEAR(MutualCoherence(q), 1.0 / std::sqrt(2.0), 1e-15);
   Eigen::MatrixXd orth = Eigen::MatrixXd::Identity(4, 3);
   EXPECT_EQ(MutualCoherence(orth), 0.0);
   Eigen::MatrixXd parallel(2, 2);
-  parallel << 1, -2,
-              1, -2;
+  parallel << 1, -2, 1, -2;
   EXPECT_NEAR(MutualCoherence(parallel), 1.0, 1e-15);
   // Undefined without a pair of non-zero columns (k = 1, or a zero column).
   EXPECT_TRUE(std::isnan(MutualCoherence(Eigen::MatrixXd::Ones(3, 1))));

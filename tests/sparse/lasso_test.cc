@@ -34,7 +34,8 @@ Problem RandomProblem(int n, int k, std::uint64_t seed) {
 // Independent solver: proximal gradient (ISTA) on f(s) = s'Gs - 2 s'c,
 // grad = 2(Gs - c), Lipschitz constant 2 lambda_max(G), prox of mu||.||_1.
 Eigen::VectorXd Ista(const Problem& p, double mu, int iterations) {
-  const double lip = 2.0 * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(p.gram).eigenvalues().maxCoeff();
+  const double lip =
+      2.0 * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(p.gram).eigenvalues().maxCoeff();
   const double step = 1.0 / lip;
   Eigen::VectorXd s = Eigen::VectorXd::Zero(p.c.size());
   for (int it = 0; it < iterations; ++it) {
