@@ -4,7 +4,6 @@
 #include "experiment/rows.h"
 
 #include <limits>
-#include <regex>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -85,9 +84,13 @@ std::vector<std::string> DocumentedColumns(const std::string& doc, const std::st
     const std::size_t eol = section.find('\n', line);
     const std::string row = section.substr(line, eol - line);
     const std::string first = row.substr(1, row.find('|', 1) - 1);
-    static const std::regex name("`([^`]+)`");
-    for (std::sregex_iterator it(first.begin(), first.end(), name), e; it != e; ++it)
-      names.push_back((*it)[1]);
+    // The backticked names: the text between each pair of backticks.
+    for (std::size_t open = first.find('`'); open != std::string::npos;) {
+      const std::size_t close = first.find('`', open + 1);
+      if (close == std::string::npos) break;
+      names.push_back(first.substr(open + 1, close - open - 1));
+      open = first.find('`', close + 1);
+    }
     if (eol == std::string::npos) break;
     line = eol + 1;
   }
