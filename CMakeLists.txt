@@ -13,6 +13,17 @@ option(TADELL_WERROR "Treat compiler warnings as errors" OFF)
 option(TADELL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TADELL_BUILD_TESTS "Build the unit tests" ON)
 option(TADELL_BUILD_BENCH "Build the Google Benchmark benchmarks" ON)
+option(TADELL_PCH "Precompile the third-party headers of the heavy targets (about a third off a clean build)" ON)
+
+# The third-party headers nearly every file of lib/experiment, lib/learners,
+# lib/pg and the tests parses (Eigen, nlohmann-json, spdlog): precompiled
+# once per target instead of once per file. tadell_pch(TARGET [EXTRA ...]).
+function(tadell_pch target)
+  if(TADELL_PCH)
+    target_precompile_headers(${target} PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <spdlog/spdlog.h>
+      <algorithm> <functional> <map> <memory> <optional> <string> <vector> ${ARGN})
+  endif()
+endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

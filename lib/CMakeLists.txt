@@ -47,6 +47,9 @@ tadell_module(sparse DEPS domains)
 tadell_module(control DEPS domains)
 tadell_module(learners DEPS pg sparse control LIBS nlohmann_json::nlohmann_json)
 tadell_module(experiment DEPS learners)
+foreach(module pg learners experiment)
+  tadell_pch(tadell_${module})
+endforeach()
 
 # Every directory of lib/ must be a module above (a new directory without a
 # tadell_module line would otherwise be silently left out of the build).

@@ -45,6 +45,7 @@ endif()
 add_executable(tadell_unit_tests ${TADELL_UNIT_TEST_SOURCES})
 target_link_libraries(tadell_unit_tests PRIVATE tadell_lib GTest::gtest GTest::gtest_main tadell_warnings)
 target_compile_definitions(tadell_unit_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+tadell_pch(tadell_unit_tests <gtest/gtest.h>)
 gtest_discover_tests(tadell_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)
 
 if(TADELL_E2E_TEST_SOURCES)
@@ -53,6 +54,7 @@ if(TADELL_E2E_TEST_SOURCES)
   target_compile_definitions(tadell_e2e_tests PRIVATE TADELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     TADELL_BINARY="$<TARGET_FILE:tadell>")
   add_dependencies(tadell_e2e_tests tadell)
+  tadell_pch(tadell_e2e_tests <gtest/gtest.h>)
   gtest_discover_tests(tadell_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 240)
 endif()
 
