@@ -17,7 +17,6 @@ constexpr std::uint64_t kProbeLabel = StreamLabel("probe");
 constexpr std::uint64_t kWarmStartLabel = StreamLabel("warm_start");
 constexpr std::uint64_t kWarmStartEvalLabel = StreamLabel("warm_start-eval");
 
-std::uint64_t U(int v) { return static_cast<std::uint64_t>(v); }
 }  // namespace
 
 std::uint64_t LearnerSeed(std::uint64_t seed, int trial, const std::string& method) {
@@ -32,8 +31,8 @@ TrialTasks SampleTrialTasks(const ExperimentConfig& config, int trial) {
   TrialTasks tasks;
   auto draw = [&](Split split, int first, int count, std::vector<Task>& out) {
     for (int i = first; i < first + count; ++i) {
-      Rng rng =
-          Rng::ForStream(config.seed, {U(trial), kTaskLabel, U(static_cast<int>(split)), U(i)});
+      Rng rng = Rng::ForStream(config.seed, {StreamIndex(trial), kTaskLabel,
+                                             StreamIndex(static_cast<int>(split)), StreamIndex(i)});
       out.push_back(SampleTask(spec, box, rng));
     }
   };
@@ -52,7 +51,7 @@ TrialTasks SampleTrialTasks(const ExperimentConfig& config, int trial) {
 
 std::vector<int> LifelongSchedule(std::uint64_t seed, int trial, int n) {
   TADELL_CHECK_GT(n, 0);
-  Rng rng = Rng::ForStream(seed, {U(trial), kScheduleLabel});
+  Rng rng = Rng::ForStream(seed, {StreamIndex(trial), kScheduleLabel});
   std::vector<int> schedule;
   std::vector<bool> seen(static_cast<std::size_t>(n), false);
   int unseen = n;
@@ -89,12 +88,14 @@ std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
       out.visit = visit++;
       // Alg. 1 line 8: the session's trajectories come from pi_alpha(t).
       for (int i = 0; i < config.session_iterations; ++i) {
-        Rng rng = Rng::ForStream(config.seed, {U(trial), kSessionLabel, U(p), U(i)});
+        Rng rng = Rng::ForStream(
+            config.seed, {StreamIndex(trial), kSessionLabel, StreamIndex(p), StreamIndex(i)});
         const double r = pg.Iterate(alpha, rng);
         if (i == 0) out.reward_first = r;
         out.reward_last = r;
       }
-      Rng hessian_rng = Rng::ForStream(config.seed, {U(trial), kHessianLabel, U(p)});
+      Rng hessian_rng =
+          Rng::ForStream(config.seed, {StreamIndex(trial), kHessianLabel, StreamIndex(p)});
       out.alpha = alpha;
       out.gamma = pg.Hessian(alpha, hessian_rng);
       if (progress) progress(static_cast<std::uint64_t>(config.session_iterations) + 1);
@@ -114,11 +115,13 @@ std::vector<double> PgCurve(const ExperimentConfig& config, int trial, CurvePhas
   std::vector<double> curve;
   curve.reserve(static_cast<std::size_t>(iterations) + 1);
   for (int i = 0;; ++i) {
-    Rng eval_rng = Rng::ForStream(config.seed, {U(trial), eval_label, U(task_index), U(i)});
+    Rng eval_rng = Rng::ForStream(
+        config.seed, {StreamIndex(trial), eval_label, StreamIndex(task_index), StreamIndex(i)});
     curve.push_back(pg.Evaluate(theta, config.evaluation.episodes, eval_rng));
     if (progress) progress(1);
     if (i == iterations) break;
-    Rng rng = Rng::ForStream(config.seed, {U(trial), train_label, U(task_index), U(i)});
+    Rng rng = Rng::ForStream(
+        config.seed, {StreamIndex(trial), train_label, StreamIndex(task_index), StreamIndex(i)});
     pg.Iterate(theta, rng);
   }
   return curve;
@@ -130,7 +133,8 @@ double ProbeTask(const ExperimentConfig& config, int trial, int task_index, cons
   const PolicyGradient pg(GetDomain(config.domain.name), task, config.pg, config.Rollout());
   double sum = 0;
   for (int i = 0; i < iterations; ++i) {
-    Rng rng = Rng::ForStream(config.seed, {U(trial), kProbeLabel, U(task_index), U(i)});
+    Rng rng = Rng::ForStream(
+        config.seed, {StreamIndex(trial), kProbeLabel, StreamIndex(task_index), StreamIndex(i)});
     sum += pg.Iterate(theta, rng);
   }
   if (progress) progress(static_cast<std::uint64_t>(iterations));

@@ -40,6 +40,9 @@ struct TrialTasks {
   }
 };
 
+// A stream-path element from a trial, task, iteration or count (never negative).
+inline constexpr std::uint64_t StreamIndex(int v) { return static_cast<std::uint64_t>(v); }
+
 // The stream root of a learner, {trial, "method", method}: its own, so its
 // random draws (initial bases, column redraws) depend on nothing else.
 std::uint64_t LearnerSeed(std::uint64_t seed, int trial, const std::string& method);

@@ -11,8 +11,6 @@ namespace tadell {
 
 namespace {
 
-std::uint64_t U(int v) { return static_cast<std::uint64_t>(v); }
-
 double Since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -33,8 +31,10 @@ std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config, int trial,
       // One presentation per task, in a random order (Fisher-Yates).
       std::vector<int> order(n);
       for (int i = 0; i < n; ++i) order[i] = i;
-      Rng rng = Rng::ForStream(config.seed, {U(trial), StreamLabel("runtime-order"), U(n)});
-      for (int i = n - 1; i > 0; --i) std::swap(order[i], order[rng.UniformInt(U(i + 1))]);
+      Rng rng = Rng::ForStream(config.seed,
+                               {StreamIndex(trial), StreamLabel("runtime-order"), StreamIndex(n)});
+      for (int i = n - 1; i > 0; --i)
+        std::swap(order[i], order[rng.UniformInt(StreamIndex(i + 1))]);
 
       LearnerSetup setup;
       setup.policy_dim = d;
@@ -42,7 +42,9 @@ std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config, int trial,
       setup.train_tasks = n;
       setup.theta_init = config.pg.ThetaInit(d);
       const std::uint64_t seed =
-          Rng::ForStream(config.seed, {U(trial), StreamLabel("runtime-learner"), U(n)}).NextU64();
+          Rng::ForStream(config.seed,
+                         {StreamIndex(trial), StreamLabel("runtime-learner"), StreamIndex(n)})
+              .NextU64();
       setup.seed = [seed](const std::string&) { return seed; };
       setup.threads = 1;
       setup.transfer_probe = [&](int target, const Eigen::VectorXd& theta, int iterations) {

@@ -29,7 +29,7 @@ bool ToDouble(const std::string& s, double* out) {
   return ec == std::errc() && end == t.data() + t.size() && std::isfinite(*out);
 }
 
-std::vector<std::string> Split(const std::string& text, char sep) {
+std::vector<std::string> SplitFields(const std::string& text, char sep) {
   std::vector<std::string> parts;
   std::string cur;
   std::istringstream in(text);
@@ -53,7 +53,7 @@ Eigen::MatrixXd ReadActions(const std::string& file, int action_dim) {
       if (c == ' ' || c == '\t') c = ',';
     std::vector<double> row;
     bool numeric = true;
-    for (const auto& field : Split(normalized, ',')) {
+    for (const auto& field : SplitFields(normalized, ',')) {
       if (Trim(field).empty()) continue;
       double v = 0;
       if (!ToDouble(field, &v)) {
@@ -89,7 +89,7 @@ std::vector<std::pair<std::string, double>> ParseNamedNumbers(const std::string&
                                                               const std::string& what) {
   std::vector<std::pair<std::string, double>> out;
   if (Trim(text).empty()) return out;
-  for (const auto& part : Split(text, ',')) {
+  for (const auto& part : SplitFields(text, ',')) {
     const auto eq = part.find('=');
     double v = 0;
     if (eq == std::string::npos || Trim(part.substr(0, eq)).empty() ||
@@ -102,7 +102,7 @@ std::vector<std::pair<std::string, double>> ParseNamedNumbers(const std::string&
 
 std::vector<double> ParseNumbers(const std::string& text, const std::string& what) {
   std::vector<double> out;
-  for (const auto& part : Split(text, ',')) {
+  for (const auto& part : SplitFields(text, ',')) {
     double v = 0;
     if (!ToDouble(part, &v)) throw InputError(what + ": '" + part + "' is not a number");
     out.push_back(v);

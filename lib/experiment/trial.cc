@@ -19,8 +19,6 @@ bool Selected(const ExperimentConfig& config, const std::string& experiment) {
          config.experiments.end();
 }
 
-std::uint64_t U(int v) { return static_cast<std::uint64_t>(v); }
-
 }  // namespace
 
 std::vector<std::unique_ptr<Learner>> MakeLearners(const std::vector<std::string>& methods,
@@ -122,10 +120,10 @@ void AppendCurves(TrialContext& ctx, CurvePhase phase, const std::vector<std::st
 std::uint64_t TrialWork(const ExperimentConfig& config, int trial) {
   std::uint64_t total = LifelongSchedule(config.seed, trial, config.tasks.train).size() *
                         (config.session_iterations + 1ull);
-  const std::uint64_t n = U(config.tasks.train);
+  const std::uint64_t n = StreamIndex(config.tasks.train);
   for (const auto& m : config.methods)
     if (Methods().Get(m).probes_tasks)
-      total += n * n * U(config.method_options.sinapov.pg_iterations);
+      total += n * n * StreamIndex(config.method_options.sinapov.pg_iterations);
   for (const auto* e : ExperimentsInRunOrder())
     if (Selected(config, e->name) && e->value.work) total += e->value.work(config, trial);
   return total;

@@ -39,7 +39,7 @@ bool HasRepeats(const std::vector<T>& v) {
   return std::set<T>(v.begin(), v.end()).size() != v.size();
 }
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoNumber = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
@@ -121,13 +121,13 @@ const nlohmann::json& At(const nlohmann::json& j, const std::vector<std::string>
   return *cur;
 }
 
-double AsNumber(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : kNaN; }
+double AsNumber(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : kNoNumber; }
 
 // Mean over iterations 0..N of a phase's mean curve.
 double CurveMean(const nlohmann::json& summary, const std::string& phase,
                  const std::string& method) {
   const nlohmann::json& curve = At(summary, {"phases", phase, method, "curve", "mean"});
-  if (!curve.is_array() || curve.empty()) return kNaN;
+  if (!curve.is_array() || curve.empty()) return kNoNumber;
   double sum = 0.0;
   for (const auto& v : curve) sum += AsNumber(v);
   return sum / static_cast<double>(curve.size());

@@ -30,7 +30,7 @@ using State = Eigen::Matrix<double, 6, 1>;
 using Action = Eigen::Vector3d;
 
 // SPEC's constants, transcribed here rather than taken from quadrotor.h.
-constexpr double kMass = 0.65, kG = 9.81, kThrust = 3.13e-5, kDrag = 7.5e-7, kJr = 6.5e-5;
+constexpr double kMass = 0.65, kGravity = 9.81, kThrust = 3.13e-5, kDrag = 7.5e-7, kJr = 6.5e-5;
 
 const Domain& Quad() { return GetDomain("quadrotor"); }
 
@@ -49,7 +49,7 @@ Task QuadTask(const Frame& f, const State& x0 = State::Zero()) {
 
 // SPEC's inverse mixing, each W_i^2 clipped at 0, and the signed speed sum.
 double SpecWr(const Action& u) {
-  const double u1 = kMass * kG;
+  const double u1 = kMass * kGravity;
   const double w1 = u1 / (4 * kThrust) + u[1] / (2 * kThrust) - u[2] / (4 * kDrag);
   const double w2 = u1 / (4 * kThrust) - u[0] / (2 * kThrust) + u[2] / (4 * kDrag);
   const double w3 = u1 / (4 * kThrust) - u[1] / (2 * kThrust) - u[2] / (4 * kDrag);
@@ -95,11 +95,11 @@ TEST(QuadrotorTest, DerivativeIsTheSpecEquation) {
 // u_yaw = d_t (-W1^2 + W2^2 - W3^2 + W4^2), and Wr must come back.
 TEST(QuadrotorTest, RotorSpeedSumInvertsTheForwardMixing) {
   Rng rng(137);
-  const double hover = kMass * kG / (4 * kThrust);
+  const double hover = kMass * kGravity / (4 * kThrust);
   for (int n = 0; n < 20; ++n) {
     double w[4];
     for (int i = 0; i < 3; ++i) w[i] = std::sqrt(hover) * rng.Uniform(0.8, 1.2);
-    const double w4sq = kMass * kG / kThrust - w[0] * w[0] - w[1] * w[1] - w[2] * w[2];
+    const double w4sq = kMass * kGravity / kThrust - w[0] * w[0] - w[1] * w[1] - w[2] * w[2];
     ASSERT_GT(w4sq, 0);
     w[3] = std::sqrt(w4sq);
     const double sq[4] = {w[0] * w[0], w[1] * w[1], w[2] * w[2], w[3] * w[3]};
@@ -113,7 +113,7 @@ TEST(QuadrotorTest, RotorSpeedSumInvertsTheForwardMixing) {
 // u_pitch = U1 drives W3^2 = U1/(4 b_t) - U1/(2 b_t) < 0: it is clipped to 0,
 // so Wr = -W1 + W2 + W4 with W2 = W4 = sqrt(U1 / (4 b_t)).
 TEST(QuadrotorTest, NegativeRotorSpeedSquaresAreClippedAtZero) {
-  const double u1 = kMass * kG;
+  const double u1 = kMass * kGravity;
   const double hover = u1 / (4 * kThrust);
   const double w1 = std::sqrt(hover + u1 / (2 * kThrust));
   EXPECT_NEAR(Quadrotor::RotorSpeedSum(0, u1, 0), -w1 + 2 * std::sqrt(hover), 1e-10);

@@ -15,7 +15,7 @@
 namespace tadell {
 namespace {
 
-struct Stream {
+struct TaskStream {
   std::vector<int> tasks;
   std::vector<Eigen::VectorXd> alphas, phis;
   std::vector<Eigen::MatrixXd> gammas;
@@ -23,7 +23,7 @@ struct Stream {
 
 // Tasks whose policies depend linearly on a 2-d descriptor, plus noise:
 // the structure TaDeLL should find.
-Stream MakeStream(int d, int dm, int tasks, int presentations, std::uint64_t seed) {
+TaskStream MakeStream(int d, int dm, int tasks, int presentations, std::uint64_t seed) {
   Rng rng(seed);
   Eigen::MatrixXd map(d, dm);
   for (int i = 0; i < d; ++i)
@@ -33,7 +33,7 @@ Stream MakeStream(int d, int dm, int tasks, int presentations, std::uint64_t see
     p.resize(dm);
     for (int j = 0; j < dm; ++j) p[j] = rng.Uniform();
   }
-  Stream s;
+  TaskStream s;
   for (int p = 0; p < presentations; ++p) {
     const int t = p < tasks ? p : static_cast<int>(rng.UniformInt(tasks));
     Eigen::MatrixXd r(d, d);
@@ -59,14 +59,14 @@ LearnerContext Context(int d, int dm) {
   return c;
 }
 
-void Feed(Learner& learner, const Stream& s) {
+void Feed(Learner& learner, const TaskStream& s) {
   for (std::size_t p = 0; p < s.tasks.size(); ++p)
     learner.Observe({s.tasks[p], s.alphas[p], s.gammas[p], s.phis[p]});
 }
 
 TEST(Tadell, BasesEqualBatchClosedFormOfLatestContributions) {
   const int d = 4, dm = 2;
-  const Stream s = MakeStream(d, dm, 8, 30, 1);
+  const TaskStream s = MakeStream(d, dm, 8, 30, 1);
   TadellOptions o;
   o.k = 3;
   o.mu = 0.5;
@@ -93,7 +93,7 @@ TEST(Tadell, BasesEqualBatchClosedFormOfLatestContributions) {
 
 TEST(Tadell, ZeroShotCodeIsLassoOptimumOnFinalD) {
   const int d = 4, dm = 2;
-  const Stream s = MakeStream(d, dm, 8, 30, 2);
+  const TaskStream s = MakeStream(d, dm, 8, 30, 2);
   TadellOptions o;
   o.k = 3;
   o.mu = 5.0;
@@ -116,7 +116,7 @@ TEST(Tadell, ZeroShotPredictsPoliciesOfUnseenTasks) {
   // Policies are a linear function of the descriptor: zero-shot on a new
   // descriptor should land much closer to the true policy than theta = 0.
   const int d = 4, dm = 2;
-  const Stream s = MakeStream(d, dm, 12, 60, 3);
+  const TaskStream s = MakeStream(d, dm, 12, 60, 3);
   TadellOptions o;
   o.k = 2;
   o.mu = 1e-3;
@@ -136,7 +136,7 @@ TEST(Tadell, ZeroShotPredictsPoliciesOfUnseenTasks) {
 
 TEST(PgElla, HasNoDescriptorBasisAndNoZeroShot) {
   const int d = 4;
-  const Stream s = MakeStream(d, 2, 6, 20, 4);
+  const TaskStream s = MakeStream(d, 2, 6, 20, 4);
   PgEllaOptions o;
   o.k = 3;
   LifelongDictionary learner(Context(d, 0), o, /*use_descriptors=*/false);
@@ -155,7 +155,7 @@ TEST(PgElla, HugeMuGivesZeroCodesAndStaysFinite) {
   // Every code is zero, so every column is unused: L solves to zero and is
   // redrawn before each new code, and policies are L s = 0.
   const int d = 4;
-  const Stream s = MakeStream(d, 2, 4, 10, 5);
+  const TaskStream s = MakeStream(d, 2, 4, 10, 5);
   PgEllaOptions o;
   o.mu = 1e12;
   LifelongDictionary learner(Context(d, 0), o, false);
@@ -169,7 +169,7 @@ TEST(PgElla, HugeMuGivesZeroCodesAndStaysFinite) {
 }
 
 TEST(Tadell, SameSeedSameModel) {
-  const Stream s = MakeStream(4, 2, 6, 20, 6);
+  const TaskStream s = MakeStream(4, 2, 6, 20, 6);
   TadellOptions o;
   LifelongDictionary a(Context(4, 2), o, true), b(Context(4, 2), o, true);
   Feed(a, s);
