@@ -6,7 +6,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  g++ make cmake git pkg-config
+  g++ make cmake ninja-build git pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib

@@ -9,6 +9,7 @@ CONFIG=${CONFIG:-configs/sm.yaml}
 JOBS=${JOBS:-$(nproc)}
 
 scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$JOBS" --target tadell
+# The same build/ as scripts/test.sh and the README (CMakePresets.json: release).
+cmake --preset release
+cmake --build --preset release -j"$JOBS" --target tadell
 build/tadell run "$CONFIG" "$@"

@@ -44,8 +44,9 @@ echo "reproduce.sh: expected run time about $(awk -v a="$total" -v s="$scale" 'B
      "on 2 cores with --threads $THREADS (plus the build, a few minutes the first time)"
 
 scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$(nproc)" --target tadell
+# The same build/ as scripts/test.sh and the README (CMakePresets.json: release).
+cmake --preset release >/dev/null
+cmake --build --preset release -j"$(nproc)" --target tadell
 
 start=$(date +%s)
 for d in $ONLY; do
