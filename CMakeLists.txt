@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
-project(tadell VERSION 0.1.0 LANGUAGES CXX)
+# The version is part of every result's provenance (meta.json): 0.2.0 changed
+# the random numbers (per-episode streams, the ziggurat normal; docs/performance.md).
+project(tadell VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,8 +34,21 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+option(TADELL_NATIVE "Build for this machine's CPU (-march=native): faster rollouts, but results can differ in the last bits from the portable build (FMA contraction) and the binary may not run elsewhere" OFF)
+# Everything (library, apps, tests, bench) is built with -fno-math-errno:
+# sqrt becomes one instruction and vectorises in the lock-step rollouts
+# (core/lanes.h); it changes no number, only that libm no longer sets errno,
+# which nothing reads.
+add_compile_options(-fno-math-errno)
+if(TADELL_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
 add_library(tadell_warnings INTERFACE)
-target_compile_options(tadell_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# -Wno-psabi: GCC notes that 32- and 64-byte vector arguments would be passed
+# differently by AVX builds; the lane types (core/lanes.h) never cross a
+# boundary between differently compiled code.
+target_compile_options(tadell_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-psabi)
 if(TADELL_WERROR)
   target_compile_options(tadell_warnings INTERFACE -Werror)
 endif()

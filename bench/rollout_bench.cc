@@ -4,7 +4,13 @@
 //       (policy, noise, RK4, failure test and reward included); items = simulated
 //       steps, so items_per_second is steps/s on one core. score:1 also
 //       accumulates psi and the x x' sums (a learning batch), score:0 only the
-//       rewards (an evaluation batch).
+//       rewards (an evaluation batch). Episodes run 4 in lock step.
+//   BM_Rollouts/<domain>/score:1/lanes:{1,2,8}  the same with W episodes in
+//       lock step; lanes:1 is the library's one-episode-at-a-time path.
+//   BM_PlainLoop/<domain>  a plain loop written here: the same arithmetic
+//       (DomainImpl's Rk4, failure test, reward and action, the same streams),
+//       one episode after the other, no masks; it checks once that it
+//       reproduces Rollouts' rewards to the bit.
 //   BM_Enac/<domain>, BM_Reinforce/<domain>, BM_HessianGamma/<domain>
 //       the estimator alone on one fixed 20-episode batch (items = batches).
 //   BM_PgIteration/<domain>  PolicyGradient::Iterate: rollouts + eNAC + step.
@@ -14,6 +20,8 @@
 // their full horizon instead of failing early: a failed episode skips its
 // remaining steps and would flatter the steps/s figure. The counter fail_frac
 // reports the fraction of episodes that failed anyway.
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -22,8 +30,14 @@
 #include <benchmark/benchmark.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "core/check.h"
 #include "core/rng.h"
+#include "domains/bicycle.h"
+#include "domains/cartpole.h"
 #include "domains/domain.h"
+#include "domains/domain_impl.h"
+#include "domains/quadrotor.h"
+#include "domains/sm.h"
 #include "pg/estimators.h"
 #include "pg/policy_gradient.h"
 
@@ -88,19 +102,92 @@ Setup MakeSetup(const std::string& name, bool score) {
   return s;
 }
 
-void BM_Rollouts(benchmark::State& state, const std::string& name, bool score) {
+void BM_Rollouts(benchmark::State& state, const std::string& name, bool score, int lanes) {
   const Setup s = MakeSetup(name, score);
   Rng rng(2);
   RolloutBatch batch;
   long failures = 0;
   for (auto _ : state) {
-    s.domain->Rollouts(s.task, s.theta, s.options, kEpisodes, rng, &batch);
+    if (lanes == 0)
+      s.domain->Rollouts(s.task, s.theta, s.options, kEpisodes, rng, &batch);
+    else
+      s.domain->RolloutsInLockStep(s.task, s.theta, s.options, kEpisodes, rng, &batch, lanes);
     benchmark::DoNotOptimize(batch.reward_sum.data());
     failures += batch.failures;
   }
   const double episodes = static_cast<double>(state.iterations()) * kEpisodes;
   state.SetItemsProcessed(state.iterations() * kEpisodes * kHorizon);
   state.counters["fail_frac"] = failures / episodes;
+}
+
+// The plain loop: episode after episode, step after step, with the same
+// arithmetic and streams as Rollouts (its one-episode path without the
+// masks), accumulating the rewards and the score. Returns sum_e reward_sum.
+template <class D>
+double PlainRollouts(const Setup& s, Rng& rng, Eigen::VectorXd* reward_sum) {
+  using Impl = DomainImpl<D>;
+  using State = typename Impl::template StateOf<double>;
+  using Action = typename Impl::template ActionOf<double>;
+  constexpr int kS = D::kStateDim, kA = D::kActionDim;
+  const typename D::Params p = D::FromVector(s.task.params);
+  const typename Impl::Gain gain = Impl::ToGain(s.theta);
+  const RolloutOptions& o = s.options;
+  const double inv_var = 1.0 / (o.sigma * o.sigma);
+  const std::uint64_t key = rng.NextU64();
+  double total = 0;
+  for (int e = 0; e < kEpisodes; ++e) {
+    Rng er = Rng::ForStream(key, {static_cast<std::uint64_t>(e)});
+    State x;
+    for (int i = 0; i < kS; ++i) x[i] = s.task.x0[i] + o.start_noise * er.Normal();
+    std::array<double, kA * kS> psi{};
+    double sum = 0, disc = 0, discount = 1;
+    for (int h = 0; h < o.horizon; ++h) {
+      Action noise;
+      for (int j = 0; j < kA; ++j) noise[j] = o.sigma * er.Normal();
+      const Action a = Impl::template Act<double>(gain, x, noise);
+      const State next = Impl::template Rk4<double>(p, x, a, D::kDt);
+      const double w = discount * inv_var;
+      for (int j = 0; j < kA; ++j)
+        for (int i = 0; i < kS; ++i) psi[j * kS + i] += (w * noise[j]) * x[i];
+      const bool failed = Impl::template IsFailure<double>(next);
+      const double r =
+          failed ? o.reward.fail_reward : Impl::template StepReward<double>(next, a, o.reward);
+      disc += discount * r;
+      sum += r;
+      discount *= o.gamma;
+      if (failed) {  // the remaining steps' r_fail in closed form, as Rollouts
+        const int remaining = o.horizon - h - 1;
+        disc += discount * ((1.0 - std::pow(o.gamma, remaining)) / (1.0 - o.gamma)) *
+                o.reward.fail_reward;
+        sum += remaining * o.reward.fail_reward;
+        break;
+      }
+      x = next;
+    }
+    benchmark::DoNotOptimize(psi.data());
+    benchmark::DoNotOptimize(disc);
+    if (reward_sum) (*reward_sum)[e] = sum;
+    total += sum;
+  }
+  return total;
+}
+
+template <class D>
+void BM_PlainLoop(benchmark::State& state) {
+  const std::string name = D::Spec().name;
+  const Setup s = MakeSetup(name, true);
+  {
+    // Once: the plain loop and Rollouts compute the same episodes.
+    Rng a(5), b(5);
+    Eigen::VectorXd plain(kEpisodes);
+    PlainRollouts<D>(s, a, &plain);
+    RolloutBatch batch;
+    s.domain->Rollouts(s.task, s.theta, s.options, kEpisodes, b, &batch);
+    TADELL_CHECK(plain == batch.reward_sum);
+  }
+  Rng rng(2);
+  for (auto _ : state) benchmark::DoNotOptimize(PlainRollouts<D>(s, rng, nullptr));
+  state.SetItemsProcessed(state.iterations() * kEpisodes * kHorizon);
 }
 
 RolloutBatch OneBatch(const Setup& s) {
@@ -149,12 +236,20 @@ void RegisterAll() {
     for (bool score : {true, false})
       benchmark::RegisterBenchmark(
           ("BM_Rollouts/" + name + (score ? "/score:1" : "/score:0")).c_str(), BM_Rollouts, name,
-          score);
+          score, 0);
+    for (int lanes : {1, 2, 4, 8})
+      benchmark::RegisterBenchmark(
+          ("BM_Rollouts/" + name + "/score:1/lanes:" + std::to_string(lanes)).c_str(), BM_Rollouts,
+          name, true, lanes);
     benchmark::RegisterBenchmark(("BM_Enac/" + name).c_str(), BM_Enac, name);
     benchmark::RegisterBenchmark(("BM_Reinforce/" + name).c_str(), BM_Reinforce, name);
     benchmark::RegisterBenchmark(("BM_HessianGamma/" + name).c_str(), BM_HessianGamma, name);
     benchmark::RegisterBenchmark(("BM_PgIteration/" + name).c_str(), BM_PgIteration, name);
   }
+  benchmark::RegisterBenchmark("BM_PlainLoop/sm", BM_PlainLoop<SpringMassDamper>);
+  benchmark::RegisterBenchmark("BM_PlainLoop/cartpole", BM_PlainLoop<CartPole>);
+  benchmark::RegisterBenchmark("BM_PlainLoop/bicycle", BM_PlainLoop<Bicycle>);
+  benchmark::RegisterBenchmark("BM_PlainLoop/quadrotor", BM_PlainLoop<Quadrotor>);
 }
 
 }  // namespace

@@ -5,15 +5,16 @@
 // task, iteration, ...). Its state is a hash of that path, so a unit's random
 // numbers never depend on which thread ran it or on what ran before it.
 // The generator is xoshiro256** and the normal deviates come from our own
-// Box-Muller transform, so the numbers are the same with every standard
-// library (std::normal_distribution is implementation-defined).
+// ziggurat (core/ziggurat.h; until version 0.2.0 a Box-Muller transform), so
+// the numbers do not depend on the standard library's distributions
+// (std::normal_distribution is implementation-defined).
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 #include <initializer_list>
-#include <numbers>
 #include <string_view>
+
+#include "core/ziggurat.h"
 
 namespace tadell {
 
@@ -79,27 +80,15 @@ class Rng {
     return x % n;
   }
 
-  // Standard normal deviate (Box-Muller; the second value of each pair is
-  // kept for the next call).
-  double Normal() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    // 1 - Uniform() lies in (0, 1], so the log is finite.
-    const double r = std::sqrt(-2.0 * std::log(1.0 - Uniform()));
-    const double angle = 2.0 * std::numbers::pi * Uniform();
-    spare_ = r * std::sin(angle);
-    has_spare_ = true;
-    return r * std::cos(angle);
-  }
+  // Standard normal deviate: the 256-layer ziggurat (Marsaglia & Tsang
+  // 2000), one NextU64() per draw 99% of the time, no state beyond the
+  // generator's (tests/core/normal_test.cc: moments, Kolmogorov-Smirnov).
+  double Normal() { return ZigguratNormal(*this); }
 
  private:
   static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
   std::uint64_t s_[4];
-  double spare_ = 0.0;
-  bool has_spare_ = false;
 };
 
 }  // namespace tadell

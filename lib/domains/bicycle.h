@@ -18,6 +18,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/lanes.h"
 #include "domains/domain.h"
 
 namespace tadell {
@@ -62,8 +63,8 @@ struct Bicycle {
   }
 
   template <class S>
-  static bool OutOfBounds(const S& x) {
-    return std::abs(x[0]) > kRollBound;
+  static auto OutOfBounds(const S& x) {
+    return Abs(x[0]) > kRollBound;
   }
 };
 

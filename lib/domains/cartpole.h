@@ -11,8 +11,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 #include <vector>
 
+#include "core/lanes.h"
+#include "core/vmath.h"
 #include "domains/domain.h"
 
 namespace tadell {
@@ -38,15 +41,17 @@ struct CartPole {
 
   template <class S, class A>
   static S Derivative(const Params& p, const S& x, const A& u) {
-    const double xdot = x[1], th = x[2], thdot = x[3];
-    const double s = std::sin(th), c = std::cos(th);
+    using T = std::decay_t<decltype(x[0])>;  // double, or lanes (core/lanes.h)
+    const T xdot = x[1], th = x[2], thdot = x[3];
+    T s, c;
+    SinCos(th, s, c);  // core/vmath.h: the same bits for one state and for lanes
     const double inertia = p.m_p * p.l * p.l / 3.0;  // I about the centre
     const double m11 = p.m_c + p.m_p;
-    const double m12 = p.m_p * p.l * c;
+    const T m12 = p.m_p * p.l * c;
     const double m22 = inertia + p.m_p * p.l * p.l;
-    const double rhs1 = u[0] - p.d * xdot + p.m_p * p.l * thdot * thdot * s;
-    const double rhs2 = p.m_p * kGravity * p.l * s;
-    const double det = m11 * m22 - m12 * m12;  // > 0: m22 > m_p l^2 >= m12^2 / m11
+    const T rhs1 = u[0] - p.d * xdot + p.m_p * p.l * thdot * thdot * s;
+    const T rhs2 = p.m_p * kGravity * p.l * s;
+    const T det = m11 * m22 - m12 * m12;  // > 0: m22 > m_p l^2 >= m12^2 / m11
     S dx;
     dx[0] = xdot;
     dx[1] = (m22 * rhs1 - m12 * rhs2) / det;
@@ -56,8 +61,8 @@ struct CartPole {
   }
 
   template <class S>
-  static bool OutOfBounds(const S& x) {
-    return std::abs(x[0]) > kCartBound || std::abs(x[2]) > kAngleBound;
+  static auto OutOfBounds(const S& x) {
+    return Or(Abs(x[0]) > kCartBound, Abs(x[2]) > kAngleBound);
   }
 };
 

@@ -128,9 +128,20 @@ class Domain {
 
   // N episodes of the linear Gaussian policy a ~ N(Theta x, sigma^2 I),
   // theta = vec of Theta in action-major layout (SPEC section 1).
+  // Randomness: the call takes one NextU64() `key` from `rng`, and episode e
+  // draws its start state and then its action noise, step by step, from its
+  // own stream Rng::ForStream(key, {e}). So an episode's numbers depend on
+  // nothing but the batch's stream and e: not on how many episodes run
+  // together, nor on when another episode fails.
   virtual void Rollouts(const Task& task, const Eigen::VectorXd& theta,
                         const RolloutOptions& options, int episodes, Rng& rng,
                         RolloutBatch* out) const = 0;
+  // Rollouts with `lanes` (1, 2, 4 or 8) episodes advanced in lock step.
+  // Every choice gives the same bits; Rollouts uses the fastest. lanes = 1
+  // is the plain one-episode-at-a-time loop (tests and benchmarks compare it).
+  virtual void RolloutsInLockStep(const Task& task, const Eigen::VectorXd& theta,
+                                  const RolloutOptions& options, int episodes, Rng& rng,
+                                  RolloutBatch* out, int lanes) const = 0;
 
   // One trajectory from exactly x0 (no start noise): with `theta` the policy
   // Theta x plus sigma noise; with `actions` (steps x da) those actions.

@@ -21,8 +21,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 #include <vector>
 
+#include "core/lanes.h"
 #include "domains/domain.h"
 
 namespace tadell {
@@ -38,6 +40,10 @@ struct Quadrotor {
   static constexpr double kRotorInertia = 6.5e-5;              // Jr
   static constexpr double kHoverThrust = kMass * kGravity;     // U1
   static constexpr double kAngleBound = std::numbers::pi / 2;  // |roll|, |pitch| > pi/2 fail
+  // Episodes in lock step (domain_impl.h): 2, not the default 4; the 18 score
+  // and 21 x x' accumulators of 4 lanes do not fit the 16 SSE2 registers
+  // (measured, docs/performance.md).
+  static constexpr int kRolloutLanes = 2;
 
   struct Params {
     double Ixx;  // [4.5e-3, 6.5e-3]
@@ -55,25 +61,32 @@ struct Quadrotor {
 
   // Wr = -W1 + W2 - W3 + W4 from SPEC's inverse mixing, each W_i^2 clipped
   // at 0. Exactly 0 at zero action: the four W_i^2 are then the same number.
-  static double RotorSpeedSum(double u_roll, double u_pitch, double u_yaw) {
+  // T is double or lanes (core/lanes.h).
+  template <class T>
+  static T RotorSpeedSumOf(T u_roll, T u_pitch, T u_yaw) {
     const double hover = kHoverThrust / (4 * kThrustFactor);
-    const double roll = u_roll / (2 * kThrustFactor);
-    const double pitch = u_pitch / (2 * kThrustFactor);
-    const double yaw = u_yaw / (4 * kDragFactor);
-    auto speed = [](double w2) { return std::sqrt(std::max(w2, 0.0)); };
-    const double w1 = speed(hover + pitch - yaw);
-    const double w2 = speed(hover - roll + yaw);
-    const double w3 = speed(hover - pitch - yaw);
-    const double w4 = speed(hover + roll + yaw);
-    // NaN actions must reach the state (and so the failure rule), which
-    // std::max(NaN, 0) guarantees by returning its first argument.
+    const T roll = u_roll / (2 * kThrustFactor);
+    const T pitch = u_pitch / (2 * kThrustFactor);
+    const T yaw = u_yaw / (4 * kDragFactor);
+    // sqrt(max(w2, 0)); NaN actions must reach the state (and so the failure
+    // rule), which this select, like std::max(NaN, 0), guarantees: NaN < 0 is
+    // false, so NaN is kept.
+    auto speed = [](T w2) { return Sqrt(Select(w2 < 0.0, T{}, w2)); };
+    const T w1 = speed(hover + pitch - yaw);
+    const T w2 = speed(hover - roll + yaw);
+    const T w3 = speed(hover - pitch - yaw);
+    const T w4 = speed(hover + roll + yaw);
     return -w1 + w2 - w3 + w4;
+  }
+  static double RotorSpeedSum(double u_roll, double u_pitch, double u_yaw) {
+    return RotorSpeedSumOf<double>(u_roll, u_pitch, u_yaw);
   }
 
   template <class S, class A>
   static S Derivative(const Params& p, const S& x, const A& u) {
-    const double rolld = x[3], pitchd = x[4], yawd = x[5];
-    const double wr = RotorSpeedSum(u[0], u[1], u[2]);
+    using T = std::decay_t<decltype(x[0])>;  // double, or lanes (core/lanes.h)
+    const T rolld = x[3], pitchd = x[4], yawd = x[5];
+    const T wr = RotorSpeedSumOf<T>(u[0], u[1], u[2]);
     S dx;
     dx[0] = rolld;
     dx[1] = pitchd;
@@ -87,8 +100,8 @@ struct Quadrotor {
   }
 
   template <class S>
-  static bool OutOfBounds(const S& x) {
-    return std::abs(x[0]) > kAngleBound || std::abs(x[1]) > kAngleBound;
+  static auto OutOfBounds(const S& x) {
+    return Or(Abs(x[0]) > kAngleBound, Abs(x[1]) > kAngleBound);
   }
 };
 

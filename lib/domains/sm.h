@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/lanes.h"
 #include "domains/domain.h"
 
 namespace tadell {
@@ -33,9 +34,10 @@ struct SpringMassDamper {
     return dx;
   }
 
+  // bool for one state, a lane mask for lanes (core/lanes.h).
   template <class S>
-  static bool OutOfBounds(const S& x) {
-    return std::abs(x[0]) > kPositionBound;
+  static auto OutOfBounds(const S& x) {
+    return Abs(x[0]) > kPositionBound;
   }
 };
 

@@ -349,11 +349,13 @@ TEST(DomainContractTest, HugeActionFailsAndEveryLaterStepEarnsFailReward) {
   }
 }
 
-// Rollouts' statistics against SimulatePolicy on the same random stream. With
-// start_noise 0 the episode starts at exactly x0 but Rollouts still draws ds
-// start normals, then da per step; SimulatePolicy draws only the da per step.
-// So SimulatePolicy on a generator advanced by ds normals sees the same policy
-// noise, and the batch must equal what SPEC 1-3 compute from that trajectory:
+// Rollouts' statistics against SimulatePolicy on the same random stream. The
+// one episode draws from Rng::ForStream(key, {0}), key the batch stream's
+// next NextU64() (domain.h). With start_noise 0 the episode starts at exactly
+// x0 but still draws ds start normals, then da per step; SimulatePolicy draws
+// only the da per step. So SimulatePolicy on that stream advanced by ds
+// normals sees the same policy noise, and the batch must equal what SPEC 1-3
+// compute from that trajectory:
 // psi = sum_h gamma^h (a_h - Theta x_h) x_h' / sigma^2 over the steps that
 // took an action, returns with gamma^h, weighted_xx = (-sum r) sum_h x_h x_h'.
 TEST(DomainContractTest, OneEpisodeRolloutMatchesSimulatePolicy) {
@@ -375,13 +377,14 @@ TEST(DomainContractTest, OneEpisodeRolloutMatchesSimulatePolicy) {
       o.gamma = 0.95;
       o.start_noise = 0.0;
       o.reward = {0.15, -9.0};
-      Rng rng(1000 + n), sim_rng(1000 + n);
+      Rng rng(1000 + n), mirror(1000 + n);
       RolloutBatch batch;
       domain.Rollouts(t, theta, o, 1, rng, &batch);
+      Rng sim_rng = Rng::ForStream(mirror.NextU64(), {0});
+      EXPECT_EQ(rng.NextU64(), mirror.NextU64()) << "the batch stream advanced by more than one";
       for (int i = 0; i < ds; ++i) sim_rng.Normal();
       const Trajectory traj =
           domain.SimulatePolicy(t, t.x0, theta, o.sigma, o.horizon, o.reward, sim_rng);
-      EXPECT_EQ(rng.Normal(), sim_rng.Normal()) << "different numbers of normals drawn";
       const int acted = traj.failed_at < 0 ? o.horizon : traj.failed_at + 1;
       double reward_sum = 0, disc = 0;
       for (int h = 0; h < o.horizon; ++h) {

@@ -70,8 +70,10 @@ inline ::testing::AssertionResult MatricesNear(const Eigen::MatrixXd& a, const E
 }
 
 // The RolloutBatch that SPEC sections 1-3 define, computed step by step with
-// the public Step/Failed: start x0 + start_noise * N(0, I) (ds normals, drawn
-// even when start_noise is 0), then per step da normals for the policy noise;
+// the public Step/Failed, one episode after the other. Streams as domain.h
+// states: one NextU64() of `rng` is the key, episode e draws from
+// Rng::ForStream(key, {e}): start x0 + start_noise * N(0, I) (ds normals,
+// drawn even when start_noise is 0), then per step da normals for the policy noise;
 // r_h = -||x_{h+1}|| - c_u ||a_h||; on failure that step and the rest of the
 // horizon earn r_fail, no more normals are drawn and no more actions enter
 // psi or sum x x'. Discounts are gamma^h for h = 0..H-1.
@@ -89,9 +91,11 @@ inline RolloutBatch ManualRollouts(const Domain& domain, const Task& task,
   b.reward_sum = Eigen::VectorXd::Zero(episodes);
   b.weighted_xx = Eigen::MatrixXd::Zero(ds, ds);
   b.horizon = o.horizon;
+  const std::uint64_t key = rng.NextU64();
   for (int e = 0; e < episodes; ++e) {
+    Rng episode_rng = Rng::ForStream(key, {static_cast<std::uint64_t>(e)});
     Eigen::VectorXd x(ds);
-    for (int i = 0; i < ds; ++i) x[i] = task.x0[i] + o.start_noise * rng.Normal();
+    for (int i = 0; i < ds; ++i) x[i] = task.x0[i] + o.start_noise * episode_rng.Normal();
     std::vector<double> rewards;
     Eigen::MatrixXd xx = Eigen::MatrixXd::Zero(ds, ds);
     bool failed = false;
@@ -101,7 +105,7 @@ inline RolloutBatch ManualRollouts(const Domain& domain, const Task& task,
         continue;
       }
       Eigen::VectorXd eps(da);
-      for (int j = 0; j < da; ++j) eps[j] = o.sigma * rng.Normal();
+      for (int j = 0; j < da; ++j) eps[j] = o.sigma * episode_rng.Normal();
       const Eigen::VectorXd a = gain * x + eps;
       const Eigen::VectorXd next = domain.Step(task, x, a);
       // The score of a ~ N(Theta x, sigma^2 I): block j is eps_j x / sigma^2.

@@ -190,9 +190,11 @@ TEST(QuadrotorTest, GyroscopicTermVanishesWhenRotorInertiaIsZero) {
     Quadrotor::Params without = with;
     without.Jr = 0.0;
     const State x = RandomState(rng);
-    const Action u(0.05 * rng.Normal(), 0.05 * rng.Normal(), 1e-3 * rng.Normal());
+    // An action whose Wr is large enough for the term to show.
+    Action u;
+    do u = Action(0.05 * rng.Normal(), 0.05 * rng.Normal(), 1e-3 * rng.Normal());
+    while (std::abs(SpecWr(u)) <= 1.0);
     const double wr = SpecWr(u);
-    ASSERT_GT(std::abs(wr), 1.0);
     const State d_with = Quadrotor::Derivative(with, x, u);
     const State d_without = Quadrotor::Derivative(without, x, u);
     EXPECT_TRUE(MatricesNear(d_without, SpecDerivative(f, x, u, 0.0), 1e-12));

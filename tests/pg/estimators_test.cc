@@ -374,18 +374,20 @@ TEST(HessianGammaTest, DiagonalOptionKeepsOnlyTheDiagonal) {
     }
 }
 
-// Replays a Rollouts batch step by step with Domain::SimulatePolicy. Rollouts
-// draws, per episode, one normal per state coordinate for the start noise and
-// then one per action coordinate per step (a = Theta x + sigma * eps); with
-// start_noise = 0 the start is exactly x0 and SimulatePolicy, given the same
-// stream advanced past those start draws, draws the same eps in the same
-// order, so it reproduces each episode.
+// Replays a Rollouts batch step by step with Domain::SimulatePolicy. Episode
+// e of a batch draws from its own stream Rng::ForStream(key, {e}), key the
+// batch stream's next NextU64() (domain.h): one normal per state coordinate
+// for the start noise, then one per action coordinate per step (a = Theta x +
+// sigma * eps); with start_noise = 0 the start is exactly x0 and
+// SimulatePolicy, given that stream advanced past the start draws, draws the
+// same eps in the same order, so it reproduces each episode.
 std::vector<Trajectory> ReplayEpisodes(const Domain& domain, const Task& task,
                                        const Eigen::VectorXd& theta, const RolloutOptions& o,
                                        int episodes, std::uint64_t seed) {
-  Rng rng(seed);
+  const std::uint64_t key = Rng(seed).NextU64();
   std::vector<Trajectory> out;
   for (int e = 0; e < episodes; ++e) {
+    Rng rng = Rng::ForStream(key, {static_cast<std::uint64_t>(e)});
     for (int i = 0; i < domain.spec().state_dim(); ++i) rng.Normal();  // the start noise
     out.push_back(domain.SimulatePolicy(task, task.x0, theta, o.sigma, o.horizon, o.reward, rng));
   }
