@@ -74,6 +74,10 @@ struct RolloutOptions {
   std::vector<Interval> start_box;
   // When false, only rewards are accumulated (evaluation episodes).
   bool accumulate_score = true;
+  // When false (and accumulate_score true), weighted_xx is left zero: a
+  // policy-gradient step needs only psi and the returns; the Hessian Gamma
+  // needs it. Saves ds (ds + 1) / 2 multiply-adds per step.
+  bool accumulate_xx = true;
 };
 
 // Per-episode sufficient statistics of a batch of N episodes: all that eNAC,

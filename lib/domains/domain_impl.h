@@ -304,8 +304,9 @@ class DomainImpl final : public Domain {
           const double w = discount * inv_var;
           for (int j = 0; j < kA; ++j)
             for (int i = 0; i < kS; ++i) psi[j * kS + i] += (w * noise[j]) * x[i];
-          for (int i = 0, k = 0; i < kS; ++i)
-            for (int c = i; c < kS; ++c, ++k) xx[k] += Select(live, x[i] * x[c], V{});
+          if (o.accumulate_xx)
+            for (int i = 0, k = 0; i < kS; ++i)
+              for (int c = i; c < kS; ++c, ++k) xx[k] += Select(live, x[i] * x[c], V{});
         }
         disc += discount * r;
         sum += r;
@@ -332,6 +333,7 @@ class DomainImpl final : public Domain {
         out->reward_sum[e] = Lane(sum, l);
         if (!score) continue;
         for (int k = 0; k < kA * kS; ++k) out->psi(e, k) = Lane(psi[k], l);
+        if (!o.accumulate_xx) continue;
         const double weight = -Lane(sum, l);
         for (int i = 0, k = 0; i < kS; ++i)
           for (int c = i; c < kS; ++c, ++k) {

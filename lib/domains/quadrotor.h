@@ -65,9 +65,11 @@ struct Quadrotor {
   template <class T>
   static T RotorSpeedSumOf(T u_roll, T u_pitch, T u_yaw) {
     const double hover = kHoverThrust / (4 * kThrustFactor);
-    const T roll = u_roll / (2 * kThrustFactor);
-    const T pitch = u_pitch / (2 * kThrustFactor);
-    const T yaw = u_yaw / (4 * kDragFactor);
+    // Multiplications by the constants' reciprocals (no division per stage).
+    constexpr double kInvRoll = 1.0 / (2 * kThrustFactor), kInvYaw = 1.0 / (4 * kDragFactor);
+    const T roll = u_roll * kInvRoll;
+    const T pitch = u_pitch * kInvRoll;
+    const T yaw = u_yaw * kInvYaw;
     // sqrt(max(w2, 0)); NaN actions must reach the state (and so the failure
     // rule), which this select, like std::max(NaN, 0), guarantees: NaN < 0 is
     // false, so NaN is kept.
@@ -91,11 +93,13 @@ struct Quadrotor {
     dx[0] = rolld;
     dx[1] = pitchd;
     dx[2] = yawd;
-    dx[3] = pitchd * yawd * (p.Iyy - p.Izz) / p.Ixx - (p.Jr / p.Ixx) * pitchd * wr +
-            (p.l / p.Ixx) * u[0];
-    dx[4] =
-        rolld * yawd * (p.Izz - p.Ixx) / p.Iyy + (p.Jr / p.Iyy) * rolld * wr + (p.l / p.Iyy) * u[1];
-    dx[5] = rolld * pitchd * (p.Ixx - p.Iyy) / p.Izz + u[2] / p.Izz;
+    // The inertia ratios are per-task constants (hoisted out of the episode
+    // loop), so each stage multiplies instead of dividing.
+    const double roll_coupling = (p.Iyy - p.Izz) / p.Ixx, pitch_coupling = (p.Izz - p.Ixx) / p.Iyy;
+    const double yaw_coupling = (p.Ixx - p.Iyy) / p.Izz, inv_izz = 1.0 / p.Izz;
+    dx[3] = pitchd * yawd * roll_coupling - (p.Jr / p.Ixx) * pitchd * wr + (p.l / p.Ixx) * u[0];
+    dx[4] = rolld * yawd * pitch_coupling + (p.Jr / p.Iyy) * rolld * wr + (p.l / p.Iyy) * u[1];
+    dx[5] = rolld * pitchd * yaw_coupling + u[2] * inv_izz;
     return dx;
   }
 

@@ -23,8 +23,10 @@ PolicyGradient::PolicyGradient(const Domain& domain, const Task& task, const PgO
 }
 
 double PolicyGradient::Iterate(Eigen::VectorXd& theta, Rng& rng) const {
+  RolloutOptions step_options = rollout_;
+  step_options.accumulate_xx = false;  // the estimators read psi and the returns only
   RolloutBatch batch;
-  domain_.Rollouts(task_, theta, rollout_, pg_.trajectories, rng, &batch);
+  domain_.Rollouts(task_, theta, step_options, pg_.trajectories, rng, &batch);
   Eigen::VectorXd step = estimator_(batch);
   if (pg_.normalize_step) {
     const double norm = step.norm();

@@ -119,5 +119,28 @@ TEST(LockStepTest, AnEpisodeDoesNotDependOnTheBatchSize) {
   }
 }
 
+// Without the x x' sums (a policy-gradient step) everything else is the same.
+TEST(LockStepTest, SkippingTheXxSumsChangesNothingElse) {
+  for (const auto& entry : Domains().entries()) {
+    SCOPED_TRACE(entry.name);
+    const Domain& domain = *entry.value;
+    Rng task_rng(107);
+    const Task t = SampleTask(domain.spec(), domain.spec().start_box, task_rng);
+    const Eigen::VectorXd theta = LockstepRandomTheta(domain.spec(), 3.0, task_rng);
+    RolloutOptions o;
+    RolloutBatch with, without;
+    Rng a(13), b(13);
+    domain.Rollouts(t, theta, o, 9, a, &with);
+    o.accumulate_xx = false;
+    domain.Rollouts(t, theta, o, 9, b, &without);
+    EXPECT_TRUE(LockstepSameBits(with.psi, without.psi));
+    EXPECT_TRUE(LockstepSameBits(with.reward_sum, without.reward_sum));
+    EXPECT_TRUE(LockstepSameBits(with.disc_return, without.disc_return));
+    EXPECT_EQ(with.failures, without.failures);
+    EXPECT_GT(with.weighted_xx.norm(), 0.0);
+    EXPECT_EQ(without.weighted_xx.norm(), 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace tadell
