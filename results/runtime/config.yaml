@@ -79,5 +79,15 @@ sinapov:  # Sinapov et al. options
   pg_iterations: 10  # PG iterations of each transferability probe
   ridge: 0.001  # ridge of the transferability regression
   holdout_fraction: 0.2  # fraction of pairs held out to report R^2
+tune:  # the k, mu, lambda grid of `tadell tune` (docs/tuning.md)
+  k: [1, 2, 4]  # basis sizes k to try (whole numbers); [] = keep each method's k
+  mu: [0.1, 1, 100]  # sparsity weights mu to try; [] = keep each method's mu
+  lambda: [0.001, 0.1, 10]  # ridge weights lambda to try; [] = keep each method's lambda
+  methods: [pg_ella, tadell, go_mtl, tademtl]  # methods whose k, mu, lambda every grid point sets
+  trials: 0  # trials per grid point; 0 = the config's trials
 methods: [pg]  # methods to compare
+lqr: true  # also evaluate the discrete LQR controller of each task's linearisation (method lqr: iteration 0 rows of curves.csv, zero_shot.csv rows; a reference, not a learner)
+studies:  # the appendix studies (experiments feature_subsets, train_tasks)
+  methods: [tadell, tademtl]  # zero-shot learners of the appendix studies
+  train_tasks: [10, 20, 30, 40]  # numbers of training tasks of the train_tasks study (whole numbers <= tasks.train)
 experiments: [runtime]  # experiments to run
