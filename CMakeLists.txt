@@ -41,7 +41,11 @@ option(TADELL_NATIVE "Build for this machine's CPU (-march=native): faster rollo
 # which nothing reads.
 add_compile_options(-fno-math-errno)
 if(TADELL_NATIVE)
-  add_compile_options(-march=native)
+  # -ffp-contract=off: no fused multiply-adds, which GCC would otherwise form
+  # differently in scalar and in vector code, so every lock-step width still
+  # gives the same bits. Results can still differ from the portable build:
+  # Eigen's wider packets sum in another order (docs/performance.md).
+  add_compile_options(-march=native -ffp-contract=off)
 endif()
 
 add_library(tadell_warnings INTERFACE)

@@ -30,9 +30,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-# Measured on an idle 2-core machine, 2 threads: 190 s in all
+# Measured on an idle 2-core machine, 2 threads (version 0.2.0): 61 s in all
 # (docs/reproduction.md); the runtime study runs on one thread by design.
-declare -A MINUTES=([sm]=0.5 [cartpole]=0.75 [bicycle]=0.5 [quadrotor]=1.75 [runtime]=0.75)
+declare -A MINUTES=([sm]=0.1 [cartpole]=0.25 [bicycle]=0.1 [quadrotor]=0.4 [runtime]=0.2)
 total=0
 for d in $ONLY; do
   [ -n "${MINUTES[$d]:-}" ] || { echo "reproduce.sh: unknown run '$d'" >&2; exit 2; }
