@@ -216,12 +216,17 @@ class DomainImpl final : public Domain {
   // Episodes per lock-step group in Rollouts (any choice gives the same
   // bits): D::kRolloutLanes if the domain sets it, else 4 (two SSE2
   // registers), the fastest for sm, cart-pole and the bicycle in the portable
-  // build (docs/performance.md).
+  // build; 8 (one AVX-512 register) on every domain when the build targets
+  // AVX-512 (TADELL_NATIVE on such a machine; docs/performance.md).
   static constexpr int kRolloutLanes = [] {
+#if defined(__AVX512F__)
+    return 8;
+#else
     if constexpr (requires { D::kRolloutLanes; })
       return D::kRolloutLanes;
     else
       return 4;
+#endif
   }();
 
   static StateOf<double> ToState(const Eigen::VectorXd& x) {
