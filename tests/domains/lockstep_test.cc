@@ -18,8 +18,9 @@ namespace tadell {
 namespace {
 
 bool LockstepSameBits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  // memcmp of an empty matrix would pass its null data pointer.
   return a.rows() == b.rows() && a.cols() == b.cols() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0);
 }
 
 ::testing::AssertionResult LockstepSameBatch(const RolloutBatch& a, const RolloutBatch& b) {
