@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.22)
 # The version is part of every result's provenance (meta.json): 0.2.0 changed
-# the random numbers (per-episode streams, the ziggurat normal; docs/performance.md).
-project(tadell VERSION 0.2.0 LANGUAGES CXX)
+# the random numbers (per-episode streams, the ziggurat normal; docs/performance.md);
+# 0.2.1 times the runtime study with the thread CPU clock (no other number moved).
+project(tadell VERSION 0.2.1 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -5,7 +5,7 @@
 # BEFORE and AFTER each hold run directories of the same names (e.g. made by
 # running the same configs with the old and the new binary). Skipped: meta.json
 # (times, host, revision), units/ and shards/ (their format is internal and
-# carries timings), plots/ and the seconds columns of runtime.csv (wall times). Exit 1 on any
+# carries timings), plots/ and the seconds columns of runtime.csv (CPU times). Exit 1 on any
 # difference, missing or extra file.
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: $0 BEFORE AFTER" >&2; exit 2; }

@@ -6,7 +6,7 @@ One run (RESULTS_DIR holds summary.json), into --out (default RESULTS_DIR/plots)
   learning.png         Figure 1: PG from each method's policy on the training tasks
   warm_start.png       Figures 3b-d / 4: PG from each zero-shot policy on the test tasks
   zero_shot.png        Figure 3a: zero-shot jumpstart over theta_init per method
-  runtime.png          Figure 2: wall time per task against the number of tasks
+  runtime.png          Figure 2: CPU time per task against the number of tasks
   feature_subsets.png  Figure 5: zero-shot reward with each subset of descriptor features
   train_tasks.png      Figure 6: zero-shot reward against the number of training tasks
   policies.png         Figure 7: the first two parameters of every learned policy

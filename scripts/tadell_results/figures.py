@@ -223,7 +223,7 @@ def draw_zero_shot(ax: Axes, data: dict[str, Cell]) -> Handles:
 
 
 def draw_runtime(ax: Axes, data: Runtime, total: bool = False) -> Handles:
-    """Per-task wall time, or with `total` the total: runtime.csv defines
+    """Per-task CPU time (of the unit's one thread), or with `total` the total: runtime.csv defines
     seconds_per_task = seconds_total / n_tasks, so the total's mean and s.e.
     are n times the per-task ones of meta.json."""
     handles: Handles = []
@@ -241,7 +241,7 @@ def draw_runtime(ax: Axes, data: Runtime, total: bool = False) -> Handles:
     ax.yaxis.set_minor_formatter(ticker.NullFormatter())
     ax.set_xlabel("number of tasks")
     ax.xaxis.set_major_locator(ticker.MaxNLocator(integer=True))
-    ax.set_ylabel("total wall time (s, one thread)" if total else "wall time per task (s, one thread)")
+    ax.set_ylabel("total CPU time (s, one thread)" if total else "CPU time per task (s, one thread)")
     ax.grid(alpha=0.3, which="both")
     return handles
 
