@@ -129,7 +129,7 @@ double PlainRollouts(const Setup& s, Rng& rng, Eigen::VectorXd* reward_sum) {
   using State = typename Impl::template StateOf<double>;
   using Action = typename Impl::template ActionOf<double>;
   constexpr int kS = D::kStateDim, kA = D::kActionDim;
-  const typename Impl::Model p = Impl::Prepare(D::FromVector(s.task.params));
+  const typename D::Params p = D::FromVector(s.task.params);
   const typename Impl::Gain gain = Impl::ToGain(s.theta);
   const RolloutOptions& o = s.options;
   const double inv_var = 1.0 / (o.sigma * o.sigma);

@@ -39,45 +39,25 @@ struct CartPole {
   static Params FromVector(const std::vector<double>& v);
   static Linearization Linearize(const Params& p);
 
-  // The per-task constants of the right-hand side, computed once per batch
-  // by DomainImpl, not per RK4 stage (inertia's division by 3 among them).
-  // Each is the same product Derivative(Params) would form, in the same
-  // order, so the bits are the same either way.
-  struct Model {
-    double m11;      // m_c + m_p
-    double m22;      // I + m_p l^2, I = m_p l^2 / 3 about the centre
-    double m11_m22;  // m11 m22
-    double ml;       // m_p l
-    double mgl;      // m_p g l
-    double d;        // cart friction
-  };
-  static Model Prepare(const Params& p) {
-    const double inertia = p.m_p * p.l * p.l / 3.0;
-    const double m11 = p.m_c + p.m_p;
-    const double m22 = inertia + p.m_p * p.l * p.l;
-    return {m11, m22, m11 * m22, p.m_p * p.l, p.m_p * kGravity * p.l, p.d};
-  }
-
   template <class S, class A>
-  static S Derivative(const Model& k, const S& x, const A& u) {
+  static S Derivative(const Params& p, const S& x, const A& u) {
     using T = std::decay_t<decltype(x[0])>;  // double, or lanes (core/lanes.h)
     const T xdot = x[1], th = x[2], thdot = x[3];
     T s, c;
     SinCos(th, s, c);  // core/vmath.h: the same bits for one state and for lanes
-    const T m12 = k.ml * c;
-    const T rhs1 = u[0] - k.d * xdot + k.ml * thdot * thdot * s;
-    const T rhs2 = k.mgl * s;
-    const T det = k.m11_m22 - m12 * m12;  // > 0: m22 > m_p l^2 >= m12^2 / m11
+    const double inertia = p.m_p * p.l * p.l / 3.0;  // I about the centre
+    const double m11 = p.m_c + p.m_p;
+    const T m12 = p.m_p * p.l * c;
+    const double m22 = inertia + p.m_p * p.l * p.l;
+    const T rhs1 = u[0] - p.d * xdot + p.m_p * p.l * thdot * thdot * s;
+    const T rhs2 = p.m_p * kGravity * p.l * s;
+    const T det = m11 * m22 - m12 * m12;  // > 0: m22 > m_p l^2 >= m12^2 / m11
     S dx;
     dx[0] = xdot;
-    dx[1] = (k.m22 * rhs1 - m12 * rhs2) / det;
+    dx[1] = (m22 * rhs1 - m12 * rhs2) / det;
     dx[2] = thdot;
-    dx[3] = (k.m11 * rhs2 - m12 * rhs1) / det;
+    dx[3] = (m11 * rhs2 - m12 * rhs1) / det;
     return dx;
-  }
-  template <class S, class A>
-  static S Derivative(const Params& p, const S& x, const A& u) {
-    return Derivative(Prepare(p), x, u);
   }
 
   template <class S>

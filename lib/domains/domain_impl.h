@@ -7,10 +7,6 @@
 //   struct Params;  static Params FromVector(const std::vector<double>&);
 //   static DomainSpec Spec();
 //   template <class S, class A> static S Derivative(const Params&, const S&, const A&);
-// and may provide the right-hand side's per-task constants, computed once per
-// batch or trajectory instead of once per RK4 stage:
-//   struct Model;  static Model Prepare(const Params&);
-//   template <class S, class A> static S Derivative(const Model&, const S&, const A&);
 //   template <class S> static bool OutOfBounds(const S&);
 //   static Linearization Linearize(const Params&);
 #pragma once
@@ -21,7 +17,6 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <utility>
 
 #include "core/check.h"
 #include "core/lanes.h"
@@ -52,21 +47,9 @@ class DomainImpl final : public Domain {
 
   const DomainSpec& spec() const override { return spec_; }
 
-  // The per-task constants of the right-hand side: D::Prepare(p) if the
-  // domain has it, else p itself. A division by a task parameter inside
-  // Derivative would otherwise run at every stage: the compiler may not hoist
-  // it out of the step loop (it could trap, and the loop may run zero times).
-  static auto Prepare(const Params& p) {
-    if constexpr (requires { D::Prepare(p); })
-      return D::Prepare(p);
-    else
-      return p;
-  }
-  using Model = decltype(Prepare(std::declval<const Params&>()));
-
   // Classic RK4 with the action held over the step.
   template <class T>
-  static StateOf<T> Rk4(const Model& p, const StateOf<T>& x, const ActionOf<T>& u, double dt) {
+  static StateOf<T> Rk4(const Params& p, const StateOf<T>& x, const ActionOf<T>& u, double dt) {
     const double half = 0.5 * dt;
     StateOf<T> y;
     const StateOf<T> k1 = D::Derivative(p, x, u);
@@ -130,9 +113,8 @@ class DomainImpl final : public Domain {
   // x the first out-of-bounds state: steps h..H-1 (possibly none) all earn
   // r_fail.
   template <class ActFn, class StepFn, class Tail>
-  void Episode(const Params& params, StateOf<double> x, int horizon, const RewardOptions& reward,
+  void Episode(const Params& p, StateOf<double> x, int horizon, const RewardOptions& reward,
                ActFn&& act, StepFn&& step, Tail&& tail) const {
-    const Model p = Prepare(params);
     const double dt = spec_.dt;
     for (int h = 0; h < horizon; ++h) {
       const ActionOf<double> a = act(h, x);
@@ -149,13 +131,12 @@ class DomainImpl final : public Domain {
 
   Eigen::VectorXd Derivative(const Task& task, const Eigen::VectorXd& x,
                              const Eigen::VectorXd& u) const override {
-    return FromArray(D::Derivative(Prepare(D::FromVector(task.params)), ToState(x), ToAction(u)));
+    return FromArray(D::Derivative(D::FromVector(task.params), ToState(x), ToAction(u)));
   }
 
   Eigen::VectorXd Step(const Task& task, const Eigen::VectorXd& x,
                        const Eigen::VectorXd& u) const override {
-    return FromArray(
-        Rk4<double>(Prepare(D::FromVector(task.params)), ToState(x), ToAction(u), spec_.dt));
+    return FromArray(Rk4<double>(D::FromVector(task.params), ToState(x), ToAction(u), spec_.dt));
   }
 
   bool Failed(const Eigen::VectorXd& x) const override { return IsFailure<double>(ToState(x)); }
@@ -186,7 +167,7 @@ class DomainImpl final : public Domain {
     // One draw of the batch's stream keys the episodes' own streams
     // {key, e} (domain.h), so episode e's numbers depend on nothing else.
     const std::uint64_t key = rng.NextU64();
-    const Model p = Prepare(D::FromVector(task.params));
+    const Params p = D::FromVector(task.params);
     const Gain gain = ToGain(theta);
     Eigen::Matrix<double, kS, kS> xx_total = Eigen::Matrix<double, kS, kS>::Zero();
     switch (lanes) {
@@ -278,7 +259,7 @@ class DomainImpl final : public Domain {
   // has failed. Each lane does exactly the scalar operations of W = 1, so
   // every W gives the same bits (tests/domains/lockstep_test.cc).
   template <int W>
-  void LockStep(const Model& p, const Gain& gain, const RolloutOptions& o,
+  void LockStep(const Params& p, const Gain& gain, const RolloutOptions& o,
                 const Eigen::VectorXd& x0, int episodes, std::uint64_t key, RolloutBatch* out,
                 Eigen::Matrix<double, kS, kS>* xx_total) const {
     using V = typename Lanes<W>::V;

@@ -84,26 +84,8 @@ struct Quadrotor {
     return RotorSpeedSumOf<double>(u_roll, u_pitch, u_yaw);
   }
 
-  // The per-task constants of the right-hand side (the inertia ratios and
-  // the torque gains), computed once per batch by DomainImpl, not per RK4
-  // stage. Each is the same division Derivative(Params) would do, so the
-  // bits are the same either way.
-  struct Model {
-    double roll_coupling;   // (Iyy - Izz) / Ixx
-    double pitch_coupling;  // (Izz - Ixx) / Iyy
-    double yaw_coupling;    // (Ixx - Iyy) / Izz
-    double inv_izz;         // 1 / Izz
-    double jr_ixx, jr_iyy;  // Jr / Ixx, Jr / Iyy
-    double l_ixx, l_iyy;    // l / Ixx, l / Iyy
-  };
-  static Model Prepare(const Params& p) {
-    return {(p.Iyy - p.Izz) / p.Ixx, (p.Izz - p.Ixx) / p.Iyy, (p.Ixx - p.Iyy) / p.Izz,
-            1.0 / p.Izz,             p.Jr / p.Ixx,            p.Jr / p.Iyy,
-            p.l / p.Ixx,             p.l / p.Iyy};
-  }
-
   template <class S, class A>
-  static S Derivative(const Model& k, const S& x, const A& u) {
+  static S Derivative(const Params& p, const S& x, const A& u) {
     using T = std::decay_t<decltype(x[0])>;  // double, or lanes (core/lanes.h)
     const T rolld = x[3], pitchd = x[4], yawd = x[5];
     const T wr = RotorSpeedSumOf<T>(u[0], u[1], u[2]);
@@ -111,14 +93,14 @@ struct Quadrotor {
     dx[0] = rolld;
     dx[1] = pitchd;
     dx[2] = yawd;
-    dx[3] = pitchd * yawd * k.roll_coupling - k.jr_ixx * pitchd * wr + k.l_ixx * u[0];
-    dx[4] = rolld * yawd * k.pitch_coupling + k.jr_iyy * rolld * wr + k.l_iyy * u[1];
-    dx[5] = rolld * pitchd * k.yaw_coupling + u[2] * k.inv_izz;
+    // The inertia ratios are per-task constants (hoisted out of the episode
+    // loop), so each stage multiplies instead of dividing.
+    const double roll_coupling = (p.Iyy - p.Izz) / p.Ixx, pitch_coupling = (p.Izz - p.Ixx) / p.Iyy;
+    const double yaw_coupling = (p.Ixx - p.Iyy) / p.Izz, inv_izz = 1.0 / p.Izz;
+    dx[3] = pitchd * yawd * roll_coupling - (p.Jr / p.Ixx) * pitchd * wr + (p.l / p.Ixx) * u[0];
+    dx[4] = rolld * yawd * pitch_coupling + (p.Jr / p.Iyy) * rolld * wr + (p.l / p.Iyy) * u[1];
+    dx[5] = rolld * pitchd * yaw_coupling + u[2] * inv_izz;
     return dx;
-  }
-  template <class S, class A>
-  static S Derivative(const Params& p, const S& x, const A& u) {
-    return Derivative(Prepare(p), x, u);
   }
 
   template <class S>
