@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
 # The version is part of every result's provenance (meta.json): 0.2.0 changed
 # the random numbers (per-episode streams, the ziggurat normal; docs/performance.md);
-# 0.2.1 times the runtime study with the thread CPU clock (no other number moved).
+# 0.2.1 times the runtime study with its thread's CPU clock (no other number moved).
 project(tadell VERSION 0.2.1 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)

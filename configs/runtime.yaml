@@ -1,8 +1,8 @@
 # The runtime study (SPEC section 5, step 7; Figure 2) on the spring-mass-damper:
 # per-task CPU time of TaDeLL (sessions plus updates) and of Sinapov et al.
-# (pairwise transferability plus regression) for 5..40 tasks. Each trial is a
-# unit on one thread, timed with that thread's CPU clock, so --threads N
-# runs trials side by side without changing what is measured.
+# (pairwise transferability plus regression) for 5..40 tasks, on one thread
+# (whatever --threads says: measurements side by side disturb each other
+# through the shared caches), timed with that thread's CPU clock.
 # The committed results are in results/runtime/ (docs/results.md).
 name: runtime
 seed: 1

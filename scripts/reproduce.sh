@@ -30,10 +30,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-# Measured on an idle 2-core machine, 2 threads (version 0.2.1): 50 s in all
-# (docs/reproduction.md). The runtime study times each of its measurements
-# with the CPU clock of the one thread that runs it, so it too uses --threads.
-declare -A MINUTES=([sm]=0.1 [cartpole]=0.2 [bicycle]=0.1 [quadrotor]=0.35 [runtime]=0.1)
+# Measured on an idle 2-core machine, 2 threads (version 0.2.1): 54 s in all
+# (docs/reproduction.md). The runtime study runs on one thread by design:
+# measurements side by side disturb each other's times.
+declare -A MINUTES=([sm]=0.1 [cartpole]=0.2 [bicycle]=0.1 [quadrotor]=0.35 [runtime]=0.15)
 total=0
 for d in $ONLY; do
   [ -n "${MINUTES[$d]:-}" ] || { echo "reproduce.sh: unknown run '$d'" >&2; exit 2; }
@@ -53,6 +53,7 @@ start=$(date +%s)
 for d in $ONLY; do
   dir=$OUT/$d
   threads=$THREADS
+  [ "$d" = runtime ] && threads=1
   echo "reproduce.sh: $d -> $dir"
   t0=$(date +%s)
   if [ "$RESUME" = 1 ] && [ -d "$dir/units" ]; then
