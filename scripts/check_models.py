@@ -151,6 +151,9 @@ def main():
     ap.add_argument("results_dir")
     ap.add_argument("--tol", type=float, default=1e-9)
     args = ap.parse_args()
+    if not os.path.isdir(args.results_dir):
+        print("check_models: %s: no such directory" % args.results_dir, file=sys.stderr)
+        return 2
     files = sorted(glob.glob(os.path.join(args.results_dir, "models", "*.json")))
     if not files:
         print("check_models: no models/*.json under %s" % args.results_dir, file=sys.stderr)
@@ -169,4 +172,7 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except (OSError, ValueError, KeyError) as e:  # unreadable or malformed models: one line
+        sys.exit("check_models: %s" % e)

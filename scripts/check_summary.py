@@ -425,10 +425,16 @@ def read_studies(d):
 
 
 def main():
-    if len(sys.argv) != 2:
-        print(__doc__.strip().splitlines()[-1])
+    import argparse
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("results_dir", help="a tadell run directory (holding summary.json)")
+    d = ap.parse_args().results_dir
+    if not os.path.isdir(d):
+        print("check_summary.py: %s: no such directory" % d, file=sys.stderr)
         return 2
-    d = sys.argv[1]
+    if not os.path.isfile(os.path.join(d, "summary.json")):
+        print("check_summary.py: %s holds no summary.json (not a finished tadell run)" % d, file=sys.stderr)
+        return 2
     summary = json.load(open(os.path.join(d, "summary.json")))
     ck = Checker()
     boot = summary.get("bootstrap")
@@ -619,4 +625,7 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except (OSError, ValueError) as e:  # unreadable or malformed files: one line, no traceback
+        sys.exit("check_summary.py: %s" % e)

@@ -17,6 +17,7 @@ before it held those fields makes it exit 1, naming the missing field.
 Pure Python 3 standard library (runs with any python3).
 """
 import argparse
+import os
 import sys
 
 from tadell_results import claims
@@ -28,12 +29,18 @@ def main() -> int:
     ap.add_argument("results")
     ap.add_argument("--check", metavar="DOC")
     args = ap.parse_args()
+    if not os.path.isdir(args.results):
+        print("claims.py: %s: no such directory" % args.results, file=sys.stderr)
+        return 2
     try:
         if not args.check:
             sys.stdout.write(claims.table(args.results))
             return 0
         ok, message = claims.check(args.results, args.check)
     except SummaryFieldMissing as e:
+        print("claims.py: %s" % e, file=sys.stderr)
+        return 1
+    except (OSError, ValueError, KeyError) as e:  # unreadable or malformed files: one line
         print("claims.py: %s" % e, file=sys.stderr)
         return 1
     print(message)

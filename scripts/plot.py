@@ -60,12 +60,41 @@ def write(items, out, written):
         written.append(path)
 
 
+MANIFEST = ".plot-manifest"
+
+
+def drop_stale(out, written):
+    """Removes the figures an earlier plot.py wrote into `out` (listed in its
+    manifest) that this one did not rewrite, so figures of an older run never
+    sit beside a new run's; files plot.py did not write are never touched."""
+    path = os.path.join(out, MANIFEST)
+    now = sorted(os.path.relpath(p, out) for p in written)
+    try:
+        with open(path) as f:
+            before = [line.strip() for line in f if line.strip()]
+    except OSError:
+        before = []
+    for rel in before:
+        if rel not in now and not rel.startswith("..") and not os.path.isabs(rel):
+            try:
+                os.remove(os.path.join(out, rel))
+                print("plot.py: removed stale %s" % os.path.join(out, rel))
+            except OSError:
+                pass
+    if now:
+        with open(path, "w") as f:
+            f.write("".join(r + "\n" for r in now))
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("results_dir")
     ap.add_argument("--out", help="output directory (default: RESULTS_DIR/plots)")
     args = ap.parse_args()
     d = args.results_dir
+    if not os.path.isdir(d):
+        print("plot.py: %s: no such directory" % d, file=sys.stderr)
+        return 2
     out = args.out or os.path.join(d, "plots")
     written = []
     if is_run_dir(d):
@@ -78,6 +107,7 @@ def main() -> int:
         for r in runs:
             write(figures.run_figures(r), os.path.join(out, r.basename), written)
         write(figures.paper_figures(runs), out, written)
+    drop_stale(out, written)
     for p in written:
         print(p)
     if not written:
