@@ -112,6 +112,21 @@ add_test(NAME simulate_reference
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_simulate.py $<TARGET_FILE:tadell>)
 set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 300)
 
+# The fuzzer of tadell's inputs (tests/fuzz/fuzz_cli.py, fixed seed): mutated
+# configs, overrides and simulate arguments must exit 0 or 2 with a located
+# message, never crash, hang, write nan or leave a partial run. Under the
+# sanitizers (where the point is a sanitizer report) 100 of its cases, each
+# tadell call being about 5x slower there; 300 in Release.
+if(TADELL_SANITIZE)
+  set(TADELL_FUZZ_CASES 100)
+else()
+  set(TADELL_FUZZ_CASES 300)
+endif()
+add_test(NAME fuzz_cli
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cli.py $<TARGET_FILE:tadell>
+    ${CMAKE_SOURCE_DIR} --cases ${TADELL_FUZZ_CASES} --seed 14 --timeout 60)
+set_tests_properties(fuzz_cli PROPERTIES LABELS "e2e;fuzz" TIMEOUT 600)
+
 # Saved models re-computed independently (scripts/check_models.py): the bases
 # are the batch closed form, zero-shot codes are LASSO optima, theta = L s.
 add_test(NAME check_models_smoke

@@ -1,0 +1,365 @@
+#!/usr/bin/env python3
+"""A fixed-seed fuzzer of tadell's inputs (issue 14, item 5).
+
+Cases, each run under a timeout:
+  config    a mutation of a shipped config (a line deleted, duplicated,
+            re-indented or replaced by garbage, a key misspelt, a value
+            replaced by an extreme or ill-typed one, the file truncated, a
+            second document), given to `tadell validate`; mutations of
+            configs/smoke.yaml that validate are also run (`tadell run`);
+  override  `tadell validate configs/smoke.yaml KEY=VALUE` with keys of the
+            config (and misspelt ones) and extreme or ill-typed values; the
+            ones that validate are run;
+  simulate  a valid `tadell simulate` command of every domain with one
+            argument mutated, dropped, or an actions file that is malformed.
+
+Every case must exit 0 or 2 (1 only for `run`, an environment failure), and
+then:
+  * never a signal, a sanitizer report or a timeout (a hang);
+  * a rejection (exit 2) is one message naming the config file with its line
+    (config), the override (override) or the argument or file (simulate),
+    never an internal check with a build path;
+  * an accepted run writes no nan or inf into a CSV and no null into a
+    model's arrays, and a run that fails leaves no summary.json (no partial
+    results directory);
+  * an accepted simulate prints finite states and rewards (the actions after
+    a failure are nan by design, docs/cli.md).
+
+It prints the counts (tried / rejected clearly / rejected without a
+location / accepted / crash / hang / nan / partial) and exits 1 if any case
+broke a rule above ("rejected without a location" is counted, and fails only
+with --strict).
+
+usage: fuzz_cli.py TADELL REPO [--cases N] [--seed S] [--timeout SEC] [--strict] [--keep DIR]
+"""
+import argparse
+import json
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+EXTREME = ["0", "-1", "-0.0", "1e308", "-1e308", "1e-320", "1e100", "1e-100", "nan", ".nan", ".inf",
+           "-.inf", "2147483648", "-2147483649", "99999999999999999999", "abc", "''", "[]", "{}",
+           "[1, 2]", "true", "~", "0x10", "1_000", "\"1\"", "- a", "!!binary aGVsbG8=", "*anchor",
+           "&a 1", "[1, nan]", "[0, 0, 1e308, 6]", "{a: 1}"]
+# Keys whose large values only mean a long run: in runs they get small or
+# ill-typed values, never large ones (a large run is not a hang).
+SIZE_KEYS = {"trials", "train", "tune", "test", "horizon", "trajectories", "session_iterations",
+             "iterations", "episodes", "k", "pg_iterations", "tasks", "train_tasks"}
+SMALL = ["0", "-1", "1", "2", "1.5", "abc", "[]", "{}", "nan", "~", "[0]", "[1, 1]"]
+GARBAGE = ["::", "- -", "\t", "key without colon", "[unclosed", "{a: [}", "\x00\x01\x02", "  - x",
+           "? complex", "%YAML 9.9", "'''", "a: b: c", "\ufeffname: x", "!!python/object:os.system"]
+OVERRIDE_KEYS = ["trials", "seed", "name", "domain.name", "domain.horizon", "tasks.train", "tasks.test",
+                 "pg.sigma", "pg.learning_rate", "pg.learner", "pg.theta_init", "pg.trajectories",
+                 "tadell.k", "tadell.mu", "tadell.lambda", "pg_ella.k", "sinapov.pg_iterations",
+                 "methods", "experiments", "runtime.tasks", "tune.k", "tune.mu", "evaluation.episodes",
+                 "warm_start.iterations", "foo.bar", "pg.sigmaa", "tadel.k", "domain", "pg", ".", "",
+                 "domain..name", "tasks.train.x", "studies.train_tasks"]
+SIMULATE = {
+    "sm": ["--task", "m=1,d=0.1,k=2", "--x0", "1,0", "--theta", "-1,-0.5"],
+    "cartpole": ["--task", "m_c=1,m_p=0.15,l=0.5,d=0.05", "--x0", "0,0,0.1,0", "--theta", "1,2,30,6"],
+    "bicycle": ["--task", "m=12,a=0.4,h=0.6,b=2,c=0.08,lambda=70", "--x0", "0.1,0",
+                "--theta", "-1,-1,-1,-1"],
+    "quadrotor": ["--task", "Ixx=5e-3,Iyy=5e-3,Izz=1.8e-2,l=0.28", "--x0", "0.1,0,0,0,0,0",
+                  "--theta", ",".join(["-0.1"] * 18)],
+}
+SIM_OPTIONS = ["--sigma", "--steps", "--seed", "--action-cost", "--fail-reward"]
+SIM_VALUES = ["-5", "0", "nan", "inf", "-inf", "1e308", "-1", "abc", "", "1,2", "1e-320", "3.5",
+              "18446744073709551616"]
+NAN_TOKEN = re.compile(r"(^|,)\s*[-+]?(nan|inf|infinity)\s*(,|$)", re.I)
+BUILD_PATH = re.compile(r"[\w/.-]+\.(cc|h|hpp|cpp):\d+")
+
+
+class Case:
+    def __init__(self, kind, args, expect, files=None, run_dir=None, fail_reward=-10.0):
+        self.kind, self.args, self.expect = kind, args, expect
+        self.files, self.run_dir, self.fail_reward = files or {}, run_dir, fail_reward
+
+
+def mutate_config(rng, text, for_run):
+    lines = text.split("\n")
+    body = [i for i, line in enumerate(lines) if line.strip() and not line.lstrip().startswith("#")]
+    op = rng.choice(["delete", "duplicate", "indent", "garbage", "key", "value", "value", "value",
+                     "truncate", "document"])
+    i = rng.choice(body)
+    if op == "delete":
+        del lines[i]
+    elif op == "duplicate":
+        lines.insert(i + 1, lines[i])
+    elif op == "indent":
+        lines[i] = (" " * rng.choice([1, 2, 3, 4])) + lines[i] if rng.random() < 0.6 else lines[i].lstrip()
+    elif op == "garbage":
+        lines.insert(i, rng.choice(GARBAGE))
+    elif op == "key":
+        m = re.match(r"^(\s*)([A-Za-z_]+)(:.*)$", lines[i])
+        if m and len(m.group(2)) > 1:
+            k = list(m.group(2))
+            j = rng.randrange(len(k))
+            if rng.random() < 0.5:
+                del k[j]
+            else:
+                k.insert(j, rng.choice("abcxyz_"))
+            lines[i] = m.group(1) + "".join(k) + m.group(3)
+    elif op == "value":
+        m = re.match(r"^(\s*[A-Za-z_]+:\s*)(.+)$", lines[i])
+        if m:
+            key = m.group(1).strip().rstrip(":").strip()
+            choices = SMALL if (for_run and key in SIZE_KEYS) else EXTREME
+            if "{" in m.group(2) and rng.random() < 0.7:  # a flow map: replace one of its values
+                parts = re.split(r"(:\s*)", m.group(2))
+                vals = [j for j in range(2, len(parts), 2)]
+                j = rng.choice(vals)
+                inner_key = parts[j - 2].split(",")[-1].strip(" {")
+                choices = SMALL if (for_run and inner_key in SIZE_KEYS) else EXTREME
+                tail = re.match(r"^[^,}]*(.*)$", parts[j]).group(1)
+                parts[j] = rng.choice(choices) + tail
+                lines[i] = m.group(1) + "".join(parts)
+            else:
+                lines[i] = m.group(1) + rng.choice(choices)
+    elif op == "truncate":
+        cut = rng.randrange(1, len(text))
+        return text[:cut]
+    elif op == "document":
+        lines += ["---", "name: second"]
+    return "\n".join(lines)
+
+
+def make_cases(repo, rng, n, tmp):
+    configs = sorted(f for f in os.listdir(os.path.join(repo, "configs")) if f.endswith(".yaml"))
+    texts = {c: open(os.path.join(repo, "configs", c)).read() for c in configs}
+    smoke = os.path.join(repo, "configs", "smoke.yaml")
+    cases = []
+    for i in range(n):
+        kind = ["config", "config", "override", "simulate"][i % 4]
+        if kind == "config":
+            name = "smoke.yaml" if i % 8 == 0 else rng.choice(configs)
+            for_run = name == "smoke.yaml"
+            path = os.path.join(tmp, "case%04d.yaml" % i)
+            files = {path: mutate_config(rng, texts[name], for_run)}
+            cases.append(Case("config", ["validate", path], "config", files,
+                              run_dir=os.path.join(tmp, "run%04d" % i) if for_run else None))
+        elif kind == "override":
+            key = rng.choice(OVERRIDE_KEYS)
+            value = rng.choice(SMALL if key.split(".")[-1] in SIZE_KEYS else EXTREME)
+            arg = "%s=%s" % (key, value) if rng.random() < 0.95 else key
+            cases.append(Case("override", ["validate", smoke, arg], arg,
+                              run_dir=os.path.join(tmp, "run%04d" % i)))
+        else:
+            domain = rng.choice(sorted(SIMULATE))
+            args = ["simulate", "--domain", domain] + list(SIMULATE[domain])
+            op = rng.choice(["option", "option", "task", "x0", "theta", "drop", "actions", "domain"])
+            expect = None
+            files = {}
+            fail_reward = -10.0
+            if op == "option":
+                opt, val = rng.choice(SIM_OPTIONS), rng.choice(SIM_VALUES)
+                args += [opt, val]
+                expect = opt
+                if opt == "--fail-reward":
+                    try:
+                        fail_reward = float(val)
+                    except ValueError:
+                        pass
+            elif op in ("task", "x0", "theta"):
+                j = args.index("--" + op) + 1
+                parts = args[j].split(",")
+                k = rng.randrange(len(parts))
+                how = rng.choice(["value", "drop", "extra", "name"])
+                if how == "value":
+                    prefix = parts[k].split("=")[0] + "=" if "=" in parts[k] else ""
+                    parts[k] = prefix + rng.choice(SIM_VALUES)
+                elif how == "drop" and len(parts) > 1:
+                    del parts[k]
+                elif how == "extra":
+                    parts.append(rng.choice(["1", "x=1", "nan", ""]))
+                elif how == "name" and "=" in parts[k]:
+                    parts[k] = "zz" + parts[k]
+                args[j] = ",".join(parts)
+                expect = ["--" + op] + ([parts[k].split("=")[0]] if op == "task" and k < len(parts)
+                                        and parts[k].split("=")[0] else [])
+            elif op == "drop":
+                j = rng.choice([3, 5, 7])
+                expect = args[j]
+                del args[j:j + 2]
+            elif op == "domain":
+                args[2] = rng.choice(["", "sm2", "cart-pole", "SM", "quad"])
+                expect = ["--domain", "domain '%s'" % args[2]]
+            else:
+                path = os.path.join(tmp, "actions%04d.csv" % i)
+                dim = {"sm": 1, "cartpole": 1, "bicycle": 2, "quadrotor": 3}[domain]
+                content = rng.choice([
+                    b"", b"\x00\x01\xff\xfe" * 8, b"nan" + b",0" * (dim - 1) + b"\n",
+                    (",".join(["1"] * (dim + 1)) + "\n").encode(), b"a,b,c\n", b"1e309\n",
+                    ("\n".join([",".join(["0.1"] * dim)] * 3) + "\n1\n").encode(), b"\n\n\n",
+                    (",".join(["inf"] * dim) + "\n").encode()])
+                files = {path: content}
+                j = args.index("--theta")
+                args[j:j + 2] = ["--actions", path]
+                expect = path
+            cases.append(Case("simulate", args, expect, files, fail_reward=fail_reward))
+    return cases
+
+
+def run(tadell, args, timeout):
+    try:
+        p = subprocess.run([tadell] + args, capture_output=True, timeout=timeout)
+        return p.returncode, p.stdout.decode(errors="replace"), p.stderr.decode(errors="replace")
+    except subprocess.TimeoutExpired:
+        return None, "", ""
+
+
+def nan_in_run(d):
+    for root, _, files in os.walk(d):
+        for f in files:
+            path = os.path.join(root, f)
+            if f.endswith(".csv"):
+                with open(path, errors="replace") as fh:
+                    for n, line in enumerate(fh, 1):
+                        if NAN_TOKEN.search(line):
+                            return "%s:%d: %s" % (path, n, line.strip()[:120])
+            elif root.endswith("models") and f.endswith(".json"):
+                def walk(v, where):
+                    """The path of the first null inside an array, or None.
+                    Sinapov's transferability is null on its diagonal by
+                    design (docs/results.md)."""
+                    if isinstance(v, dict):
+                        for k, x in v.items():
+                            r = walk(x, where + "." + k)
+                            if r:
+                                return r
+                    elif isinstance(v, list):
+                        m = re.search(r"\.transferability\[(\d+)\]$", where)
+                        for i, x in enumerate(v):
+                            if x is None and not (m and int(m.group(1)) == i):
+                                return "%s[%d]" % (where, i)
+                            r = walk(x, "%s[%d]" % (where, i))
+                            if r:
+                                return r
+                    return None
+                with open(path) as fh:
+                    bad = walk(json.load(fh), "")
+                if bad:
+                    return "%s: null in %s" % (path, bad)
+    return None
+
+
+def check_simulate_output(out, fail_reward):
+    lines = out.strip().split("\n")
+    if not lines or not lines[0].startswith("t,"):
+        return "no CSV header"
+    for n, line in enumerate(lines[1:], 2):
+        fields = line.split(",")
+        if any(NAN_TOKEN.search(f) for f in fields):
+            try:
+                r = float(fields[-1])
+            except ValueError:
+                return "line %d: %s" % (n, line)
+            if r != fail_reward:
+                return "line %d: %s" % (n, line)
+    return None
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("tadell")
+    ap.add_argument("repo")
+    ap.add_argument("--cases", type=int, default=300)
+    ap.add_argument("--seed", type=int, default=14)
+    ap.add_argument("--timeout", type=float, default=60.0)
+    ap.add_argument("--strict", action="store_true", help="also fail on rejections without a location")
+    ap.add_argument("--keep", help="keep the cases in this directory")
+    args = ap.parse_args()
+    rng = random.Random(args.seed)
+    tmp = args.keep or tempfile.mkdtemp(prefix="tadell-fuzz-")
+    os.makedirs(tmp, exist_ok=True)
+    counts = {k: 0 for k in ["tried", "rejected clearly", "rejected without a location", "accepted",
+                             "runs", "crash", "hang", "nan", "partial", "bad exit"]}
+    problems = []
+    try:
+        for case in make_cases(args.repo, rng, args.cases, tmp):
+            for path, content in case.files.items():
+                with open(path, "wb") as f:
+                    f.write(content.encode() if isinstance(content, str) else content)
+            counts["tried"] += 1
+            rc, out, err = run(args.tadell, case.args, args.timeout)
+            label = " ".join(case.args)[:200]
+            if rc is None:
+                counts["hang"] += 1
+                problems.append("hang (> %g s): %s" % (args.timeout, label))
+                continue
+            if rc < 0 or rc >= 128 or "Sanitizer" in err or "runtime error:" in err:
+                counts["crash"] += 1
+                problems.append("crash (exit %d): %s\n    %s" % (rc, label, err.strip()[-300:]))
+                continue
+            if rc not in (0, 2):
+                counts["bad exit"] += 1
+                problems.append("exit %d: %s\n    %s" % (rc, label, err.strip()[-300:]))
+                continue
+            if rc == 2:
+                message = err.strip()
+                if BUILD_PATH.search(message):
+                    counts["bad exit"] += 1
+                    problems.append("build path in the message: %s\n    %s" % (label, message[-300:]))
+                    continue
+                if case.kind == "config":
+                    located = re.search(re.escape(case.args[-1]) + r":\d+", message) is not None
+                else:
+                    expect = case.expect if isinstance(case.expect, list) else [case.expect]
+                    located = any(e and e in message for e in expect)
+                if located:
+                    counts["rejected clearly"] += 1
+                else:
+                    counts["rejected without a location"] += 1
+                    problems.append("rejected without a location: %s\n    %s" % (label, message[-300:]))
+                continue
+            counts["accepted"] += 1
+            if case.kind == "simulate":
+                bad = check_simulate_output(out, case.fail_reward)
+                if bad:
+                    counts["nan"] += 1
+                    problems.append("nan in simulate output: %s\n    %s" % (label, bad))
+                continue
+            if case.run_dir is None:
+                continue
+            # It validates: run it (small by construction), into a new directory.
+            run_args = ["run"] + case.args[1:] + ["--out", case.run_dir, "--threads", "2"]
+            counts["runs"] += 1
+            rc, out, err = run(args.tadell, run_args, args.timeout)
+            label = " ".join(run_args)[:200]
+            if rc is None:
+                counts["hang"] += 1
+                problems.append("hang (> %g s): %s" % (args.timeout, label))
+            elif rc < 0 or rc >= 128 or "Sanitizer" in err or "runtime error:" in err:
+                counts["crash"] += 1
+                problems.append("crash (exit %d): %s\n    %s" % (rc, label, err.strip()[-300:]))
+            elif rc not in (0, 1, 2):
+                counts["bad exit"] += 1
+                problems.append("exit %d: %s\n    %s" % (rc, label, err.strip()[-300:]))
+            elif rc != 0 and os.path.exists(os.path.join(case.run_dir, "summary.json")):
+                counts["partial"] += 1
+                problems.append("failed run left summary.json: %s" % label)
+            elif rc == 0:
+                bad = nan_in_run(case.run_dir)
+                if bad:
+                    counts["nan"] += 1
+                    problems.append("nan in a completed run: %s\n    %s" % (label, bad))
+            if os.path.isdir(case.run_dir) and not args.keep:
+                shutil.rmtree(case.run_dir)
+    finally:
+        if not args.keep:
+            shutil.rmtree(tmp, ignore_errors=True)
+    for p in problems:
+        print(p)
+    print("fuzz_cli (seed %d): " % args.seed + ", ".join("%s %d" % (k, v) for k, v in counts.items()))
+    hard = sum(counts[k] for k in ["crash", "hang", "nan", "partial", "bad exit"])
+    if args.strict:
+        hard += counts["rejected without a location"]
+    return 1 if hard else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
