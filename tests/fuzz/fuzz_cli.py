@@ -23,7 +23,7 @@ then:
     model's arrays, and a run that fails leaves no summary.json (no partial
     results directory);
   * an accepted simulate prints finite states and rewards (the actions after
-    a failure are nan by design, docs/cli.md).
+    a failure are nan by design, docs/configuration.md).
 
 It prints the counts (tried / rejected clearly / rejected without a
 location / accepted / crash / hang / nan / partial) and exits 1 if any case
