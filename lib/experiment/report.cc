@@ -1,0 +1,267 @@
+#include "experiment/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "core/check.h"
+#include "core/files.h"
+
+namespace tadell {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct ReportRun {
+  std::string dir;
+  json summary;
+};
+
+// One row of a table: a label (phase, method, statistic) and one cell per run.
+struct ReportRow {
+  std::string group, method, statistic;
+  std::vector<const json*> cells;  // null where a run lacks the cell
+};
+
+std::string ReportNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+bool IsCell(const json* c) { return c != nullptr && c->is_object() && c->contains("mean"); }
+
+// "mean [lo, hi]" (the bootstrap interval), "mean" when n < 2.
+std::string CellText(const json* c) {
+  if (!IsCell(c) || !(*c)["mean"].is_number()) return "-";
+  std::string s = ReportNumber((*c)["mean"].get<double>());
+  if (c->contains("ci") && (*c)["ci"].is_array() && (*c)["ci"].size() == 2 &&
+      (*c)["ci"][0].is_number() && (*c)["ci"][1].is_number())
+    s += " [" + ReportNumber((*c)["ci"][0].get<double>()) + ", " +
+         ReportNumber((*c)["ci"][1].get<double>()) + "]";
+  return s;
+}
+
+ReportRun LoadRun(const std::string& dir) {
+  const fs::path file = fs::path(dir) / "summary.json";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError("report: " + dir + ": no such directory");
+  if (!fs::is_regular_file(file, ec))
+    throw InputError("report: " + dir + " holds no summary.json (not a finished tadell run)");
+  ReportRun r{dir, {}};
+  try {
+    r.summary = json::parse(ReadFile(file));
+  } catch (const json::exception& e) {
+    throw InputError("report: " + file.string() + ": not JSON (" + e.what() + ")");
+  }
+  if (!r.summary.is_object()) throw InputError("report: " + file.string() + ": not a summary");
+  return r;
+}
+
+const json* Find(const json& j, std::initializer_list<std::string> path) {
+  const json* at = &j;
+  for (const std::string& key : path) {
+    if (!at->is_object() || !at->contains(key)) return nullptr;
+    at = &(*at)[key];
+  }
+  return at;
+}
+
+// The rows of every run, in the first run's order, then whatever later runs add.
+std::vector<ReportRow> Rows(const std::vector<ReportRun>& runs) {
+  std::vector<ReportRow> rows;
+  std::set<std::string> seen;
+  auto add = [&](const std::string& group, const std::string& method, const std::string& stat,
+                 std::initializer_list<std::string> path) {
+    const std::string key = group + "/" + method + "/" + stat;
+    if (!seen.insert(key).second) return;
+    ReportRow row{group, method, stat, {}};
+    for (const auto& r : runs) row.cells.push_back(Find(r.summary, path));
+    rows.push_back(std::move(row));
+  };
+  for (const auto& run : runs) {
+    if (const json* phases = Find(run.summary, {"phases"}); phases && phases->is_object())
+      for (const auto& [phase, methods] : phases->items())
+        if (methods.is_object())
+          for (const auto& [method, entry] : methods.items())
+            for (const char* stat : {"first", "last", "auc"})
+              if (entry.is_object() && entry.contains(stat))
+                add(phase, method, stat, {"phases", phase, method, stat});
+    if (const json* zs = Find(run.summary, {"zero_shot"}); zs && zs->is_object())
+      for (const auto& [method, entry] : zs->items())
+        for (const char* stat : {"reward", "jumpstart", "unstable_fraction"})
+          if (entry.is_object() && entry.contains(stat))
+            add("zero_shot", method, stat, {"zero_shot", method, stat});
+  }
+  return rows;
+}
+
+// "tadell − pg_ella: +0.012 ± 0.003 (sign-flip p = 0.016, 7 of 7 trials tadell higher)".
+std::string ComparisonText(const json& c) {
+  auto str = [&](const char* k) { return c.contains(k) && c[k].is_string() ? c[k].get<std::string>() : "?"; };
+  auto num = [&](const char* k) {
+    return c.contains(k) && c[k].is_number() ? c[k].get<double>() : std::nan("");
+  };
+  // summary.json's mean, wins and losses are of the paired differences a − b.
+  std::string s = str("a") + " − " + str("b") + ": ";
+  const double mean = num("mean"), se = num("se");
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%+.4g", mean);
+  s += buf;
+  if (std::isfinite(se)) s += " ± " + ReportNumber(se);
+  const double p = num("sign_flip_p");
+  if (std::isfinite(p)) s += " (sign-flip p = " + ReportNumber(p);
+  if (c.contains("wins") && c.contains("n") && c["wins"].is_number() && c["n"].is_number())
+    s += (std::isfinite(p) ? ", " : " (") + std::to_string(c["wins"].get<int>()) + " of " +
+         std::to_string(c["n"].get<int>()) + " trials " + str("a") + " higher";
+  if (std::isfinite(p) || c.contains("wins")) s += ")";
+  return s;
+}
+
+std::string Where(const json& c) {
+  std::string w = c.contains("phase") && c["phase"].is_string() ? c["phase"].get<std::string>() : "";
+  if (c.contains("statistic") && c["statistic"].is_string())
+    w += (w.empty() ? "" : " ") + c["statistic"].get<std::string>();
+  if (c.contains("iteration") && c["iteration"].is_number())
+    w += " at iteration " + std::to_string(c["iteration"].get<int>());
+  return w;
+}
+
+std::string Header(const ReportRun& r) {
+  const json& s = r.summary;
+  const std::string domain = s.contains("domain") && s["domain"].is_string() ? s["domain"].get<std::string>() : "?";
+  const std::string trials = s.contains("trials") && s["trials"].is_number() ? std::to_string(s["trials"].get<int>()) : "?";
+  return r.dir + " (domain " + domain + ", " + trials + " trials)";
+}
+
+std::string Pad(const std::string& s, std::size_t width) {
+  // Width in characters: count UTF-8 lead bytes only ("−" is one column).
+  std::size_t cols = 0;
+  for (unsigned char ch : s) cols += (ch & 0xC0) != 0x80;
+  return s + std::string(width > cols ? width - cols : 0, ' ');
+}
+
+std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
+  const std::vector<ReportRow> rows = Rows(runs);
+  std::string out;
+  if (runs.size() == 1) {
+    out += (markdown ? "## " : "== ") + Header(runs[0]) + "\n";
+  } else {
+    out += markdown ? "## Runs side by side\n\n" : "== runs side by side\n";
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      out += (markdown ? "- " : "  ") + Header(runs[i]) + "\n";
+  }
+  out += markdown ? "\n" : "";
+  out += std::string(markdown ? "" : "  ") +
+         "Each cell: the mean over trials of the per-trial task-mean reward, with its 95% "
+         "bootstrap interval (summary.json).\n";
+  // Columns: phase, method, statistic, one per run.
+  std::vector<std::string> head = {"phase", "method", "statistic"};
+  for (const auto& r : runs) head.push_back(runs.size() == 1 ? "mean [95% interval]" : r.dir);
+  std::vector<std::vector<std::string>> table;
+  for (const auto& row : rows) {
+    std::vector<std::string> line = {row.group, row.method, row.statistic};
+    for (const json* c : row.cells) line.push_back(CellText(c));
+    table.push_back(std::move(line));
+  }
+  if (markdown) {
+    out += "\n|";
+    for (const auto& h : head) out += " " + h + " |";
+    out += "\n|";
+    for (std::size_t i = 0; i < head.size(); ++i) out += "---|";
+    out += "\n";
+    for (const auto& line : table) {
+      out += "|";
+      for (const auto& c : line) out += " " + c + " |";
+      out += "\n";
+    }
+  } else {
+    std::vector<std::size_t> width(head.size(), 0);
+    auto cols = [](const std::string& s) {
+      std::size_t n = 0;
+      for (unsigned char ch : s) n += (ch & 0xC0) != 0x80;
+      return n;
+    };
+    for (std::size_t i = 0; i < head.size(); ++i) width[i] = cols(head[i]);
+    for (const auto& line : table)
+      for (std::size_t i = 0; i < line.size(); ++i) width[i] = std::max(width[i], cols(line[i]));
+    auto emit = [&](const std::vector<std::string>& line) {
+      out += "  ";
+      for (std::size_t i = 0; i < line.size(); ++i)
+        out += (i + 1 < line.size() ? Pad(line[i], width[i] + 2) : line[i]);
+      out += "\n";
+    };
+    out += "\n";
+    emit(head);
+    for (const auto& line : table) emit(line);
+  }
+  // Paired comparisons, per run (they compare methods within one run).
+  for (const auto& r : runs) {
+    const json* comps = Find(r.summary, {"comparisons"});
+    if (!comps || !comps->is_array() || comps->empty()) continue;
+    out += markdown ? "\n### Paired comparisons" : "\n  paired comparisons";
+    out += (runs.size() > 1 ? " of " + r.dir : std::string()) +
+           (markdown ? "\n\n" : " (over trials; a − b, mean ± s.e.):\n");
+    for (const auto& c : *comps) {
+      if (!c.is_object()) continue;
+      const std::string stat = c.contains("statistic") && c["statistic"].is_string()
+                                   ? c["statistic"].get<std::string>()
+                                   : "";
+      if (stat != "auc" && stat != "last" && stat != "reward" && stat != "jumpstart") continue;
+      out += (markdown ? "- " : "    ") + Where(c) + ", " + ComparisonText(c) + "\n";
+    }
+  }
+  return out;
+}
+
+std::string Json(const std::vector<ReportRun>& runs) {
+  json out = json::array();
+  for (const auto& r : runs) {
+    json run = {{"dir", r.dir}, {"rows", json::array()}, {"comparisons", json::array()}};
+    const std::vector<ReportRun> one = {r};  // Rows points into it: keep it alive
+    for (const auto& row : Rows(one)) {
+      const json* c = row.cells[0];
+      if (!IsCell(c)) continue;
+      json cell = {{"phase", row.group}, {"method", row.method}, {"statistic", row.statistic},
+                   {"mean", (*c)["mean"]}};
+      if (c->contains("ci")) cell["ci"] = (*c)["ci"];
+      if (c->contains("n")) cell["n"] = (*c)["n"];
+      run["rows"].push_back(cell);
+    }
+    if (const json* comps = Find(r.summary, {"comparisons"}); comps && comps->is_array())
+      for (const auto& c : *comps) {
+        json e = c;
+        e.erase("values");
+        if (c.contains("a") && c.contains("b") && c["a"].is_string() && c["b"].is_string())
+          e["direction"] = c["a"].get<std::string>() + " − " + c["b"].get<std::string>();
+        run["comparisons"].push_back(e);
+      }
+    out.push_back(run);
+  }
+  return out.dump(2) + "\n";
+}
+
+}  // namespace
+
+ReportFormat ParseReportFormat(const std::string& name) {
+  if (name == "text") return ReportFormat::kText;
+  if (name == "markdown") return ReportFormat::kMarkdown;
+  if (name == "json") return ReportFormat::kJson;
+  throw InputError("--format '" + name + "': expected text, markdown or json");
+}
+
+std::string Report(const std::vector<std::string>& dirs, ReportFormat format) {
+  if (dirs.empty()) throw InputError("report: name at least one run directory");
+  std::vector<ReportRun> runs;
+  for (const auto& d : dirs) runs.push_back(LoadRun(d));
+  if (format == ReportFormat::kJson) return Json(runs);
+  return TextOrMarkdown(runs, format == ReportFormat::kMarkdown);
+}
+
+}  // namespace tadell

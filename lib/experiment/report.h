@@ -1,0 +1,24 @@
+// `tadell report`: a finished run's summary.json read back as tables — per
+// phase and method the first, last and area-under-the-curve rewards, per
+// zero-shot method its reward and jumpstart (each the mean over trials with
+// its 95% bootstrap interval), and the paired comparisons with their
+// direction spelled out ("tadell − pg_ella"). Several runs side by side,
+// labelled by directory. Nothing is recomputed: every number is
+// summary.json's.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tadell {
+
+enum class ReportFormat { kText, kMarkdown, kJson };
+
+// Throws InputError for a name other than text, markdown or json.
+ReportFormat ParseReportFormat(const std::string& name);
+
+// The report of the run directories `dirs` (each holding summary.json).
+// Throws InputError naming a directory without a readable summary.json.
+std::string Report(const std::vector<std::string>& dirs, ReportFormat format);
+
+}  // namespace tadell
