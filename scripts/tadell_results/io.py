@@ -196,6 +196,12 @@ class Summary:
         self._comparisons = {(c["phase"], c["statistic"], c["a"], c["b"]): Comparison.from_json(c)
                              for key in COMPARISON_LISTS for c in data.get(key, [])}
 
+    @property
+    def bootstrap_level(self) -> float:
+        """The level of the bootstrap intervals (`bootstrap.level`; 0.95 when
+        summary.json does not say)."""
+        return float(self.data.get("bootstrap", {}).get("level", 0.95))
+
     def phase(self, phase: str) -> dict[str, Curve]:
         """Method -> curve of every method of the phase that has one."""
         methods = self.data.get("phases", {}).get(phase, {})
