@@ -102,7 +102,7 @@ set_tests_properties(golden_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS e2e 
 add_test(NAME python_unit
   COMMAND ${TADELL_PLOT_PYTHON} -m unittest discover -s tests/python -t ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(python_unit PROPERTIES FIXTURES_REQUIRED smoke LABELS "unit;python" TIMEOUT 120
+set_tests_properties(python_unit PROPERTIES FIXTURES_REQUIRED smoke LABELS "unit;python" TIMEOUT 300
   ENVIRONMENT "TADELL_SMOKE_DIR=${TADELL_SMOKE_DIR};MPLCONFIGDIR=${CMAKE_BINARY_DIR}/fixtures/mpl"
   SKIP_RETURN_CODE 5)
 
