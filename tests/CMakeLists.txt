@@ -97,12 +97,13 @@ add_test(NAME golden_smoke
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.sh ${CMAKE_CURRENT_SOURCE_DIR}/golden ${TADELL_SMOKE_DIR})
 set_tests_properties(golden_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS e2e TIMEOUT 60)
 
-# The Python unit tests (tests/python/), given the smoke run in TADELL_SMOKE_DIR.
+# The Python unit tests (tests/python/), given the smoke run in TADELL_SMOKE_DIR
+# (about a minute: they draw every paper figure, so not in the `unit` inner loop).
 # Exit code 5 (newer Pythons: no test ran) counts as skipped.
 add_test(NAME python_unit
   COMMAND ${TADELL_PLOT_PYTHON} -m unittest discover -s tests/python -t ${CMAKE_SOURCE_DIR}
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(python_unit PROPERTIES FIXTURES_REQUIRED smoke LABELS "unit;python" TIMEOUT 300
+set_tests_properties(python_unit PROPERTIES FIXTURES_REQUIRED smoke LABELS "python;slow" TIMEOUT 300
   ENVIRONMENT "TADELL_SMOKE_DIR=${TADELL_SMOKE_DIR};MPLCONFIGDIR=${CMAKE_BINARY_DIR}/fixtures/mpl"
   SKIP_RETURN_CODE 5)
 
