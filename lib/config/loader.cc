@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
+#include <map>
 
 namespace tadell::config {
 
@@ -35,15 +37,23 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
 ConfigError::ConfigError(const std::vector<std::string>& errors)
     : InputError(JoinLines(errors)), errors_(errors) {}
 
-std::string Context::Where(const std::string& path) const {
+const Context::Override* Context::Covering(const std::string& path) const {
   // The longest overridden prefix of `path` wins: `pg=...` covers `pg.sigma`.
   for (std::string p = path;;) {
-    if (auto it = overrides_.find(p); it != overrides_.end())
-      return "command-line override '" + it->second + "'";
+    if (auto it = overrides_.find(p); it != overrides_.end()) return &it->second;
     const auto dot = p.rfind('.');
-    if (dot == std::string::npos) break;
+    if (dot == std::string::npos) return nullptr;
     p.resize(dot);
   }
+}
+
+std::string Context::OverrideKey(const std::string& path) const {
+  const auto it = overrides_.find(path);
+  return it == overrides_.end() ? std::string() : it->second.key;
+}
+
+std::string Context::Where(const std::string& path) const {
+  if (const Override* o = Covering(path)) return "command-line override '" + o->text + "'";
   if (auto it = marks_.find(path); it != marks_.end()) return Location(file_, it->second);
   return file_;
 }
@@ -52,8 +62,18 @@ void Context::Error(const std::string& path, const std::string& message) {
   errors_.push_back(Where(path) + ": " + message);
 }
 
+void Context::ErrorAt(const std::string& path, const YAML::Mark& mark, const std::string& message) {
+  // An override's value has marks too, but of the override's text.
+  if (Covering(path) || mark.is_null()) return Error(path, message);
+  ErrorAtMark(mark, message);
+}
+
 void Context::ErrorAtMark(const YAML::Mark& mark, const std::string& message) {
   errors_.push_back(Location(file_, mark) + ": " + message);
+}
+
+void Context::OverrideError(const std::string& text, const std::string& message) {
+  errors_.push_back("command-line override '" + text + "': " + message);
 }
 
 void Context::ThrowIfErrors() const {
@@ -145,9 +165,13 @@ void Reader::CheckUnknownKeys() {
     if (std::find(visited_.begin(), visited_.end(), key) != visited_.end()) continue;
     const std::string path = internal::Join(prefix_, key);
     ctx_.RecordMark(path, it->first.Mark());
-    std::string msg = "unknown key '" + path + "'";
+    // An override that created this key names it as typed: `foo.bar=1` has
+    // the unknown key 'foo.bar' (and `pgg.sigma=1` means 'pg.sigma').
+    const std::string typed = ctx_.OverrideKey(path);
+    const std::string rest = typed.size() > path.size() ? typed.substr(path.size()) : "";
+    std::string msg = "unknown key '" + path + rest + "'";
     const std::string near = ClosestMatch(key, visited_);
-    if (!near.empty()) msg += " (did you mean '" + internal::Join(prefix_, near) + "'?)";
+    if (!near.empty()) msg += " (did you mean '" + internal::Join(prefix_, near) + rest + "'?)";
     msg += "; allowed " +
            (prefix_.empty() ? std::string("top-level keys") : "keys in '" + prefix_ + "'") + ": " +
            allowed;
@@ -172,6 +196,9 @@ void Reader::operator()(const char* key, AutoNumber& value, const char*, const R
   }
 }
 
+// The list readers report every bad entry (each at its own position), not
+// only the first, and leave `value` unchanged if any entry is bad.
+
 void Reader::operator()(const char* key, std::vector<double>& value, const char*,
                         const Range& range) {
   const YAML::Node child = Child(key);
@@ -182,21 +209,24 @@ void Reader::operator()(const char* key, std::vector<double>& value, const char*
     return;
   }
   std::vector<double> parsed;
+  bool ok = true;
   for (std::size_t i = 0; i < child.size(); ++i) {
+    const YAML::Node entry = child[i];
     double v = 0;
-    if (!child[i].IsScalar() || !internal::ParseScalar(child[i], &v)) {
-      ctx_.Error(path, "'" + path + "' entry " + std::to_string(i) + " must be a number, got " +
-                           internal::Describe(child[i]));
-      return;
-    }
-    if (!range.Contains(v)) {
-      ctx_.Error(path, "'" + path + "' entry " + std::to_string(i) + " must be " +
-                           range.Describe() + ", got " + child[i].Scalar());
-      return;
+    if (!entry.IsScalar() || !internal::ParseScalar(entry, &v)) {
+      ctx_.ErrorAt(path, entry.Mark(),
+                   "'" + path + "' entry " + std::to_string(i) + " must be a number, got " +
+                       internal::Describe(entry));
+      ok = false;
+    } else if (!range.Contains(v)) {
+      ctx_.ErrorAt(path, entry.Mark(),
+                   "'" + path + "' entry " + std::to_string(i) + " must be " + range.Describe() +
+                       ", got " + entry.Scalar());
+      ok = false;
     }
     parsed.push_back(v);
   }
-  value = parsed;
+  if (ok) value = parsed;
 }
 
 void Reader::operator()(const char* key, std::vector<std::vector<double>>& value, const char*,
@@ -210,24 +240,25 @@ void Reader::operator()(const char* key, std::vector<std::vector<double>>& value
     return;
   }
   std::vector<std::vector<double>> parsed;
+  bool ok = true;
   for (std::size_t i = 0; i < child.size(); ++i) {
     const YAML::Node row = child[i];
     double lo = 0, hi = 0;
     if (!row.IsSequence() || row.size() != 2 || !row[0].IsScalar() || !row[1].IsScalar() ||
         !internal::ParseScalar(row[0], &lo) || !internal::ParseScalar(row[1], &hi)) {
-      ctx_.Error(path,
-                 expected + "; entry " + std::to_string(i) + " is " + internal::Describe(row));
-      return;
-    }
-    if (!(lo <= hi) || !range.Contains(lo) || !range.Contains(hi)) {
-      ctx_.Error(path, expected + " with lo <= hi, each " + range.Describe() + "; entry " +
-                           std::to_string(i) + " is [" + row[0].Scalar() + ", " + row[1].Scalar() +
-                           "]");
-      return;
+      ctx_.ErrorAt(path, row.Mark(),
+                   expected + "; entry " + std::to_string(i) + " is " + internal::Describe(row));
+      ok = false;
+    } else if (!(lo <= hi) || !range.Contains(lo) || !range.Contains(hi)) {
+      ctx_.ErrorAt(path, row.Mark(),
+                   expected + " with lo <= hi, each " + range.Describe() + "; entry " +
+                       std::to_string(i) + " is [" + row[0].Scalar() + ", " + row[1].Scalar() +
+                       "]");
+      ok = false;
     }
     parsed.push_back({lo, hi});
   }
-  value = parsed;
+  if (ok) value = parsed;
 }
 
 void Reader::operator()(const char* key, std::vector<std::string>& value, const char*,
@@ -240,15 +271,19 @@ void Reader::operator()(const char* key, std::vector<std::string>& value, const 
     return;
   }
   std::vector<std::string> parsed;
+  bool ok = true;
   for (std::size_t i = 0; i < child.size(); ++i) {
-    if (!child[i].IsScalar()) {
-      ctx_.Error(path, "'" + path + "' entry " + std::to_string(i) + " must be a string, got " +
-                           internal::Describe(child[i]));
-      return;
+    const YAML::Node entry = child[i];
+    if (!entry.IsScalar()) {
+      ctx_.ErrorAt(path, entry.Mark(),
+                   "'" + path + "' entry " + std::to_string(i) + " must be a string, got " +
+                       internal::Describe(entry));
+      ok = false;
+      continue;
     }
-    parsed.push_back(child[i].Scalar());
+    parsed.push_back(entry.Scalar());
   }
-  value = parsed;
+  if (ok) value = parsed;
 }
 
 void Reader::operator()(const char* key, std::vector<std::string>& value, const char*,
@@ -263,47 +298,135 @@ void Reader::operator()(const char* key, std::vector<std::string>& value, const 
     return;
   }
   std::vector<std::string> parsed;
+  bool ok = true;
   for (std::size_t i = 0; i < child.size(); ++i) {
-    if (!child[i].IsScalar()) {
-      ctx_.Error(path, "'" + path + "' entry " + std::to_string(i) + " must be a name, got " +
-                           internal::Describe(child[i]));
-      return;
+    const YAML::Node entry = child[i];
+    if (!entry.IsScalar()) {
+      ctx_.ErrorAt(path, entry.Mark(),
+                   "'" + path + "' entry " + std::to_string(i) + " must be a name, got " +
+                       internal::Describe(entry));
+      ok = false;
+      continue;
     }
-    const std::string name = child[i].Scalar();
+    const std::string name = entry.Scalar();
     if (!one_of.Contains(name)) {
       std::string msg =
           "'" + path + "' entry '" + name + "' is unknown; allowed: " + one_of.Describe();
       const std::string near = ClosestMatch(name, allowed.values);
       if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-      ctx_.Error(path, msg);
-      return;
+      ctx_.ErrorAt(path, entry.Mark(), msg);
+      ok = false;
+      continue;
     }
     if (std::find(parsed.begin(), parsed.end(), name) != parsed.end()) {
-      ctx_.Error(path, "'" + path + "' lists '" + name + "' twice");
-      return;
+      ctx_.ErrorAt(path, entry.Mark(), "'" + path + "' lists '" + name + "' twice");
+      ok = false;
+      continue;
     }
     parsed.push_back(name);
   }
-  value = parsed;
+  if (ok) value = parsed;
 }
+
+namespace {
+
+// Checks that every mapping in a document, at any depth, has each key once
+// and only names as keys. yaml-cpp keeps both entries of a repeated key, and
+// lookups find the first: without this check `trials: 2` then `trials: 5`
+// would silently run 2 trials, and a second `pg:` would drop a section.
+class KeyChecker {
+ public:
+  using Report = std::function<void(const YAML::Mark&, const std::string&)>;
+  // `in_file`: the document is the config file, so the first of two equal
+  // keys is named by its line (an override's text has no useful lines).
+  KeyChecker(Report report, bool in_file) : report_(std::move(report)), in_file_(in_file) {}
+
+  void Check(const YAML::Node& node, const std::string& prefix, int depth = 0) {
+    // Aliases can make a document recursive (`x: &a [*a]`) or exponentially
+    // large; a config is a few levels deep, so both bounds are generous.
+    if (stopped_) return;
+    if (depth > kMaxDepth || ++visited_ > kMaxNodes) {
+      // The top-level key: the full path of a recursive alias never ends.
+      const std::string top = prefix.substr(0, prefix.find_first_of(".["));
+      report_(node.Mark(), "'" + top + "' is nested too deeply or too large (over " +
+                               std::to_string(kMaxDepth) + " levels or " +
+                               std::to_string(kMaxNodes) + " nodes; a recursive alias?)");
+      stopped_ = true;
+      return;
+    }
+    if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i)
+        Check(node[i], prefix + "[" + std::to_string(i) + "]", depth + 1);
+      return;
+    }
+    if (!node.IsMap()) return;
+    std::map<std::string, YAML::Mark> seen;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const YAML::Node& key = it->first;
+      if (!key.IsScalar()) {
+        report_(key.Mark(), "a key must be a name, got " + internal::Describe(key) +
+                                (prefix.empty() ? "" : " in '" + prefix + "'"));
+        continue;
+      }
+      const std::string path = internal::Join(prefix, key.Scalar());
+      const auto [first, inserted] = seen.emplace(key.Scalar(), key.Mark());
+      if (!inserted)
+        report_(key.Mark(),
+                "duplicate key '" + path + "'" +
+                    (in_file_ ? " (first at line " + std::to_string(first->second.line + 1) + ")"
+                              : std::string()));
+      Check(it->second, path, depth + 1);
+    }
+  }
+
+ private:
+  static constexpr int kMaxDepth = 64;
+  static constexpr long kMaxNodes = 1'000'000;
+  Report report_;
+  bool in_file_;
+  long visited_ = 0;
+  bool stopped_ = false;
+};
+
+// Parses the config file: one YAML document whose keys are all distinct.
+YAML::Node ParseConfigFile(const std::string& file, Context& ctx) {
+  std::ifstream in(file);
+  if (!in) {
+    ctx.ErrorAtMark(YAML::Mark::null_mark(), "cannot open config file");
+    return {};
+  }
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(in);
+  } catch (const YAML::ParserException& e) {
+    ctx.ErrorAtMark(e.mark, "YAML syntax error: " + e.msg);
+    return {};
+  }
+  // A trailing `---` leaves an empty document, harmless; any later document
+  // with content is an error (YAML::Load would silently read only the first).
+  bool several = false;
+  for (std::size_t i = 1; i < documents.size(); ++i) {
+    if (!documents[i].IsDefined() || documents[i].IsNull()) continue;
+    ctx.ErrorAtMark(documents[i].Mark(),
+                    "a second YAML document (after '---'); a config is one document");
+    several = true;
+  }
+  if (several) return {};
+  YAML::Node root = YAML::Node(YAML::NodeType::Map);
+  if (!documents.empty() && !documents[0].IsNull()) root = documents[0];
+  KeyChecker([&ctx](const YAML::Mark& mark,
+                    const std::string& message) { ctx.ErrorAtMark(mark, message); },
+             /*in_file=*/true)
+      .Check(root, "");
+  return root;
+}
+
+}  // namespace
 
 YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& overrides,
                     Context& ctx) {
-  YAML::Node root;
-  {
-    std::ifstream in(file);
-    if (!in) {
-      ctx.ErrorAtMark(YAML::Mark::null_mark(), "cannot open config file");
-      return root;
-    }
-    try {
-      root = YAML::Load(in);
-    } catch (const YAML::ParserException& e) {
-      ctx.ErrorAtMark(e.mark, "YAML syntax error: " + e.msg);
-      return root;
-    }
-  }
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  YAML::Node root = ParseConfigFile(file, ctx);
+  if (ctx.HasErrors()) return root;
   if (!root.IsMap()) {
     ctx.ErrorAtMark(root.Mark(),
                     "a config must be a mapping of keys, got " + internal::Describe(root));
@@ -312,8 +435,7 @@ YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& ove
   for (const std::string& text : overrides) {
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0) {
-      ctx.ErrorAtMark(YAML::Mark::null_mark(),
-                      "override '" + text + "' must look like key.path=value");
+      ctx.OverrideError(text, "must look like key.path=value");
       continue;
     }
     const std::string path = text.substr(0, eq);
@@ -321,41 +443,57 @@ YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& ove
     try {
       value = YAML::Load(text.substr(eq + 1));
     } catch (const YAML::ParserException& e) {
-      ctx.ErrorAtMark(YAML::Mark::null_mark(), "override '" + text + "': bad YAML value: " + e.msg);
+      ctx.OverrideError(text, "bad YAML value: " + e.msg);
       continue;
     }
-    ctx.RecordOverride(path, text);
+    bool value_ok = true;
+    KeyChecker(
+        [&](const YAML::Mark&, const std::string& message) {
+          ctx.OverrideError(text, message);
+          value_ok = false;
+        },
+        /*in_file=*/false)
+        .Check(value, path);
+    if (!value_ok) continue;
+    std::vector<std::string> parts;
+    for (std::size_t start = 0;;) {
+      const auto dot = path.find('.', start);
+      parts.push_back(
+          path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    if (std::find(parts.begin(), parts.end(), "") != parts.end()) {
+      ctx.OverrideError(text, "empty key in '" + path + "'");
+      continue;
+    }
     // Walk (and create) the maps along the path; Node::reset rebinds, where
-    // assignment would overwrite the node's contents.
+    // assignment would overwrite the node's contents. A mapping the override
+    // creates is its own: errors about it (an unknown key `foo` of
+    // `foo.bar=1`) name the override, not the file.
     YAML::Node cur;
     cur.reset(root);
-    std::size_t start = 0;
-    bool ok = true;
-    while (true) {
-      const auto dot = path.find('.', start);
-      const std::string part =
-          path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-      if (part.empty()) {
-        ctx.Error(path, "override '" + text + "' has an empty key");
-        ok = false;
-        break;
-      }
-      if (dot == std::string::npos) {
+    std::string prefix;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const std::string& part = parts[i];
+      prefix = internal::Join(prefix, part);
+      if (i + 1 == parts.size()) {
         cur[part] = value;
+        ctx.RecordOverride(prefix, text, path);
         break;
       }
       YAML::Node next = cur[part];
       if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
-        ctx.Error(path, "override '" + text + "': '" + path.substr(0, dot) + "' is not a mapping");
-        ok = false;
+        ctx.OverrideError(text, "'" + prefix + "' is not a mapping");
         break;
       }
-      if (!next.IsDefined() || next.IsNull()) cur[part] = YAML::Node(YAML::NodeType::Map);
+      if (!next.IsDefined() || next.IsNull()) {
+        cur[part] = YAML::Node(YAML::NodeType::Map);
+        ctx.RecordOverride(prefix, text, path);
+      }
       YAML::Node child = cur[part];
       cur.reset(child);
-      start = dot + 1;
     }
-    (void)ok;
   }
   return root;
 }

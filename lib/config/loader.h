@@ -36,18 +36,36 @@ class Context {
   // "file:line:column" of a key, or the command-line override that set it.
   std::string Where(const std::string& path) const;
   void Error(const std::string& path, const std::string& message);
+  // An error about a part of `path`'s value (a list entry) at `mark`, unless
+  // the value came from an override, which is then named instead.
+  void ErrorAt(const std::string& path, const YAML::Mark& mark, const std::string& message);
   void ErrorAtMark(const YAML::Mark& mark, const std::string& message);
+  // An error of the override `text` itself ("command-line override 'a=1': ...").
+  void OverrideError(const std::string& text, const std::string& message);
   void ThrowIfErrors() const;
   bool HasErrors() const { return !errors_.empty(); }
 
   void RecordMark(const std::string& path, const YAML::Mark& mark) { marks_[path] = mark; }
-  void RecordOverride(const std::string& path, const std::string& text) { overrides_[path] = text; }
+  // Override `text` set `path`, or created the mapping `path` on its way to
+  // `key` (`foo.bar=1` creates `foo`): errors about `path` name `text`.
+  void RecordOverride(const std::string& path, const std::string& text, const std::string& key) {
+    overrides_[path] = {text, key};
+  }
+  // The key of the override that set or created exactly `path`, else "".
+  std::string OverrideKey(const std::string& path) const;
   const std::string& file() const { return file_; }
 
  private:
+  struct Override {
+    std::string text;  // as typed: "foo.bar=1"
+    std::string key;   // "foo.bar"
+  };
+  // The override covering `path` (the longest overridden prefix), or null.
+  const Override* Covering(const std::string& path) const;
+
   std::string file_;
   std::map<std::string, YAML::Mark> marks_;
-  std::map<std::string, std::string> overrides_;
+  std::map<std::string, Override> overrides_;
   std::vector<std::string> errors_;
 };
 

@@ -279,7 +279,8 @@ TEST_F(LoaderTest, ClosedIntervalAndListEntriesNameTheRange) {
   const std::string outer = Write("weights.yaml", "weights: [0, 2]\n");
   const auto errors = OuterErrors(outer);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0], outer + ":1:1: 'weights' entry 1 must be in [-1, 1], got 2");
+  // A list entry's error points at the entry.
+  EXPECT_EQ(errors[0], outer + ":1:14: 'weights' entry 1 must be in [-1, 1], got 2");
 }
 
 TEST_F(LoaderTest, UnknownChoiceListsAllowedValues) {
@@ -292,9 +293,9 @@ TEST_F(LoaderTest, UnknownChoiceListsAllowedValues) {
   EXPECT_TRUE(Contains(errors[0], file + ":1:10: 'domain.name' is 'cartpoel'; allowed: "));
   EXPECT_TRUE(Contains(errors[0], "sm"));
   EXPECT_TRUE(Contains(errors[0], "(did you mean 'cartpole'?)"));
-  EXPECT_TRUE(Contains(errors[1], file + ":2:1: 'methods' entry 'pgg' is unknown; allowed: "));
+  EXPECT_TRUE(Contains(errors[1], file + ":2:11: 'methods' entry 'pgg' is unknown; allowed: "));
   EXPECT_TRUE(Contains(errors[1], "(did you mean 'pg'?)"));
-  EXPECT_EQ(errors[2], file + ":3:1: 'experiments' lists 'learning' twice");
+  EXPECT_EQ(errors[2], file + ":3:25: 'experiments' lists 'learning' twice");
 }
 
 TEST_F(LoaderTest, SeveralErrorsAreReportedTogether) {
@@ -388,10 +389,12 @@ TEST_F(LoaderTest, MalformedOverrides) {
   const std::string file = Write("base.yaml", "trials: 2\n");
   const auto errors = ExperimentErrors(file, {"trials", "=3", "pg..sigma=1", "trials=[1,"});
   ASSERT_EQ(errors.size(), 4u);
-  EXPECT_TRUE(Contains(errors[0], "override 'trials' must look like key.path=value"));
-  EXPECT_TRUE(Contains(errors[1], "override '=3' must look like key.path=value"));
-  EXPECT_TRUE(Contains(errors[2], "override 'pg..sigma=1' has an empty key"));
-  EXPECT_TRUE(Contains(errors[3], "override 'trials=[1,': bad YAML value"));
+  EXPECT_EQ(errors[0], "command-line override 'trials': must look like key.path=value");
+  EXPECT_EQ(errors[1], "command-line override '=3': must look like key.path=value");
+  EXPECT_EQ(errors[2], "command-line override 'pg..sigma=1': empty key in 'pg..sigma'");
+  EXPECT_TRUE(StartsWith(errors[3], "command-line override 'trials=[1,': bad YAML value"));
+  // None of them is the file's fault.
+  for (const auto& e : errors) EXPECT_FALSE(Contains(e, file));
 }
 
 TEST_F(LoaderTest, YamlSyntaxErrorNamesLine) {
@@ -468,8 +471,8 @@ TEST_F(LoaderTest, StartBoxRowsMustBeOrderedPairs) {
   const auto errors = ExperimentErrors(file);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_TRUE(Contains(errors[0],
-                       ":1:10: 'domain.start_box' must be a list of [lo, hi] pairs "
-                       "with lo <= hi"));
+                       ":1:22: 'domain.start_box' must be a list of [lo, hi] pairs "
+                       "with lo <= hi, each finite; entry 0 is [1, -1]"));
   const std::string triple = Write("triple.yaml", "domain: {start_box: [[1, 2, 3], [0, 1]]}\n");
   const auto triple_errors = ExperimentErrors(triple);
   ASSERT_EQ(triple_errors.size(), 1u);
@@ -492,6 +495,164 @@ TEST_F(LoaderTest, OtherCrossFieldChecks) {
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0], file + ":2:1: 'methods' must name at least one method");
   EXPECT_EQ(errors[1], file + ":1:1: 'name' must be a non-empty name without '/'");
+}
+
+// --- Strict reading: repeated keys, documents, list entries, overrides ---
+
+TEST_F(LoaderTest, DuplicateTopLevelKeyNamesBothLines) {
+  // yaml-cpp would give trials = 2 (the first) without a word.
+  const std::string file = Write("dup.yaml", "trials: 2\nmode: fast\ntrials: 5\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":3:1: duplicate key 'trials' (first at line 1)");
+}
+
+TEST_F(LoaderTest, DuplicateSectionIsNotDropped) {
+  // A second `pg:` would drop the whole first section (or the second).
+  const std::string file = Write("dup.yaml",
+                                 "name: x\n"
+                                 "pg:\n"
+                                 "  sigma: 0.5\n"
+                                 "trials: 1\n"
+                                 "pg:\n"
+                                 "  gamma: 0.9\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":5:1: duplicate key 'pg' (first at line 2)");
+}
+
+TEST_F(LoaderTest, DuplicateKeysAreFoundAtEveryLevel) {
+  const std::string file = Write("dup.yaml",
+                                 "inner:\n"
+                                 "  rate: 1\n"
+                                 "  count: 2\n"
+                                 "  rate: 3\n"
+                                 "flag: true\n"
+                                 "\"flag\": false\n"
+                                 "extra:\n"
+                                 "  - {a: 1, a: 2}\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_EQ(errors[0], file + ":4:3: duplicate key 'inner.rate' (first at line 2)");
+  // Quoting does not make a key another key.
+  EXPECT_EQ(errors[1], file + ":6:1: duplicate key 'flag' (first at line 5)");
+  // Inside a list, and under a key the schema does not know.
+  EXPECT_EQ(errors[2], file + ":8:12: duplicate key 'extra[0].a' (first at line 8)");
+
+  const std::string flow = Write("flow.yaml", "inner: {rate: 1, rate: 2}\n");
+  const auto flow_errors = OuterErrors(flow);
+  ASSERT_EQ(flow_errors.size(), 1u);
+  EXPECT_EQ(flow_errors[0], flow + ":1:18: duplicate key 'inner.rate' (first at line 1)");
+}
+
+TEST_F(LoaderTest, DuplicateKeyInAnOverrideValueNamesTheOverride) {
+  const std::string file = Write("base.yaml", "trials: 2\n");
+  const auto errors = ExperimentErrors(file, {"pg={sigma: 1, sigma: 2}"});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], "command-line override 'pg={sigma: 1, sigma: 2}': duplicate key 'pg.sigma'");
+}
+
+TEST_F(LoaderTest, NonScalarKeyIsAnError) {
+  const std::string file = Write("key.yaml", "trials: 1\n? [a, b]\n: 1\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ":2:3: a key must be a name, got a list");
+}
+
+TEST_F(LoaderTest, SecondDocumentIsAnErrorNamingItsLine) {
+  // YAML::Load would read only the first document: trials = 2.
+  const std::string file = Write("two.yaml", "trials: 2\n---\ntrials: 5\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0],
+            file + ":3:1: a second YAML document (after '---'); a config is one document");
+  // An empty first document does not hide a second either.
+  const std::string empty_first = Write("empty_first.yaml", "---\n---\ntrials: 5\n");
+  const auto more = OuterErrors(empty_first);
+  ASSERT_EQ(more.size(), 1u);
+  EXPECT_TRUE(StartsWith(more[0], empty_first + ":3:1: a second YAML document"));
+}
+
+TEST_F(LoaderTest, LeadingOrTrailingDocumentMarkersAreFine) {
+  const std::string file = Write("markers.yaml", "---\ntrials: 4\n---\n");
+  Outer o;
+  ASSERT_NO_THROW(Load(file, {}, o, NoValidation));
+  EXPECT_EQ(o.trials, 4);
+}
+
+TEST_F(LoaderTest, RecursiveAliasIsAnErrorNotAHang) {
+  const std::string file = Write("alias.yaml", "trials: 1\nextra: &a [*a]\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0], "'extra' is nested too deeply or too large")) << errors[0];
+  EXPECT_TRUE(Contains(errors[0], "a recursive alias?")) << errors[0];
+  EXPECT_TRUE(StartsWith(errors[0], file + ":2:"));
+  // Ten levels of ten aliases each would be 10^10 nodes to walk.
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level < 10; ++level) {
+    const std::string prev = "*a" + std::to_string(level - 1);
+    bomb += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i) bomb += (i ? ", " : "") + prev;
+    bomb += "]\n";
+  }
+  const auto bomb_errors = OuterErrors(Write("bomb.yaml", bomb));
+  ASSERT_FALSE(bomb_errors.empty());
+  EXPECT_TRUE(Contains(bomb_errors[0], "is nested too deeply or too large"));
+}
+
+TEST_F(LoaderTest, EveryUnknownNameOfAListIsReported) {
+  const std::string file = Write("names.yaml",
+                                 "methods: [pg, tadel, pgella]\n"
+                                 "experiments:\n"
+                                 "  - learnin\n"
+                                 "  - zero_shot\n"
+                                 "  - zero_sht\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 4u);
+  // Each at its own entry, each with its suggestion.
+  EXPECT_TRUE(StartsWith(errors[0], file + ":1:15: 'methods' entry 'tadel' is unknown; allowed: "));
+  EXPECT_TRUE(Contains(errors[0], "(did you mean 'tadell'?)"));
+  EXPECT_TRUE(StartsWith(errors[1], file + ":1:22: 'methods' entry 'pgella' is unknown"));
+  EXPECT_TRUE(Contains(errors[1], "(did you mean 'pg_ella'?)"));
+  EXPECT_TRUE(StartsWith(errors[2], file + ":3:5: 'experiments' entry 'learnin' is unknown"));
+  EXPECT_TRUE(Contains(errors[2], "(did you mean 'learning'?)"));
+  EXPECT_TRUE(StartsWith(errors[3], file + ":5:5: 'experiments' entry 'zero_sht' is unknown"));
+  EXPECT_TRUE(Contains(errors[3], "(did you mean 'zero_shot'?)"));
+}
+
+TEST_F(LoaderTest, EveryBadNumberOfAListIsReported) {
+  const std::string file = Write("numbers.yaml", "weights: [2, x, 0.5, -3]\n");
+  const auto errors = OuterErrors(file);
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_EQ(errors[0], file + ":1:11: 'weights' entry 0 must be in [-1, 1], got 2");
+  EXPECT_EQ(errors[1], file + ":1:14: 'weights' entry 1 must be a number, got 'x'");
+  EXPECT_EQ(errors[2], file + ":1:22: 'weights' entry 3 must be in [-1, 1], got -3");
+}
+
+TEST_F(LoaderTest, BadListEntriesOfAnOverrideNameTheOverride) {
+  const std::string file = Write("base.yaml", "methods: [pg]\n");
+  const auto errors = ExperimentErrors(file, {"methods=[tadel, pg, pgella]"});
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_TRUE(StartsWith(errors[0],
+                         "command-line override 'methods=[tadel, pg, pgella]': "
+                         "'methods' entry 'tadel' is unknown"));
+  EXPECT_TRUE(StartsWith(errors[1],
+                         "command-line override 'methods=[tadel, pg, pgella]': "
+                         "'methods' entry 'pgella' is unknown"));
+}
+
+TEST_F(LoaderTest, UnknownKeyCreatedByAnOverrideNamesTheOverride) {
+  const std::string file = Write("base.yaml", "name: base\ntrials: 2\n");
+  const auto errors = ExperimentErrors(file, {"foo.bar=1", "pgg.sigma=1"});
+  ASSERT_EQ(errors.size(), 2u);
+  // Not "base.yaml: unknown key 'foo'": the file has no foo.
+  EXPECT_TRUE(StartsWith(errors[0],
+                         "command-line override 'foo.bar=1': unknown key 'foo.bar'; "
+                         "allowed top-level keys: name, "));
+  EXPECT_TRUE(StartsWith(errors[1],
+                         "command-line override 'pgg.sigma=1': unknown key "
+                         "'pgg.sigma' (did you mean 'pg.sigma'?)"));
+  for (const auto& e : errors) EXPECT_FALSE(Contains(e, file));
 }
 
 // ToYaml of a loaded config, read back, gives the same config: the
