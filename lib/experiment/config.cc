@@ -37,6 +37,18 @@ RolloutOptions ExperimentConfig::Rollout() const {
 
 namespace {
 
+bool Selected(const ExperimentConfig& c, const std::string& experiment) {
+  return std::find(c.experiments.begin(), c.experiments.end(), experiment) != c.experiments.end();
+}
+
+// The key a message starts with ("'tune.k' repeats a value" -> "tune.k")
+// if it lies under `section`, else `section`.
+std::string QuotedKeyOf(const std::string& message, const std::string& section) {
+  if (!message.starts_with("'" + section + ".")) return section;
+  const auto end = message.find('\'', 1);
+  return end == std::string::npos ? section : message.substr(1, end - 1);
+}
+
 void Validate(const ExperimentConfig& c, config::Context& ctx) {
   const DomainSpec& spec = GetDomain(c.domain.name).spec();
   if (!c.pg.theta_init.empty() && static_cast<int>(c.pg.theta_init.size()) != spec.policy_dim())
@@ -61,18 +73,27 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
                                            "' is not a task parameter of '" + spec.name +
                                            "'; allowed: " + names);
   }
+  // An experiment's keys are checked against the rest of the config only
+  // when it runs (their types and ranges always are): a config that does not
+  // select `runtime` may keep runtime.tasks beyond its tasks.train. The
+  // bound is the run's training tasks, which `tuning` replaces.
+  const int train = EffectiveConfig(c).tasks.train;
+  const bool runtime = Selected(c, "runtime");
   for (double n : c.runtime.tasks)
-    if (n != std::floor(n) || n > c.tasks.train)
-      ctx.Error("runtime.tasks", "'runtime.tasks' entries must be whole numbers <= tasks.train (" +
-                                     std::to_string(c.tasks.train) + "), got " + FormatDouble(n));
-  const bool train_tasks_study =
-      std::find(c.experiments.begin(), c.experiments.end(), "train_tasks") != c.experiments.end();
+    if (n != std::floor(n) || (runtime && n > train))
+      ctx.Error("runtime.tasks",
+                "'runtime.tasks' entries must be whole numbers <= the training tasks (" +
+                    std::to_string(train) + "), got " + FormatDouble(n));
+  const bool train_tasks_study = Selected(c, "train_tasks");
   for (double n : c.studies.train_tasks)
-    if (n != std::floor(n) || (train_tasks_study && n > EffectiveConfig(c).tasks.train))
+    if (n != std::floor(n) || (train_tasks_study && n > train))
       ctx.Error("studies.train_tasks",
                 "'studies.train_tasks' entries must be whole numbers <= the training tasks (" +
-                    std::to_string(EffectiveConfig(c).tasks.train) + "), got " + FormatDouble(n));
-  if (std::string e; !c.tune.IsValid(&e)) ctx.Error("tune", e);
+                    std::to_string(train) + "), got " + FormatDouble(n));
+  // TuneOptions::IsValid names the key it rejects first ("'tune.k' ..."):
+  // blame that key, so that an override `tune.k=[1,1]` is named, not the
+  // file's `tune:` line.
+  if (std::string e; !c.tune.IsValid(&e)) ctx.Error(QuotedKeyOf(e, "tune"), e);
   if (c.tuning && c.tasks.tune < 2)
     ctx.Error("tasks.tune", "'tuning: true' needs at least 2 tuning tasks ('tasks.tune')");
   if (c.methods.empty()) ctx.Error("methods", "'methods' must name at least one method");

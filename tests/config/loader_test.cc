@@ -655,6 +655,53 @@ TEST_F(LoaderTest, UnknownKeyCreatedByAnOverrideNamesTheOverride) {
   for (const auto& e : errors) EXPECT_FALSE(Contains(e, file));
 }
 
+TEST_F(LoaderTest, CrossFieldErrorOfAnOverriddenKeyNamesTheOverride) {
+  const std::string file = Write("base.yaml", "name: base\ntune:\n  mu: [1, 10]\n");
+  const auto errors = ExperimentErrors(file, {"tune.k=[1,1]"});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], "command-line override 'tune.k=[1,1]': 'tune.k' repeats a value");
+  // The same value in the file is the file's, at the key itself.
+  const std::string in_file = Write("tune.yaml", "name: base\ntune:\n  k: [1, 1]\n");
+  const auto file_errors = ExperimentErrors(in_file);
+  ASSERT_EQ(file_errors.size(), 1u);
+  EXPECT_EQ(file_errors[0], in_file + ":3:3: 'tune.k' repeats a value");
+}
+
+TEST_F(LoaderTest, ExperimentKeysAreCheckedOnlyWhenTheExperimentRuns) {
+  // runtime.tasks beyond tasks.train is harmless while `runtime` is not run.
+  const std::string file = Write("runtime.yaml",
+                                 "tasks: {train: 3}\n"
+                                 "runtime: {tasks: [5, 10]}\n"
+                                 "experiments: [learning]\n");
+  EXPECT_TRUE(ExperimentErrors(file).empty());
+  const auto errors = ExperimentErrors(file, {"experiments=[learning, runtime]"});
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0], file +
+                           ":2:11: 'runtime.tasks' entries must be whole numbers <= the training "
+                           "tasks (3), got 5");
+  EXPECT_TRUE(Contains(errors[1], "got 10"));
+  // Their types and ranges are always checked.
+  EXPECT_EQ(ExperimentErrors(file, {"runtime.tasks=[2.5]"}),
+            std::vector<std::string>{
+                "command-line override 'runtime.tasks=[2.5]': 'runtime.tasks' entries must be "
+                "whole numbers <= the training tasks (3), got 2.5"});
+  EXPECT_EQ(ExperimentErrors(file, {"runtime.tasks=[1]"}).size(), 1u);
+}
+
+TEST_F(LoaderTest, RuntimeTasksAreBoundedByTheTuningHalf) {
+  // With tuning: true a run trains on (tune + 1) / 2 = 3 tasks, not on
+  // tasks.train = 40: timing 4 of them would read past the task list.
+  const std::string file = Write("tuning.yaml",
+                                 "tuning: true\n"
+                                 "tasks: {tune: 6}\n"
+                                 "runtime: {tasks: [2, 4]}\n"
+                                 "experiments: [runtime]\n");
+  const auto errors = ExperimentErrors(file);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0], "<= the training tasks (3), got 4"));
+  EXPECT_TRUE(ExperimentErrors(file, {"runtime.tasks=[2, 3]"}).empty());
+}
+
 // ToYaml of a loaded config, read back, gives the same config: the
 // config.yaml written beside the results reproduces the run.
 TEST_F(LoaderTest, RoundTripOfSmokeConfig) {
