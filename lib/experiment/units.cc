@@ -1,9 +1,11 @@
 #include "experiment/units.h"
 
 #include <cstdio>
+#include <stdexcept>
 #include <type_traits>
 
 #include "core/files.h"
+#include "core/version.h"
 #include "experiment/rows.h"
 
 namespace tadell {
@@ -46,10 +48,22 @@ TrialResult TrialResultFromJson(const json& j) {
     using Row = typename std::decay_t<decltype(rows)>::value_type;
     rows = TableFromJson<Row>(tables.at(Row::kFile));
   });
+  // The merge reads these without further checks (runner.cc: per-method
+  // coherence objects, seconds summed as numbers), so their shape is checked
+  // here. A null would iterate as empty: a damaged unit, not an empty one.
   r.coherence = j.at("coherence");
+  if (!r.coherence.is_object()) throw std::runtime_error("'coherence' is not an object");
+  for (const auto& [method, value] : r.coherence.items())
+    if (!value.is_object())
+      throw std::runtime_error("'coherence' of " + method + " is not an object");
+  if (!j.at("models").is_array()) throw std::runtime_error("'models' is not a list");
   for (const auto& m : j.at("models"))
     r.models.emplace_back(m.at("file").get<std::string>(), m.at("model"));
   r.timings = j.at("timings");
+  if (!r.timings.is_object()) throw std::runtime_error("'timings' is not an object");
+  for (const auto& [stage, seconds] : r.timings.items())
+    if (!seconds.is_number())
+      throw std::runtime_error("'timings' of " + stage + " is not a number");
   return r;
 }
 
@@ -57,9 +71,66 @@ fs::path UnitPath(const fs::path& dir, int unit) {
   return dir / "units" / ("trial" + std::to_string(unit) + ".json");
 }
 
+namespace {
+
+// The `format` field of a unit file: names the kind of file, not only its
+// version, so that another program's JSON is told apart from an old unit.
+constexpr const char* kUnitFormatPrefix = "tadell-unit-";
+
+std::string UnitFormatName() { return kUnitFormatPrefix + std::to_string(kUnitFormat); }
+
+// A JSON value for a message, cut short: a foreign file may hold anything.
+std::string Brief(const json& v) {
+  std::string text = v.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return text;
+}
+
+// Why `j`, read from the file of unit `unit`, cannot be reused by a run of
+// `config_hash`; "" when it can. Checks the whole envelope before the
+// result is read, field by field, so the message says what differs.
+std::string UnitProblem(const json& j, int unit, const std::string& config_hash) {
+  if (!j.is_object())
+    return std::string("not a unit file (a JSON ") + j.type_name() + ", not an object)";
+  const auto format = j.find("format");
+  if (format == j.end()) return "not a unit file (no 'format')";
+  if (*format != UnitFormatName()) {
+    // Formats 1 and 2 wrote the bare number.
+    const bool older_unit =
+        format->is_number_integer() ||
+        (format->is_string() && format->get<std::string>().starts_with(kUnitFormatPrefix));
+    if (older_unit)
+      return "a unit of another format (" + Brief(*format) + "; this version reads \"" +
+             UnitFormatName() + "\")";
+    return "not a unit file (format " + Brief(*format) + ")";
+  }
+  // Only the version that wrote a unit is known to give its numbers (0.2.0
+  // changed every number, 0.2.1 the runtime study's seconds): reuse is
+  // limited to the same version.
+  const auto version = j.find("tadell_version");
+  if (version == j.end() || !version->is_string()) return "not a unit file (no 'tadell_version')";
+  if (version->get<std::string>() != Version())
+    return "written by tadell " + Brief(*version) + ", not by this version (" + Version() + ")";
+  const auto hash = j.find("config_hash");
+  if (hash == j.end() || !hash->is_string()) return "not a unit file (no 'config_hash')";
+  if (hash->get<std::string>() != config_hash)
+    return "belongs to another config (the unit's hash " + hash->get<std::string>() +
+           ", this run's " + config_hash + ")";
+  const auto index = j.find("unit");
+  if (index == j.end() || !index->is_number_integer() || index->get<std::int64_t>() != unit)
+    return "holds unit " + (index == j.end() ? std::string("?") : Brief(*index)) + ", not unit " +
+           std::to_string(unit) + " as its name says (a copied or renamed file?)";
+  const auto result = j.find("result");
+  if (result == j.end() || !result->is_object()) return "not a unit file (no 'result')";
+  return "";
+}
+
+}  // namespace
+
 void WriteUnit(const fs::path& dir, const TrialResult& result, const std::string& config_hash) {
   fs::create_directories(dir / "units");
-  const json j = {{"format", kUnitFormat},
+  const json j = {{"format", UnitFormatName()},
+                  {"tadell_version", Version()},
                   {"config_hash", config_hash},
                   {"unit", result.trial},
                   {"result", TrialResultToJson(result)}};
@@ -72,28 +143,34 @@ std::optional<TrialResult> ReadUnit(const fs::path& dir, int unit, const std::st
   const fs::path path = UnitPath(dir, unit);
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
+  // Never throws: whatever the file holds, the caller recomputes the unit
+  // (resume) or names the file (merge); `mismatch` says why.
+  auto reject = [&](const std::string& why) -> std::optional<TrialResult> {
+    if (mismatch) *mismatch = path.string() + ": " + why;
+    return std::nullopt;
+  };
+  if (!fs::is_regular_file(path, ec)) return reject("not a unit file (not a regular file)");
   json j;
   try {
     j = json::parse(ReadFile(path));
   } catch (const json::exception& e) {
     // Cannot happen for files this program wrote (they are renamed into
     // place complete); someone else's file is reported, never reused.
-    if (mismatch) *mismatch = path.string() + " is not a unit file: " + e.what();
-    return std::nullopt;
-  }
-  if (j.value("format", 0) != kUnitFormat || j.value("config_hash", "") != config_hash ||
-      j.value("unit", -1) != unit) {
-    if (mismatch)
-      *mismatch = path.string() + " belongs to another config (hash " +
-                  j.value("config_hash", "?") + ", this run " + config_hash + ")";
-    return std::nullopt;
-  }
-  try {
-    return TrialResultFromJson(j.at("result"));
+    return reject(std::string("not a unit file (not valid JSON: ") + e.what() + ")");
   } catch (const std::exception& e) {
-    if (mismatch) *mismatch = path.string() + " is not a unit of this version: " + e.what();
-    return std::nullopt;
+    return reject(e.what());
   }
+  if (const std::string why = UnitProblem(j, unit, config_hash); !why.empty()) return reject(why);
+  TrialResult r;
+  try {
+    r = TrialResultFromJson(j.at("result"));
+  } catch (const std::exception& e) {
+    return reject(std::string("not a complete unit of this format: ") + e.what());
+  }
+  if (r.trial != unit)
+    return reject("holds the result of trial " + std::to_string(r.trial) + ", not of trial " +
+                  std::to_string(unit));
+  return r;
 }
 
 }  // namespace tadell

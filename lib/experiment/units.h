@@ -6,8 +6,9 @@
 //
 // A finished unit is one JSON file, units/trial<r>.json, written atomically
 // (temporary file, fsync, rename): it either exists complete or not at all.
-// It records the hash of the resolved config, so --resume and merge never
-// mix units of different configs. It holds the trial's rows of every table
+// It records its format, the tadell version that wrote it, the hash of the
+// resolved config and its unit index, so --resume and merge never mix units
+// of different configs, versions or trials. It holds the trial's rows of every table
 // (rows.h: each table as columns and rows), its models, coherence and
 // timings. Doubles are stored as the shortest text that reads back as the
 // same double (core/json_number.h), so the merged files are byte-identical
@@ -28,8 +29,10 @@
 
 namespace tadell {
 
-// The unit file format version; a unit of another version is never reused.
-inline constexpr int kUnitFormat = 2;
+// The unit file format version; a unit of another format is never reused.
+// The file's `format` field is "tadell-unit-<kUnitFormat>". Format 3 added
+// that name and `tadell_version`.
+inline constexpr int kUnitFormat = 3;
 
 // FNV-1a (64-bit, hex) of the resolved config YAML: equal hashes, same run.
 std::string ConfigHash(const ExperimentConfig& config);
@@ -44,8 +47,12 @@ void WriteUnit(const std::filesystem::path& dir, const TrialResult& result,
                const std::string& config_hash);
 
 // Reads unit `unit` of `dir` if it exists, is complete and belongs to the
-// config with `config_hash`; nullopt when absent. A unit of another config
-// or format is reported through `mismatch` (when given) and not returned.
+// config with `config_hash`; nullopt when absent. The whole file is checked
+// first: a JSON object of this format, written by this tadell version, of
+// this config, its `unit` and its result's trial equal to `unit` (the index
+// in its file name). Any other file (not JSON, `[]`, another program's, a
+// unit copied under another name) is not returned, never throws, and is
+// reported through `mismatch` (when given) as "<path>: <why>".
 std::optional<TrialResult> ReadUnit(const std::filesystem::path& dir, int unit,
                                     const std::string& config_hash,
                                     std::string* mismatch = nullptr);

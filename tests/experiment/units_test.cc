@@ -2,13 +2,19 @@
 // trip exactly, and ReadUnit never returns a unit of another config.
 #include "experiment/units.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/files.h"
+#include "core/version.h"
 #include "experiment/config.h"
 
 namespace tadell {
@@ -84,6 +90,8 @@ TEST(Units, ReadUnitChecksTheConfigHash) {
   EXPECT_TRUE(ReadUnit(dir, 3, "aaaa", &why).has_value());
   EXPECT_FALSE(ReadUnit(dir, 3, "bbbb", &why).has_value());
   EXPECT_NE(why.find("another config"), std::string::npos) << why;
+  // Both hashes, the unit's and the run's (it once printed one twice).
+  EXPECT_NE(why.find("the unit's hash aaaa, this run's bbbb"), std::string::npos) << why;
   why.clear();
   EXPECT_FALSE(ReadUnit(dir, 2, "aaaa", &why).has_value());  // absent
   EXPECT_TRUE(why.empty());
@@ -92,6 +100,143 @@ TEST(Units, ReadUnitChecksTheConfigHash) {
   EXPECT_FALSE(ReadUnit(dir, 4, "aaaa", &why).has_value());
   EXPECT_NE(why.find("not a unit file"), std::string::npos) << why;
   fs::remove_all(dir);
+}
+
+// A scratch run directory holding one good unit (trial 3, config "aaaa").
+class UnitDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("tadell_units_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    WriteUnit(dir_, Example(), "aaaa");
+    good_ = nlohmann::json::parse(ReadFile(UnitPath(dir_, 3)));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Unit 3 replaced by `text`: the result of reading it, `why` its message.
+  std::optional<TrialResult> ReadAs(const std::string& text, std::string* why, int unit = 3) {
+    WriteFileAtomic(UnitPath(dir_, unit), text);
+    why->clear();
+    return ReadUnit(dir_, unit, "aaaa", why);
+  }
+  std::string Path(int unit) const { return UnitPath(dir_, unit).string(); }
+
+  fs::path dir_;
+  nlohmann::json good_;
+};
+
+TEST_F(UnitDirTest, WriteUnitRecordsFormatVersionHashAndIndex) {
+  EXPECT_EQ(good_.at("format"), "tadell-unit-" + std::to_string(kUnitFormat));
+  EXPECT_EQ(good_.at("tadell_version"), Version());
+  EXPECT_EQ(good_.at("config_hash"), "aaaa");
+  EXPECT_EQ(good_.at("unit"), 3);
+  EXPECT_EQ(good_.at("result").at("trial"), 3);
+}
+
+// Valid JSON that is not a unit gives nullopt and a message naming the
+// file, never a JSON exception (which once escaped --resume).
+TEST_F(UnitDirTest, JsonThatIsNotAUnitIsRejectedWithAMessage) {
+  std::string why;
+  EXPECT_FALSE(ReadAs("[]", &why));
+  EXPECT_EQ(why, Path(3) + ": not a unit file (a JSON array, not an object)");
+  EXPECT_FALSE(ReadAs(R"({"format": "csv", "unit": 3})", &why));
+  EXPECT_EQ(why, Path(3) + ": not a unit file (format \"csv\")");
+  EXPECT_FALSE(ReadAs("{}", &why));
+  EXPECT_EQ(why, Path(3) + ": not a unit file (no 'format')");
+  for (const char* text : {"42", "\"trial\"", "null", "true", "[1, {\"format\": 3}]"}) {
+    EXPECT_FALSE(ReadAs(text, &why)) << text;
+    EXPECT_EQ(why.rfind(Path(3) + ": not a unit file (a JSON ", 0), 0u) << text << ": " << why;
+  }
+}
+
+TEST_F(UnitDirTest, UnitOfAnotherFormatOrVersionIsNotReused) {
+  std::string why;
+  nlohmann::json j = good_;
+  j["format"] = 2;  // what format 2 wrote
+  EXPECT_FALSE(ReadAs(j.dump(), &why));
+  EXPECT_EQ(why, Path(3) + ": a unit of another format (2; this version reads \"tadell-unit-" +
+                     std::to_string(kUnitFormat) + "\")");
+  j = good_;
+  j["tadell_version"] = "0.0.1";
+  EXPECT_FALSE(ReadAs(j.dump(), &why));
+  EXPECT_EQ(why,
+            Path(3) + ": written by tadell \"0.0.1\", not by this version (" + Version() + ")");
+  j.erase("tadell_version");
+  EXPECT_FALSE(ReadAs(j.dump(), &why));
+  EXPECT_EQ(why, Path(3) + ": not a unit file (no 'tadell_version')");
+}
+
+// A unit copied or renamed to another index would duplicate a trial's rows.
+TEST_F(UnitDirTest, RenamedUnitIsRejected) {
+  fs::copy_file(UnitPath(dir_, 3), UnitPath(dir_, 5));
+  std::string why;
+  EXPECT_FALSE(ReadUnit(dir_, 5, "aaaa", &why));
+  EXPECT_EQ(why,
+            Path(5) + ": holds unit 3, not unit 5 as its name says (a copied or renamed file?)");
+  // Its index rewritten too, the result inside still says trial 3.
+  nlohmann::json j = good_;
+  j["unit"] = 5;
+  EXPECT_FALSE(ReadAs(j.dump(), &why, 5));
+  EXPECT_EQ(why, Path(5) + ": holds the result of trial 3, not of trial 5");
+  // The original is untouched and still read.
+  EXPECT_TRUE(ReadUnit(dir_, 3, "aaaa", &why));
+}
+
+TEST_F(UnitDirTest, DirectoryInPlaceOfAUnitIsRejected) {
+  fs::create_directories(UnitPath(dir_, 6));
+  std::string why;
+  EXPECT_FALSE(ReadUnit(dir_, 6, "aaaa", &why));
+  EXPECT_EQ(why, Path(6) + ": not a unit file (not a regular file)");
+}
+
+// Every field of the envelope and of the result, removed or replaced by a
+// value of each JSON type, gives nullopt and a message, never an exception.
+TEST_F(UnitDirTest, NoDamagedFieldThrowsOrIsReused) {
+  const std::vector<nlohmann::json> replacements = {
+      nullptr, nlohmann::json::array(), nlohmann::json::object(), 7, -1, 2.5, "x", true};
+  int cases = 0;
+  auto check = [&](const nlohmann::json& j, const std::string& label) {
+    std::string why;
+    std::optional<TrialResult> r;
+    ASSERT_NO_THROW(r = ReadAs(j.dump(), &why)) << label;
+    EXPECT_FALSE(r.has_value()) << label;
+    EXPECT_EQ(why.rfind(Path(3) + ": ", 0), 0u) << label << ": " << why;
+    ++cases;
+  };
+  for (const auto& [key, value] : good_.items()) {
+    nlohmann::json j = good_;
+    j.erase(key);
+    check(j, "without " + key);
+    for (const auto& r : replacements) {
+      if (r == value) continue;
+      j = good_;
+      j[key] = r;
+      check(j, key + " = " + r.dump());
+    }
+  }
+  for (const auto& [key, value] : good_.at("result").items()) {
+    nlohmann::json j = good_;
+    j["result"].erase(key);
+    check(j, "without result." + key);
+    for (const auto& r : {nlohmann::json(nullptr), nlohmann::json("x"), nlohmann::json(-1)}) {
+      j = good_;
+      j["result"][key] = r;
+      check(j, "result." + key + " = " + r.dump());
+    }
+  }
+  // What the merge reads without further checks: seconds as numbers,
+  // coherence per method as an object.
+  for (const char* field : {"timings", "coherence"}) {
+    nlohmann::json j = good_;
+    auto& object = j["result"][field];
+    object[object.begin().key()] = "x";
+    check(j, std::string("a bad entry of result.") + field);
+  }
+  EXPECT_GT(cases, 40);
+  std::string why;
+  EXPECT_TRUE(ReadAs(good_.dump(), &why).has_value()) << why;
 }
 
 TEST(Units, ConfigHashFollowsTheResolvedConfig) {
