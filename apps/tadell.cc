@@ -1,6 +1,9 @@
 // tadell: the command line. Argument parsing only; the work is in lib/.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +17,7 @@
 #include "domains/domain.h"
 #include "experiment/config.h"
 #include "experiment/experiment.h"
+#include "experiment/run_dir.h"
 #include "experiment/runner.h"
 #include "experiment/simulate.h"
 #include "experiment/tune.h"
@@ -31,6 +35,59 @@ void PrintRegistry(const std::string& title, const R& registry) {
     std::printf("  %-12s %s\n", e.name.c_str(), e.summary.c_str());
 }
 
+// Levenshtein distance, for "did you mean".
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The message for a first argument that is no subcommand: the closest name
+// within 2 edits, or the list of them.
+std::string UnknownCommand(const std::string& arg, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_distance = 3;
+  for (const auto& n : names) {
+    const std::size_t d = EditDistance(arg, n);
+    if (d < best_distance) {
+      best = n;
+      best_distance = d;
+    }
+  }
+  std::string msg = "unknown command '" + arg + "'";
+  if (!best.empty()) return msg + "; did you mean '" + best + "'?";
+  msg += "; the commands are";
+  for (std::size_t i = 0; i < names.size(); ++i) msg += (i ? ", " : " ") + names[i];
+  return msg + " (tadell --help)";
+}
+
+// --threads N: a positive whole number.
+int ParseThreads(const std::string& text) {
+  const bool digits =
+      !text.empty() && text.size() <= 9 &&
+      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const int n = digits ? std::stoi(text) : 0;
+  if (n < 1) throw tadell::InputError("--threads must be a positive integer, got '" + text + "'");
+  return n;
+}
+
+// A config argument that names a directory (a forgotten file name) is an
+// input error, before the loader tries to read it.
+void CheckConfigFile(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw tadell::InputError("config " + file + " is a directory, not a YAML file");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,27 +97,39 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
 
-  CLI::App app{"tadell: task-descriptor lifelong learning (TaDeLL, IJCAI 2016) experiments"};
+  CLI::App app{"tadell: task-descriptor lifelong learning (TaDeLL, IJCAI 2016) experiments",
+               "tadell"};
   app.require_subcommand(0, 1);
   bool show_version = false;
   app.add_flag("--version", show_version, "print version and git revision");
 
   std::string config_file, out_dir;
   std::vector<std::string> overrides;
-  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Checked after parsing (ParseThreads): CLI::PositiveNumber's message
+  // prints the whole range of a double.
+  std::string threads_arg = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
+  bool force = false;
+  const std::string force_help =
+      "if DIR holds anything else (another config's run, other files), move it aside to "
+      "DIR.old-<UTC time> first (rename; nothing is deleted)";
 
   auto* run = app.add_subcommand("run", "run every method and experiment of a config");
-  run->add_option("config", config_file, "experiment YAML file")->required();
+  run->add_option("config", config_file,
+                  "experiment YAML file (with --resume DIR: default DIR/config.yaml)");
   run->add_option("overrides", overrides, "key.path=value overrides (e.g. trials=2)");
-  run->add_option("--out", out_dir, "results directory (default results/<name>/)");
-  run->add_option("--threads", threads, "worker threads (results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+  run->add_option("--out", out_dir,
+                  "results directory (default results/<name>/): new, empty, or holding a run of "
+                  "this config");
+  run->add_option("--threads", threads_arg, "worker threads (results do not depend on it)")
+      ->type_name("N");
   std::string shard, resume_dir;
   run->add_option("--shard", shard,
                   "I/N: run only the units (trials) whose index modulo N is I; combine the shards "
                   "with `tadell merge`");
   run->add_option("--resume", resume_dir,
-                  "results directory of an interrupted run: keep its complete units, run the rest");
+                  "results directory of an interrupted run of this config: keep its complete "
+                  "units, run the rest");
+  run->add_flag("--force", force, force_help);
 
   std::vector<std::string> merge_dirs;
   auto* merge =
@@ -68,6 +137,7 @@ int main(int argc, char** argv) {
   merge->add_option("dirs", merge_dirs, "run directories holding units/ (the same config)")
       ->required();
   merge->add_option("--out", out_dir, "results directory (default: the first DIR)");
+  merge->add_flag("--force", force, force_help + " (not one of the DIRs)");
 
   auto* units = app.add_subcommand("units", "print the number of units (trials) of a config");
   units->add_option("config", config_file, "experiment YAML file")->required();
@@ -78,8 +148,11 @@ int main(int argc, char** argv) {
   tune->add_option("config", config_file, "experiment YAML file")->required();
   tune->add_option("overrides", overrides, "key.path=value overrides (e.g. 'tune.k=[1,2]')");
   tune->add_option("--out", out_dir, "tuning directory (default results/<name>-tune/)");
-  tune->add_option("--threads", threads, "worker threads (results do not depend on it)")
-      ->check(CLI::PositiveNumber);
+  tune->add_option("--threads", threads_arg, "worker threads (results do not depend on it)")
+      ->type_name("N");
+  tune->add_flag("--force", force,
+                 "move a grid point's directory aside (DIR.old-<UTC time>) when it holds "
+                 "another config's run");
 
   auto* validate = app.add_subcommand("validate", "check a config and print it resolved");
   validate->add_option("config", config_file, "experiment YAML file")->required();
@@ -104,6 +177,22 @@ int main(int argc, char** argv) {
   simulate->add_option("--action-cost", sim.action_cost, "c_u of the reward (default 0.1)");
   simulate->add_option("--fail-reward", sim.fail_reward, "r_fail (default -10)");
 
+  // No arguments: the help, as an error (a script that forgot its command
+  // must not pass).
+  if (argc < 2) {
+    std::cout << app.help();
+    return kInputErrorStatus;
+  }
+  // An unknown command would be CLI11's "argument was not expected".
+  if (argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+      names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::fprintf(stderr, "tadell: error: %s\n", UnknownCommand(argv[1], names).c_str());
+      return kInputErrorStatus;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -118,14 +207,45 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run) {
-      const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
-      tadell::RunOptions options;
-      options.out_dir = out_dir.empty() ? "results/" + config.name : out_dir;
+      const int threads = ParseThreads(threads_arg);
+      if (!out_dir.empty()) tadell::CheckDirArgument("--out", out_dir);
       if (!resume_dir.empty()) {
+        tadell::CheckDirArgument("--resume", resume_dir);
         if (!out_dir.empty() && out_dir != resume_dir)
           throw tadell::InputError("--resume DIR and --out name different directories (" +
                                    resume_dir + ", " + out_dir +
                                    "); --resume is the output directory");
+        // `run --resume DIR [overrides]`: the first override took CONFIG's place.
+        std::error_code ec;
+        if (config_file.find('=') != std::string::npos &&
+            !std::filesystem::exists(config_file, ec)) {
+          overrides.insert(overrides.begin(), config_file);
+          config_file.clear();
+        }
+        if (config_file.empty()) {
+          std::error_code ec2;
+          if (!std::filesystem::is_directory(resume_dir, ec2))
+            throw tadell::InputError("--resume " + resume_dir +
+                                     ": no such directory, so there is no run to resume");
+          config_file = (std::filesystem::path(resume_dir) / "config.yaml").string();
+          if (!std::filesystem::is_regular_file(config_file, ec2))
+            throw tadell::InputError("--resume " + resume_dir +
+                                     ": it holds no run to resume (no config.yaml); give the "
+                                     "config: tadell run CONFIG --resume " +
+                                     resume_dir);
+        }
+      }
+      if (config_file.empty())
+        throw tadell::InputError(
+            "run: give the CONFIG to run (or --resume DIR to continue a run); see tadell run "
+            "--help");
+      CheckConfigFile(config_file);
+      const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
+      tadell::CheckRunName(config.name);
+      tadell::RunOptions options;
+      options.out_dir = out_dir.empty() ? "results/" + config.name : out_dir;
+      options.force = force;
+      if (!resume_dir.empty()) {
         options.out_dir = resume_dir;
         options.resume = true;
       }
@@ -147,34 +267,57 @@ int main(int argc, char** argv) {
       }
       options.threads = threads;
       options.command_line = command_line;
-      spdlog::info("running {} ({} trials, domain {}{}) into {}", config.name, config.trials,
-                   config.domain.name, options.shard_count > 1 ? ", shard " + shard : std::string(),
-                   options.out_dir);
       tadell::InstallInterruptHandlers();
-      tadell::RunExperiment(config, options);
-      if (options.shard_count > 1)
+      const tadell::RunSummary summary = tadell::RunExperiment(config, options);
+      const std::string finished =
+          summary.completed_at.empty() ? "" : " (finished " + summary.completed_at + ")";
+      if (summary.unchanged && options.shard_count > 1)
+        spdlog::info(
+            "{} already holds this config's shard {}, completed{}: nothing was run or written",
+            options.out_dir, shard, finished);
+      else if (summary.unchanged)
+        spdlog::info(
+            "{} already holds the completed run of this config{}: nothing was run or written; "
+            "--resume {} rewrites its result files from its units, --force moves it aside and "
+            "runs again",
+            options.out_dir, finished, options.out_dir);
+      else if (options.shard_count > 1)
         spdlog::info("shard done: {} (merge with `tadell merge`)", options.out_dir);
       else
         spdlog::info("done: {}", options.out_dir);
       return 0;
     }
     if (*merge) {
+      if (!out_dir.empty()) tadell::CheckDirArgument("--out", out_dir);
       tadell::RunOptions options;
       options.command_line = command_line;
-      tadell::MergeRuns(merge_dirs, out_dir, options);
-      spdlog::info("merged: {}", out_dir.empty() ? merge_dirs[0] : out_dir);
+      options.force = force;
+      const tadell::RunSummary summary = tadell::MergeRuns(merge_dirs, out_dir, options);
+      if (summary.unchanged)
+        spdlog::info(
+            "{} already holds the completed run of this config{}: nothing was written",
+            summary.out_dir,
+            summary.completed_at.empty() ? "" : " (finished " + summary.completed_at + ")");
+      else
+        spdlog::info("merged: {}", summary.out_dir);
       return 0;
     }
     if (*units) {
+      CheckConfigFile(config_file);
       const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
       std::printf("%d\n", tadell::CountUnits(config));
       return 0;
     }
     if (*tune) {
+      const int threads = ParseThreads(threads_arg);
+      if (!out_dir.empty()) tadell::CheckDirArgument("--out", out_dir);
+      CheckConfigFile(config_file);
       const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
+      tadell::CheckRunName(config.name);
       tadell::RunOptions options;
       options.out_dir = out_dir.empty() ? "results/" + config.name + "-tune" : out_dir;
       options.threads = threads;
+      options.force = force;
       options.command_line = command_line;
       spdlog::info("tuning {} ({} grid points) into {}", config.name,
                    tadell::ExpandGrid(config.tune).size(), options.out_dir);
@@ -184,6 +327,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*validate) {
+      CheckConfigFile(config_file);
       const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
       std::cout << tadell::ResolvedYaml(config);
       return 0;
@@ -218,7 +362,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     std::cout << app.help();
-    return 0;
+    return kInputErrorStatus;
   } catch (const tadell::Interrupted& e) {
     std::fprintf(stderr, "tadell: %s; the finished units are kept: rerun with --resume\n",
                  e.what());
@@ -226,6 +370,20 @@ int main(int argc, char** argv) {
   } catch (const tadell::InputError& e) {
     std::fprintf(stderr, "tadell: error: %s\n", e.what());
     return kInputErrorStatus;
+  } catch (const tadell::CheckError& e) {
+    // A bug, not the user's input or environment: no build paths (ErrorText).
+    std::fprintf(stderr, "tadell: %s\n", tadell::ErrorText(e).c_str());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "tadell: failed: out of memory\n");
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // libstdc++'s "filesystem error: <what>: <cause> [<path>]", without its prefix.
+    std::string what = e.what();
+    const std::string prefix = "filesystem error: ";
+    if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+    std::fprintf(stderr, "tadell: failed: %s\n", what.c_str());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tadell: failed: %s\n", e.what());
     return 1;

@@ -21,6 +21,7 @@
 #include "experiment/experiment.h"
 #include "experiment/results.h"
 #include "experiment/rows.h"
+#include "experiment/run_dir.h"
 #include "experiment/runtime.h"
 #include "experiment/studies.h"
 #include "experiment/trial.h"
@@ -33,8 +34,9 @@ using json = nlohmann::json;
 
 namespace {
 
-// The result files a merge writes (besides config.yaml and meta.json);
-// stale copies are removed first, so a result directory never mixes runs.
+// The result files a merge writes (besides config.yaml and meta.json); a
+// resume or a merge of a directory holding an earlier state of the same run
+// removes them first, so a result directory never mixes states.
 std::vector<std::string> ResultFiles() {
   std::vector<std::string> files;
   const Tables tables;
@@ -60,10 +62,12 @@ std::string HostName() {
   return buf;
 }
 
-// Removes every stale result file it can, then reports the first it could
-// not: a failed run then leaves as little of an older run as possible, and
-// the error lands in meta.json rather than before it is written.
-void RemoveStaleResults(const fs::path& dir, bool with_config = false) {
+// Removes the result files (ResultFiles(), models/) of the run of this
+// config that `dir` holds (PrepareOutputDir said so: a resume, a merge), and
+// nothing else: every one it can, then reports the first it could not, so a
+// failed run leaves as little of the older state as possible and the error
+// lands in meta.json.
+void RemoveStaleResults(const fs::path& dir) {
   std::error_code first;
   fs::path first_path;
   auto remove = [&](const fs::path& p, bool all) {
@@ -79,7 +83,6 @@ void RemoveStaleResults(const fs::path& dir, bool with_config = false) {
   };
   for (const std::string& f : ResultFiles()) remove(dir / f, false);
   remove(dir / "models", true);
-  if (with_config) remove(dir / "config.yaml", false);
   if (first) throw fs::filesystem_error("cannot remove a stale result file", first_path, first);
 }
 
@@ -88,9 +91,11 @@ struct Meta {
   fs::path path;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
+  // In place if a temporary file cannot be written (a full disk), so the
+  // status is recorded whenever the disk allows (WriteStatusFile).
   void Write(const std::string& status) {
     j["status"] = status;
-    WriteFileAtomic(path, DumpJson(j));
+    WriteStatusFile(path, DumpJson(j));
   }
   void Finish(const std::string& status) {
     j["end_time"] = IsoTime(std::chrono::system_clock::now());
@@ -137,7 +142,7 @@ void WithMeta(Meta& meta, F&& body) {
     record("interrupted", e.what());
     throw;
   } catch (const std::exception& e) {
-    record("failed", e.what());
+    record("failed", ErrorText(e));
     throw;
   }
 }
@@ -158,7 +163,6 @@ std::set<std::string> SelectedFiles(const ExperimentConfig& config) {
 nlohmann::json WriteResults(const fs::path& dir, const ExperimentConfig& config,
                             const std::vector<TrialResult>& units, Meta& meta,
                             std::vector<std::string>* written) {
-  RemoveStaleResults(dir);
   const DomainSpec& spec = GetDomain(config.domain.name).spec();
   std::vector<const Tables*> parts;
   for (const auto& u : units) parts.push_back(&u.tables);
@@ -243,26 +247,57 @@ void RemoveTemporaries(const fs::path& dir, const std::set<int>& mine, bool shar
 int CountUnits(const ExperimentConfig& config) { return config.trials; }
 
 RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& options) {
-  TADELL_CHECK_MSG(options.shard_count >= 1 && options.shard_index >= 0 &&
-                       options.shard_index < options.shard_count,
-                   "--shard I/N needs 0 <= I < N");
+  if (options.shard_count < 1 || options.shard_index < 0 ||
+      options.shard_index >= options.shard_count)
+    throw InputError("--shard I/N needs 0 <= I < N, got " + std::to_string(options.shard_index) +
+                     "/" + std::to_string(options.shard_count));
+  CheckRunName(config.name);
   const fs::path dir(options.out_dir);
-  fs::create_directories(dir);
   const bool sharded = options.shard_count > 1;
   const std::string hash = ConfigHash(config);
+  const std::string yaml = ResolvedYaml(config);
   const int n_units = CountUnits(config);
   std::vector<int> mine;
   for (int u = options.shard_index; u < n_units; u += options.shard_count) mine.push_back(u);
-
-  Meta meta;
   const std::string shard_name =
       std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count);
-  if (sharded) {
-    fs::create_directories(dir / "shards");
-    meta.path = dir / "shards" / (shard_name + ".json");
-  } else {
-    meta.path = dir / "meta.json";
+
+  RunSummary run;
+  run.out_dir = options.out_dir;
+  OutputDirRequest request;
+  request.kind = sharded ? OutputDirRequest::Kind::kShard : OutputDirRequest::Kind::kRun;
+  request.resume = options.resume;
+  request.force = options.force;
+  request.shard = shard_name;
+  // Held until the run returns: no other process writes this run meanwhile.
+  PreparedDir prepared = PrepareOutputDir(dir, yaml, hash, request);
+  run.moved_aside = prepared.moved_aside;
+  if (prepared.action == DirAction::kComplete) {
+    run.status = "completed";
+    run.unchanged = true;
+    run.completed_at = prepared.end_time;
+    if (!sharded) {
+      const fs::path summary = dir / "summary.json";
+      try {
+        run.summary = json::parse(ReadFile(summary));
+      } catch (const std::exception& e) {
+        throw InputError(options.out_dir + " holds this config's completed run, but " +
+                         summary.string() + " cannot be read (" + ErrorText(e) +
+                         "): --resume rewrites the result files from its units");
+      }
+    }
+    return run;
   }
+
+  if (options.progress)
+    spdlog::info("{} {} ({} trials, domain {}{}) into {}", options.resume ? "resuming" : "running",
+                 config.name, config.trials, config.domain.name,
+                 sharded ? ", shard " + std::to_string(options.shard_index) + "/" +
+                               std::to_string(options.shard_count)
+                         : std::string(),
+                 options.out_dir);
+  Meta meta;
+  meta.path = sharded ? dir / "shards" / (shard_name + ".json") : dir / "meta.json";
   meta.j = NewMeta(config, options);
   meta.j["shard"] =
       sharded
@@ -271,29 +306,24 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   meta.j["resume"] = options.resume;
   meta.j["units_computed"] = json::array();
   meta.j["units_reused"] = json::array();
-  RunSummary run;
-  run.out_dir = options.out_dir;
-  // Written first, so an older run's `completed` never outlives this run.
+  // Written first, so an older state's `completed` never outlives this run.
   WithMeta(meta, [&] {
-    // A new run of this directory: no result file of an older run survives,
-    // nor (without --resume) any of this process's units.
-    // (A fresh whole run also drops the old config.yaml; shards and resumes
-    // rewrite the same one.)
-    RemoveStaleResults(dir, /*with_config=*/!sharded && !options.resume);
-    if (sharded) {
-      std::error_code ec;
-      fs::remove(dir / "meta.json", ec);
-    }
-    RemoveTemporaries(dir, std::set<int>(mine.begin(), mine.end()), sharded, shard_name + ".json");
-    if (!options.resume) {
-      std::error_code ec;
-      if (!sharded) {
-        fs::remove_all(dir / "units", ec);
-      } else {
-        for (int u : mine) fs::remove(UnitPath(dir, u), ec);
+    if (prepared.action == DirAction::kContinue) {
+      // The directory holds this config's run (PrepareOutputDir): a resume
+      // drops its result files, which the units rewrite, and a resumed
+      // shard the merged meta.json they came with. Another shard of a shared
+      // directory adds its units and removes nothing.
+      if (options.resume) {
+        RemoveStaleResults(dir);
+        if (sharded) {
+          std::error_code ec;
+          fs::remove(dir / "meta.json", ec);
+        }
       }
+      RemoveTemporaries(dir, std::set<int>(mine.begin(), mine.end()), sharded,
+                        shard_name + ".json");
     }
-    WriteFileAtomic(dir / "config.yaml", ResolvedYaml(config));
+    WriteFileAtomic(dir / "config.yaml", yaml);
 
     std::vector<int> todo;
     for (int u : mine) {
@@ -335,9 +365,17 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
     // merge` does, so every way of running gives the same bytes.
     std::vector<TrialResult> units;
     for (int u = 0; u < n_units; ++u) {
-      std::optional<TrialResult> r = ReadUnit(dir, u, hash);
-      TADELL_CHECK_MSG(r.has_value(),
-                       "unit " + std::to_string(u) + " vanished from " + dir.string());
+      std::string mismatch;
+      std::optional<TrialResult> r = ReadUnit(dir, u, hash, &mismatch);
+      // The directory's lock keeps other tadell processes out, so only
+      // something else can have removed or changed the unit.
+      if (!r)
+        throw std::runtime_error(
+            "unit " + std::to_string(u) + " of " + options.out_dir +
+            " could not be read back after it was written (" +
+            (mismatch.empty() ? UnitPath(dir, u).string() + " is missing" : mismatch) +
+            "): was the directory changed meanwhile? --resume " + options.out_dir +
+            " recomputes it");
       units.push_back(std::move(*r));
     }
     run.summary = WriteResults(dir, effective, units, meta, &run.files);
@@ -348,8 +386,8 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   return run;
 }
 
-void MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
-               const RunOptions& options) {
+RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
+                     const RunOptions& options) {
   if (dirs.empty()) throw InputError("merge: name at least one run directory");
   auto load = [](const fs::path& d) {
     const fs::path file = d / "config.yaml";
@@ -360,10 +398,39 @@ void MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
   };
   const ExperimentConfig config = load(dirs[0]);
   const std::string hash = ConfigHash(config);
-  for (std::size_t i = 1; i < dirs.size(); ++i)
-    if (ConfigHash(load(dirs[i])) != hash)
-      throw InputError(dirs[i] + "/config.yaml differs from " + dirs[0] +
-                       "/config.yaml: units of different configs cannot be merged");
+  const std::string yaml = ResolvedYaml(config);
+  for (std::size_t i = 1; i < dirs.size(); ++i) {
+    const ExperimentConfig other = load(dirs[i]);
+    if (ConfigHash(other) == hash) continue;
+    std::string keys;
+    for (const std::string& k : DifferingKeys(ResolvedYaml(other), yaml, dirs[i], dirs[0]))
+      keys += (keys.empty() ? "" : ", ") + k;
+    throw InputError(
+        dirs[i] + "/config.yaml differs from " + dirs[0] + "/config.yaml (" +
+        (keys.empty() ? "hash " + ConfigHash(other) + " vs " + hash : "keys that differ: " + keys) +
+        "): units of different configs cannot be merged");
+  }
+  CheckRunName(config.name);
+  const fs::path out = out_dir.empty() ? fs::path(dirs[0]) : fs::path(out_dir);
+  OutputDirRequest request;
+  request.kind = OutputDirRequest::Kind::kMerge;
+  request.force = options.force;
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    request.merge_reads_dir = request.merge_reads_dir || fs::equivalent(d, out, ec);
+  }
+  // First, so a merge of shards that still run says so rather than that
+  // their units are missing; it changes nothing in `out` yet.
+  PreparedDir prepared = PrepareOutputDir(out, yaml, hash, request);
+  RunSummary run;
+  run.out_dir = out.string();
+  run.moved_aside = prepared.moved_aside;
+  if (prepared.action == DirAction::kComplete) {
+    run.status = "completed";
+    run.unchanged = true;
+    run.completed_at = prepared.end_time;
+    return run;
+  }
   const int n_units = CountUnits(config);
   std::vector<TrialResult> units;
   std::vector<std::string> missing, notes;
@@ -392,21 +459,44 @@ void MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
                       "); run them with `tadell run CONFIG --resume DIR`"
                       " or the missing --shard";
     for (const auto& n : notes) msg += "\n  " + n;
+    // Nothing was written: leave no trace, not even a new empty `out`.
+    if (prepared.created) {
+      prepared = PreparedDir();
+      std::error_code ec;
+      fs::remove(out, ec);
+    }
     throw InputError(msg);
   }
-  const fs::path out = out_dir.empty() ? fs::path(dirs[0]) : fs::path(out_dir);
-  fs::create_directories(out);
   Meta meta;
   meta.path = out / "meta.json";
   meta.j = NewMeta(config, options);
   meta.j["merged_from"] = dirs;
   meta.j["unit_sources"] = sources;
   WithMeta(meta, [&] {
-    RemoveTemporaries(out, {}, /*sharded=*/false, "");
-    WriteFileAtomic(out / "config.yaml", ResolvedYaml(config));
-    std::vector<std::string> written;
-    WriteResults(out, EffectiveConfig(config), units, meta, &written);
+    if (prepared.action == DirAction::kContinue) {
+      RemoveStaleResults(out);
+      RemoveTemporaries(out, {}, /*sharded=*/false, "");
+    }
+    WriteFileAtomic(out / "config.yaml", yaml);
+    run.summary = WriteResults(out, EffectiveConfig(config), units, meta, &run.files);
   });
+  run.status = meta.j.value("status", "");
+  run.wall_seconds = meta.j.value("wall_seconds", 0.0);
+  return run;
+}
+
+std::string ErrorText(const std::exception& e) {
+  if (dynamic_cast<const CheckError*>(&e) == nullptr) return e.what();
+  // CheckFailed's "<file>:<line>: check failed: <what>".
+  const std::string what = e.what();
+  const std::string marker = ": check failed: ";
+  const std::size_t at = what.find(marker);
+  if (at == std::string::npos) return "internal error: " + what + " (please report)";
+  std::string where = what.substr(0, at);
+  const std::size_t slash = where.find_last_of('/');
+  if (slash != std::string::npos) where = where.substr(slash + 1);
+  return "internal error: " + what.substr(at + marker.size()) + " (please report; at " + where +
+         ")";
 }
 
 }  // namespace tadell

@@ -1,8 +1,11 @@
 // `tadell run` and `tadell merge`: the whole experiment of a config, as a
 // set of units (one per trial, experiment/units.h) that any number of
 // processes can share, merged into the result files (docs/results.md).
+// What the output directory may hold beforehand, and its lock, are
+// experiment/run_dir.h.
 #pragma once
 
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -13,7 +16,7 @@
 namespace tadell {
 
 struct RunOptions {
-  std::string out_dir;       // results directory (created)
+  std::string out_dir;       // results directory (created; run_dir.h says what it may hold)
   int threads = 1;           // worker threads; results do not depend on it
   std::string command_line;  // recorded in meta.json
   bool progress = true;      // progress display / log lines on stderr
@@ -22,8 +25,12 @@ struct RunOptions {
   int shard_index = 0;
   int shard_count = 1;
   // --resume: keep the units of `out_dir` that are complete and belong to
-  // this config; compute only the others.
+  // this config; compute only the others. `out_dir` must hold a run of this
+  // config.
   bool resume = false;
+  // --force: move whatever `out_dir` holds aside to `out_dir`.old-<UTC time>
+  // (rename, never delete) and start afresh.
+  bool force = false;
 };
 
 // What a run returns (Ceres' Summary): how it ended, where its files are,
@@ -31,6 +38,11 @@ struct RunOptions {
 struct RunSummary {
   std::string status;  // completed (a failed or interrupted run throws)
   std::string out_dir;
+  // out_dir already held this config's completed run (finished at
+  // `completed_at`): nothing was run or written, `summary` is its summary.json.
+  bool unchanged = false;
+  std::string completed_at;
+  std::string moved_aside;  // where --force moved the old contents of out_dir, or ""
   double wall_seconds = 0;
   nlohmann::json timings = nlohmann::json::object();  // seconds per stage, summed over units
   std::vector<int> units_computed, units_reused;
@@ -45,14 +57,23 @@ int CountUnits(const ExperimentConfig& config);
 // out_dir/units/ as soon as it is done. A whole run (no shard) then merges
 // them into the result files; meta.json says `running` while it works, then
 // `completed`, `interrupted` (SIGINT/SIGTERM; Interrupted is rethrown) or
-// `failed` with the error (rethrown). A shard records its state in
-// out_dir/shards/<I>-of-<N>.json instead.
+// `failed` with the error (rethrown; written in place if the disk is too
+// full for a temporary file). A shard records its state in
+// out_dir/shards/<I>-of-<N>.json instead. Throws InputError, before changing
+// anything, when out_dir holds something the rules of run_dir.h refuse.
 RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& options);
 
 // Merges the units found in `dirs` (each a run directory holding the same
 // config.yaml) into the result files of `out_dir` (default: dirs[0]); throws
 // InputError naming what is missing or inconsistent, before writing anything.
-void MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
-               const RunOptions& options);
+// `options.force` moves what out_dir holds aside first (not when out_dir is
+// one of `dirs`).
+RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
+                     const RunOptions& options);
+
+// The one line a user sees for an error: its message, except that a failed
+// internal check (TADELL_CHECK, core/check.h) reads "internal error: <what>
+// (please report; at file.cc:line)", without the build's source path.
+std::string ErrorText(const std::exception& e);
 
 }  // namespace tadell

@@ -235,11 +235,19 @@ TEST_F(CliTest, SavedConfigReproducesTheRun) {
   EXPECT_TRUE(SameResults(SmokeDir(1), again));
 }
 
-TEST_F(CliTest, RerunIntoTheSameDirectoryReplacesTheResults) {
+// A rerun of another config into a finished run's directory is refused and
+// changes nothing; --force moves the old run aside and then replaces it
+// (tests/experiment/run_dir_e2e_test.cc has the other directory rules).
+TEST_F(CliTest, RerunOfAnotherConfigIsRefusedUnlessForced) {
   ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
   const fs::path out = *scratch_ / "out";
   ASSERT_EQ(Tadell({"run", kSmoke, "--out", out.string(), "trials=1"}, scratch_->path()).status, 0);
-  const Result r = Tadell({"run", kSmoke, "--out", out.string()}, scratch_->path());
+  const std::string old_curves = ReadFile(out / "curves.csv");
+  const Result refused = Tadell({"run", kSmoke, "--out", out.string()}, scratch_->path());
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_TRUE(Contains(refused.err, "trials ("));
+  EXPECT_EQ(ReadFile(out / "curves.csv"), old_curves);
+  const Result r = Tadell({"run", kSmoke, "--out", out.string(), "--force"}, scratch_->path());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(ReadFile(out / "curves.csv"), ReadFile(SmokeDir(1) / "curves.csv"));
   EXPECT_EQ(json::parse(ReadFile(out / "meta.json"))["status"], "completed");
@@ -350,22 +358,23 @@ TEST_F(CliTest, UnwritableOutputDirectoryFails) {
   // ignores permissions, so a read-only directory would not do).
   const std::string file = Write(*scratch_ / "plain_file", "x");
   const Result r = Tadell({"run", kSmoke, "--out", file + "/out"}, scratch_->path());
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(Contains(r.err, "tadell: failed"));
   EXPECT_EQ(ReadFile(file), "x");
 }
 
 TEST_F(CliTest, FailedRunLeavesFailedMetaAndNoSummary) {
-  // An older, completed run in the directory, except that curves.csv is a
-  // non-empty directory the new run can neither remove nor rename over.
+  // A completed run, resumed, except that curves.csv is a non-empty
+  // directory the resume can neither remove nor rename over.
   const fs::path out = *scratch_ / "out";
   ASSERT_EQ(Tadell({"run", kSmoke, "--out", out.string()}, scratch_->path()).status, 0);
   ASSERT_EQ(json::parse(ReadFile(out / "meta.json"))["status"], "completed");
+  const std::string unit0 = ReadFile(out / "units" / "trial0.json");
   fs::remove(out / "curves.csv");
   fs::create_directories(out / "curves.csv");
   Write(out / "curves.csv" / "keep", "x");
 
-  const Result r = Tadell({"run", kSmoke, "--out", out.string()}, scratch_->path());
+  const Result r = Tadell({"run", kSmoke, "--resume", out.string()}, scratch_->path());
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_TRUE(Contains(r.err, "curves.csv"));
   const json meta = json::parse(ReadFile(out / "meta.json"));
@@ -373,10 +382,12 @@ TEST_F(CliTest, FailedRunLeavesFailedMetaAndNoSummary) {
   ASSERT_TRUE(meta["error"].is_string()) << meta.dump(2);
   EXPECT_TRUE(Contains(meta["error"].get<std::string>(), "curves.csv"));
   EXPECT_FALSE(meta["end_time"].is_null());
-  // The older run's results are gone rather than passed off as this run's.
+  // The older result files are gone rather than passed off as this run's;
+  // the complete units stay, and what tadell did not write is kept.
   EXPECT_FALSE(fs::exists(out / "summary.json"));
-  for (const char* f : {"config.yaml", "tasks.csv", "sessions.csv"})
-    EXPECT_FALSE(fs::exists(out / f)) << f;
+  for (const char* f : {"tasks.csv", "sessions.csv"}) EXPECT_FALSE(fs::exists(out / f)) << f;
+  EXPECT_EQ(ReadFile(out / "units" / "trial0.json"), unit0);
+  EXPECT_EQ(ReadFile(out / "curves.csv" / "keep"), "x");
 }
 
 }  // namespace

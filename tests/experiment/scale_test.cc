@@ -125,16 +125,19 @@ TEST_F(ScaleTest, ResumeReusesCompleteUnitsAndRecomputesTheRest) {
   EXPECT_TRUE(SameResults(plain, run));
 }
 
-TEST_F(ScaleTest, ResumeRecomputesUnitsOfAnotherConfig) {
-  const fs::path run = *dir_ / "run", fresh = *dir_ / "fresh";
+// A resume with another config (a forgotten override) is refused, naming
+// the key, and leaves the run as it was (issue 14; it used to recompute and
+// overwrite every unit).
+TEST_F(ScaleTest, ResumeWithAnotherConfigIsRefused) {
+  const fs::path run = *dir_ / "run";
   ASSERT_EQ(Tadell(RunArgs(run), dir_->path()).status, 0);
+  const std::string meta = ReadFile(run / "meta.json"), unit = ReadFile(run / "units/trial0.json");
   const std::vector<std::string> seed8 = {"trials=3", "seed=8"};
   const Result r = Tadell(RunArgs({}, {"--resume", run.string()}, seed8), dir_->path());
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(Contains(r.err, "belongs to another config"));
-  EXPECT_EQ(Meta(run / "meta.json")["units_reused"], json::array());
-  ASSERT_EQ(Tadell(RunArgs(fresh, {}, seed8), dir_->path()).status, 0);
-  EXPECT_TRUE(SameResults(fresh, run));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "seed (" + run.string() + ": 7, this run: 8)"));
+  EXPECT_EQ(ReadFile(run / "meta.json"), meta);
+  EXPECT_EQ(ReadFile(run / "units/trial0.json"), unit);
 }
 
 TEST_F(ScaleTest, BadShardIsAnInputError) {
