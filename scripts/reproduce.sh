@@ -7,7 +7,11 @@
 #   scripts/reproduce.sh [--out DIR] [--threads N] [--only "sm cartpole ..."]
 #
 # Results go to DIR/<domain>/ and DIR/runtime/ (default results/paper/),
-# figures to DIR/plots/. Each run is resumable: if one is interrupted, rerun
+# figures to DIR/plots/. Without --resume, a DIR/<domain>/ that holds a
+# tadell run (its meta.json) is removed first (rm -rf): this script
+# regenerates those directories by name, and `tadell run` itself never
+# replaces a run. A DIR/<domain>/ that holds anything else stops the script
+# (tadell refuses it). Each run is resumable: if one is interrupted, rerun
 # this script with --resume to keep the units already finished. Large CSVs
 # are then gzip-compressed (curves, studies and policies .csv.gz), which the
 # Python scripts (plot.py, claims.py, check_summary.py) read as they are; the
@@ -25,7 +29,7 @@ while [ $# -gt 0 ]; do
     --threads) THREADS=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
     --resume) RESUME=1; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "reproduce.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -59,6 +63,9 @@ for d in $ONLY; do
   if [ "$RESUME" = 1 ] && [ -d "$dir/units" ]; then
     build/tadell run "configs/$d.yaml" --resume "$dir" --threads "$threads"
   else
+    # Only a directory tadell wrote (see the header); anything else is left
+    # for tadell to refuse.
+    if [ -f "$dir/meta.json" ]; then rm -rf "$dir"; fi
     build/tadell run "configs/$d.yaml" --out "$dir" --threads "$threads"
   fi
   echo "reproduce.sh: $d took $(( $(date +%s) - t0 )) s"
