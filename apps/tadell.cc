@@ -110,8 +110,8 @@ int main(int argc, char** argv) {
   std::string threads_arg = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
   bool force = false;
   const std::string force_help =
-      "if DIR holds anything else (another config's run, other files), move it aside to "
-      "DIR.old-<UTC time> first (rename; nothing is deleted)";
+      "move whatever the output directory holds aside to <dir>.old-<UTC time> first (a "
+      "rename; nothing is deleted) and start afresh";
 
   auto* run = app.add_subcommand("run", "run every method and experiment of a config");
   run->add_option("config", config_file,
@@ -151,8 +151,8 @@ int main(int argc, char** argv) {
   tune->add_option("--threads", threads_arg, "worker threads (results do not depend on it)")
       ->type_name("N");
   tune->add_flag("--force", force,
-                 "move a grid point's directory aside (DIR.old-<UTC time>) when it holds "
-                 "another config's run");
+                 "move each grid point's directory (points/<label>/) aside to <dir>.old-<UTC "
+                 "time> first and compute it afresh");
 
   auto* validate = app.add_subcommand("validate", "check a config and print it resolved");
   validate->add_option("config", config_file, "experiment YAML file")->required();
