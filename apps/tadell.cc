@@ -19,6 +19,9 @@
 #include "experiment/experiment.h"
 #include "experiment/run_dir.h"
 #include "experiment/runner.h"
+#include "experiment/predict.h"
+#include "experiment/report.h"
+#include "experiment/selection.h"
 #include "experiment/simulate.h"
 #include "experiment/tune.h"
 #include "learners/learner.h"
@@ -177,6 +180,25 @@ int main(int argc, char** argv) {
   simulate->add_option("--action-cost", sim.action_cost, "c_u of the reward (default 0.1)");
   simulate->add_option("--fail-reward", sim.fail_reward, "r_fail (default -10)");
 
+  tadell::PredictRequest pred;
+  auto* predict = app.add_subcommand(
+      "predict", "zero-shot policy of a saved TaDeLL/TaDeMTL model for a new task, as JSON");
+  predict->add_option("--model", pred.model, "RUN/models/<method>_trial<r>.json")->required();
+  predict->add_option("--task", pred.task, "task parameters, name=value,... (all of them)")
+      ->required();
+  predict->add_flag("--simulate", pred.simulate, "also roll the policy out (its average reward)");
+  predict->add_option("--x0", pred.x0, "start state for --simulate (default: the box's centre)");
+  predict->add_option("--steps", pred.steps, "steps for --simulate (default: the run's horizon)");
+  predict->add_option("--sigma", pred.sigma, "policy noise for --simulate (default 0)");
+  predict->add_option("--seed", pred.seed, "seed of --simulate's noise");
+
+  std::vector<std::string> report_dirs;
+  std::string report_format = "text";
+  auto* report =
+      app.add_subcommand("report", "tables of finished runs' summary.json, side by side");
+  report->add_option("dirs", report_dirs, "run directories (each with summary.json)")->required();
+  report->add_option("--format", report_format, "text, markdown or json (default text)");
+
   // No arguments: the help, as an error (a script that forgot its command
   // must not pass).
   if (argc < 2) {
@@ -267,6 +289,7 @@ int main(int argc, char** argv) {
       }
       options.threads = threads;
       options.command_line = command_line;
+      for (const auto& w : tadell::NothingToComputeWarnings(config)) spdlog::warn("{}", w);
       tadell::InstallInterruptHandlers();
       const tadell::RunSummary summary = tadell::RunExperiment(config, options);
       const std::string finished =
@@ -285,6 +308,9 @@ int main(int argc, char** argv) {
         spdlog::info("shard done: {} (merge with `tadell merge`)", options.out_dir);
       else
         spdlog::info("done: {}", options.out_dir);
+      // The finished run's tables (`tadell report DIR` prints them again).
+      if (options.shard_count == 1)
+        std::cout << tadell::Report({options.out_dir}, tadell::ReportFormat::kText);
       return 0;
     }
     if (*merge) {
@@ -355,6 +381,14 @@ int main(int argc, char** argv) {
       std::printf("experiments (in the order a trial runs them):\n");
       for (const auto* e : tadell::ExperimentsInRunOrder())
         std::printf("  %-16s %s\n", e->name.c_str(), e->summary.c_str());
+      return 0;
+    }
+    if (*predict) {
+      std::cout << tadell::Predict(pred).dump(2) << "\n";
+      return 0;
+    }
+    if (*report) {
+      std::cout << tadell::Report(report_dirs, tadell::ParseReportFormat(report_format));
       return 0;
     }
     if (*simulate) {

@@ -136,8 +136,9 @@ std::string Where(const json& c) {
 std::string Header(const ReportRun& r) {
   const json& s = r.summary;
   const std::string domain = s.contains("domain") && s["domain"].is_string() ? s["domain"].get<std::string>() : "?";
-  const std::string trials = s.contains("trials") && s["trials"].is_number() ? std::to_string(s["trials"].get<int>()) : "?";
-  return r.dir + " (domain " + domain + ", " + trials + " trials)";
+  const int n = s.contains("trials") && s["trials"].is_number() ? s["trials"].get<int>() : -1;
+  const std::string trials = n < 0 ? "? trials" : std::to_string(n) + (n == 1 ? " trial" : " trials");
+  return r.dir + " (domain " + domain + ", " + trials + ")";
 }
 
 std::string Pad(const std::string& s, std::size_t width) {

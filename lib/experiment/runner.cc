@@ -308,6 +308,19 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   meta.j["units_reused"] = json::array();
   // Written first, so an older state's `completed` never outlives this run.
   WithMeta(meta, [&] {
+    // Every unit is checked whole (ReadUnit) before anything is removed, so a
+    // resume that finds a bad unit has deleted nothing when it says so.
+    std::vector<int> todo;
+    for (int u : mine) {
+      std::string mismatch;
+      if (options.resume && ReadUnit(dir, u, hash, &mismatch)) {
+        meta.j["units_reused"].push_back(u);
+        run.units_reused.push_back(u);
+        continue;
+      }
+      if (!mismatch.empty()) spdlog::warn("recomputing unit {}: {}", u, mismatch);
+      todo.push_back(u);
+    }
     if (prepared.action == DirAction::kContinue) {
       // The directory holds this config's run (PrepareOutputDir): a resume
       // drops its result files, which the units rewrite, and a resumed
@@ -325,17 +338,6 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
     }
     WriteFileAtomic(dir / "config.yaml", yaml);
 
-    std::vector<int> todo;
-    for (int u : mine) {
-      std::string mismatch;
-      if (options.resume && ReadUnit(dir, u, hash, &mismatch)) {
-        meta.j["units_reused"].push_back(u);
-        run.units_reused.push_back(u);
-        continue;
-      }
-      if (!mismatch.empty()) spdlog::warn("recomputing unit {}: {}", u, mismatch);
-      todo.push_back(u);
-    }
     if (options.resume)
       spdlog::info("resume: {} of {} units complete, {} to run", mine.size() - todo.size(),
                    mine.size(), todo.size());
