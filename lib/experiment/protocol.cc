@@ -1,6 +1,7 @@
 #include "experiment/protocol.h"
 
 #include "core/check.h"
+#include "core/finite.h"
 #include "core/parallel.h"
 #include "pg/policy_gradient.h"
 
@@ -86,18 +87,24 @@ std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
       Presentation& out = stream[p];
       out.task = static_cast<int>(t);
       out.visit = visit++;
+      const auto session = [&] {
+        return "session " + std::to_string(p) + " (training task " + std::to_string(t) +
+               ", visit " + std::to_string(out.visit) + ")";
+      };
       // Alg. 1 line 8: the session's trajectories come from pi_alpha(t).
       for (int i = 0; i < config.session_iterations; ++i) {
         Rng rng = Rng::ForStream(
             config.seed, {StreamIndex(trial), kSessionLabel, StreamIndex(p), StreamIndex(i)});
-        const double r = pg.Iterate(alpha, rng);
+        const double r = AddingWhere([&] { return session() + ", PG iteration " + std::to_string(i); },
+                                     [&] { return pg.Iterate(alpha, rng); });
         if (i == 0) out.reward_first = r;
         out.reward_last = r;
       }
       Rng hessian_rng =
           Rng::ForStream(config.seed, {StreamIndex(trial), kHessianLabel, StreamIndex(p)});
       out.alpha = alpha;
-      out.gamma = pg.Hessian(alpha, hessian_rng);
+      out.gamma = AddingWhere([&] { return session() + ", its Gamma"; },
+                              [&] { return pg.Hessian(alpha, hessian_rng); });
       if (progress) progress(static_cast<std::uint64_t>(config.session_iterations) + 1);
     }
   });
@@ -114,15 +121,21 @@ std::vector<double> PgCurve(const ExperimentConfig& config, int trial, CurvePhas
   const std::uint64_t eval_label = learning ? kLearningEvalLabel : kWarmStartEvalLabel;
   std::vector<double> curve;
   curve.reserve(static_cast<std::size_t>(iterations) + 1);
+  const auto where = [&](int i) {
+    return std::string(learning ? "the learning curve of training task "
+                                : "the warm start of test task ") +
+           std::to_string(task_index) + ", iteration " + std::to_string(i);
+  };
   for (int i = 0;; ++i) {
     Rng eval_rng = Rng::ForStream(
         config.seed, {StreamIndex(trial), eval_label, StreamIndex(task_index), StreamIndex(i)});
-    curve.push_back(pg.Evaluate(theta, config.evaluation.episodes, eval_rng));
+    curve.push_back(AddingWhere([&] { return where(i); },
+                                [&] { return pg.Evaluate(theta, config.evaluation.episodes, eval_rng); }));
     if (progress) progress(1);
     if (i == iterations) break;
     Rng rng = Rng::ForStream(
         config.seed, {StreamIndex(trial), train_label, StreamIndex(task_index), StreamIndex(i)});
-    pg.Iterate(theta, rng);
+    AddingWhere([&] { return where(i); }, [&] { return pg.Iterate(theta, rng); });
   }
   return curve;
 }
@@ -135,7 +148,12 @@ double ProbeTask(const ExperimentConfig& config, int trial, int task_index, cons
   for (int i = 0; i < iterations; ++i) {
     Rng rng = Rng::ForStream(
         config.seed, {StreamIndex(trial), kProbeLabel, StreamIndex(task_index), StreamIndex(i)});
-    sum += pg.Iterate(theta, rng);
+    sum += AddingWhere(
+        [&] {
+          return "the transferability probe of training task " + std::to_string(task_index) +
+                 ", PG iteration " + std::to_string(i);
+        },
+        [&] { return pg.Iterate(theta, rng); });
   }
   if (progress) progress(static_cast<std::uint64_t>(iterations));
   return iterations > 0 ? sum / iterations : 0.0;

@@ -14,6 +14,13 @@
 
 namespace tadell {
 
+// The smallest pg.sigma a run accepts. The score and the Hessian Gamma scale
+// as 1/sigma^2 (SPEC section 3), so below it Gamma is more than 10^12 times
+// its data and the learners' products of Gamma overflow to inf and nan
+// (sigma = 1e-100 did, issue 14). Policies this close to deterministic have
+// nothing to learn from anyway.
+inline constexpr double kMinPgSigma = 1e-6;
+
 struct PgOptions {
   std::string learner = "enac";    // registered base learner
   double sigma = 0.5;              // policy noise standard deviation
@@ -41,6 +48,11 @@ struct PgOptions {
       config::NonNegative());
   }
 
+  // Ceres' IsValid: false, with the reason in *error naming the key, when
+  // sigma is below kMinPgSigma (the one range the YAML schema above cannot
+  // say: Positive() admits 1e-100).
+  bool IsValid(std::string* error) const;
+
   HessianOptions Hessian() const { return {hessian == "diagonal", hessian_ridge}; }
   Eigen::VectorXd ThetaInit(int d) const;  // zeros when theta_init is empty
 };
@@ -52,6 +64,13 @@ class PolicyGradient {
  public:
   PolicyGradient(const Domain& domain, const Task& task, const PgOptions& pg,
                  const RolloutOptions& rollout);
+
+  // Throws InputError when !pg.IsValid().
+  //
+  // Finite or flagged (core/finite.h): every method throws DivergenceError,
+  // saying what went non-finite, when its policy theta (given or after the
+  // step), a batch's mean reward or Gamma is not finite; nothing else about
+  // its results changes.
 
   // One iteration: N episodes at theta from `rng`, then the step.
   // Returns the batch's mean per-step reward (before the step).
