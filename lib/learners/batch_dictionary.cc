@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/finite.h"
+#include "core/format.h"
 #include "sparse/basis.h"
 
 namespace tadell {
@@ -22,6 +24,9 @@ BatchDictionary::BatchDictionary(const LearnerContext& ctx, const BatchOptions& 
 }
 
 void BatchDictionary::Observe(const Observation& obs) {
+  RequireFiniteEntries(obs.alpha, "the observed alpha");
+  RequireFiniteEntries(obs.gamma, "the observed Gamma");
+  if (use_descriptors_) RequireFiniteEntries(obs.phi, "the descriptor phi");
   // The batch learners use each task's latest session.
   tasks_[obs.task] = {obs.alpha, obs.phi, obs.gamma,
                       use_descriptors_ ? Rho(options_, obs.gamma) : 0.0};
@@ -44,10 +49,26 @@ void BatchDictionary::Finish() {
   if (tasks_.empty()) return;
   history_.clear();
   const int k = options_.k;
+  // Finite or flagged (core/finite.h), with the scale of the inputs, which
+  // says which one grew, worked out only for the message.
+  const auto require = [this](const Eigen::Ref<const Eigen::MatrixXd>& m, const std::string& what,
+                              int it) {
+    if (m.allFinite()) return;
+    double alpha = 0, gamma = 0;
+    for (const auto& [task, t] : tasks_) {
+      alpha = std::max(alpha, t.alpha.cwiseAbs().maxCoeff());
+      gamma = std::max(gamma, t.gamma.cwiseAbs().maxCoeff());
+    }
+    throw DivergenceError(what + " is non-finite in alternation " + std::to_string(it) +
+                          " (|alpha| up to " + FormatDouble(alpha) + ", |Gamma| up to " +
+                          FormatDouble(gamma) + ")");
+  };
   for (int it = 0; it < options_.max_iterations; ++it) {
     // (i) every code for the current bases.
-    for (const auto& [task, t] : tasks_)
+    for (const auto& [task, t] : tasks_) {
       codes_[task] = CodeTask(l_, d_, t.alpha, t.gamma, t.phi, t.rho, options_);
+      require(codes_[task], "the code s of training task " + std::to_string(task), it);
+    }
     // (ii) the bases in closed form for these codes (basis.h).
     std::map<int, OnlineBasis::Triple> l_triples, d_triples;
     for (const auto& [task, t] : tasks_) {
@@ -58,9 +79,13 @@ void BatchDictionary::Finish() {
       }
     }
     l_ = OnlineBasis::BatchSolve(l_triples, static_cast<int>(l_.rows()), k, options_.lambda);
-    if (use_descriptors_)
+    require(l_, "the basis L", it);
+    if (use_descriptors_) {
       d_ = OnlineBasis::BatchSolve(d_triples, static_cast<int>(d_.rows()), k, options_.lambda);
+      require(d_, "the basis D", it);
+    }
     history_.push_back(Objective());
+    require(Eigen::Matrix<double, 1, 1>::Constant(history_.back()), "the objective J", it);
     if (history_.size() >= 2) {
       const double prev = history_[history_.size() - 2];
       if ((prev - history_.back()) / std::max(std::abs(prev), 1e-300) < options_.tolerance) break;
@@ -70,7 +95,10 @@ void BatchDictionary::Finish() {
 
 Eigen::VectorXd BatchDictionary::Policy(int task) const {
   const auto it = codes_.find(task);
-  return it == codes_.end() ? theta_init_ : Eigen::VectorXd(l_ * it->second);
+  if (it == codes_.end()) return theta_init_;
+  Eigen::VectorXd theta = l_ * it->second;
+  RequireFiniteEntries(theta, "the policy L s of training task " + std::to_string(task));
+  return theta;
 }
 
 std::map<int, double> BatchDictionary::Rhos() const {

@@ -32,6 +32,8 @@ struct BatchOptions : DictionaryOptions {
   }
 };
 
+// Finite or flagged: Observe and Finish throw DivergenceError (core/finite.h)
+// when an observation, a code, a basis or the objective is non-finite.
 class BatchDictionary final : public Learner {
  public:
   BatchDictionary(const LearnerContext& ctx, const BatchOptions& options, bool use_descriptors);

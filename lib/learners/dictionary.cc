@@ -1,8 +1,43 @@
 #include "learners/dictionary.h"
 
+#include <cmath>
+
 #include "core/check.h"
+#include "core/finite.h"
+#include "core/format.h"
 
 namespace tadell {
+
+namespace {
+std::string BasisKey(const std::string& key, int k) { return key + " = " + std::to_string(k); }
+// "d = 2 of domain sm", or "d = 2" without a domain name.
+std::string PolicyDim(int d, const std::string& domain) {
+  return "d = " + std::to_string(d) + (domain.empty() ? "" : " of domain " + domain);
+}
+}  // namespace
+
+std::string BasisSizeError(const std::string& key, int k, int d, const std::string& domain) {
+  const long long limit = static_cast<long long>(kMaxBasisPerPolicyDim) * d;
+  if (k <= limit) return "";
+  return BasisKey(key, k) + " exceeds the limit " + std::to_string(kMaxBasisPerPolicyDim) +
+         " d = " + std::to_string(limit) + " for the policy dimension " + PolicyDim(d, domain) +
+         " (a basis update costs O(k^2 d^3) time and O(k^2 d^2) memory)";
+}
+
+std::string BasisSizeWarning(const std::string& key, int k, int d, const std::string& domain) {
+  if (k <= d) return "";
+  return BasisKey(key, k) + " is above the policy dimension " + PolicyDim(d, domain) +
+         ": the basis is overcomplete (allowed up to " + std::to_string(kMaxBasisPerPolicyDim) +
+         " d = " + std::to_string(static_cast<long long>(kMaxBasisPerPolicyDim) * d) + ")";
+}
+
+std::string ObservationScale(const Eigen::VectorXd& alpha, const Eigen::MatrixXd& gamma) {
+  const auto largest = [](const Eigen::Ref<const Eigen::MatrixXd>& m) {
+    return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff();
+  };
+  return " (|alpha| up to " + FormatDouble(largest(alpha)) + ", |Gamma| up to " +
+         FormatDouble(largest(gamma)) + ")";
+}
 
 Eigen::MatrixXd RandomBasis(int rows, int k, double scale, Rng& rng) {
   Eigen::MatrixXd m(rows, k);
@@ -42,9 +77,13 @@ ZeroShotPolicy ZeroShotFromBases(const Eigen::MatrixXd& l, const Eigen::MatrixXd
                                  const Eigen::VectorXd& phi, double mu0,
                                  const LassoOptions& lasso) {
   TADELL_CHECK_EQ(phi.size(), d.rows());
+  RequireFiniteEntries(phi, "the descriptor phi");
+  if (!std::isfinite(mu0)) throw DivergenceError("the zero-shot mu is " + FormatDouble(mu0));
   ZeroShotPolicy z;
   z.code = SolveLassoGram(d.transpose() * d, d.transpose() * phi, mu0, lasso).s;
+  RequireFiniteEntries(z.code, "the zero-shot code s");
   z.theta = l * z.code;
+  RequireFiniteEntries(z.theta, "the zero-shot policy L s");
   return z;
 }
 
@@ -78,24 +117,39 @@ void LifelongDictionary::RedrawZeroColumns() {
 
 void LifelongDictionary::Observe(const Observation& obs) {
   TADELL_CHECK_EQ(obs.alpha.size(), l_.rows());
+  // The observation's scale is only worked out for the message.
+  const auto require = [&obs](const Eigen::Ref<const Eigen::MatrixXd>& m, const char* what) {
+    if (!m.allFinite())
+      throw DivergenceError(std::string(what) + " is non-finite" +
+                            ObservationScale(obs.alpha, obs.gamma));
+  };
+  require(obs.alpha, "the observed alpha");
+  require(obs.gamma, "the observed Gamma");
+  if (use_descriptors_) require(obs.phi, "the descriptor phi");
   RedrawZeroColumns();
   const double rho = use_descriptors_ ? Rho(options_, obs.gamma) : 0.0;
+  require(Eigen::Matrix<double, 1, 1>::Constant(rho), "rho");
   const Eigen::VectorXd s = CodeTask(l_, d_, obs.alpha, obs.gamma, obs.phi, rho, options_);
+  require(s, "the code s");
   codes_[obs.task] = s;
   l_basis_.SetContribution(obs.task, s, obs.alpha, obs.gamma);
   l_ = l_basis_.Solve();
+  require(l_, "the basis L after the update");
   if (use_descriptors_) {
     rhos_[obs.task] = rho;
     const Eigen::Index dm = obs.phi.size();
     d_basis_->SetContribution(obs.task, s, obs.phi, rho * Eigen::MatrixXd::Identity(dm, dm));
     d_ = d_basis_->Solve();
+    require(d_, "the basis D after the update");
   }
 }
 
 Eigen::VectorXd LifelongDictionary::Policy(int task) const {
   const auto it = codes_.find(task);
   if (it == codes_.end()) return theta_init_;  // never presented
-  return l_ * it->second;
+  Eigen::VectorXd theta = l_ * it->second;
+  RequireFiniteEntries(theta, "the policy L s of training task " + std::to_string(task));
+  return theta;
 }
 
 std::optional<ZeroShotPolicy> LifelongDictionary::ZeroShot(const Eigen::VectorXd& phi) const {

@@ -14,6 +14,7 @@
 
 #include <map>
 #include <optional>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -55,6 +56,25 @@ struct DictionaryOptions {
   }
 };
 
+// The basis size limit: k <= kMaxBasisPerPolicyDim * d (d = ds * da, the
+// policy dimension). One update costs O(k^2 d^3) time and O(k^2 d^2) memory
+// (sparse/basis.h): k = 300 on sm (d = 2) took 110 s and k = 2^31 - 1 ran out
+// of memory (issue 14). k > d is allowed up to the limit (an overcomplete
+// basis, which sparse codes can use) but warned about.
+inline constexpr int kMaxBasisPerPolicyDim = 4;
+
+// "" when `key` = k is within the limit for policy dimension d, else the
+// error naming the key, e.g. "tadell.k = 300 exceeds the limit 4 d = 8 for
+// the policy dimension d = 2 of domain sm" (`domain` may be empty).
+std::string BasisSizeError(const std::string& key, int k, int d, const std::string& domain);
+// "" when k <= d, else the warning that the basis is overcomplete.
+std::string BasisSizeWarning(const std::string& key, int k, int d, const std::string& domain);
+
+// " (|alpha| up to A, |Gamma| up to G)": the scale of an observation, which
+// says which input grew (a huge learning rate shows in alpha, a tiny sigma
+// in Gamma).
+std::string ObservationScale(const Eigen::VectorXd& alpha, const Eigen::MatrixXd& gamma);
+
 // Pieces shared by the online (this file) and batch (batch_dictionary.h) learners.
 // A basis with entries N(0, scale^2).
 Eigen::MatrixXd RandomBasis(int rows, int k, double scale, Rng& rng);
@@ -71,6 +91,9 @@ double ZeroShotMu(const DictionaryOptions& options, const std::map<int, double>&
 ZeroShotPolicy ZeroShotFromBases(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
                                  const Eigen::VectorXd& phi, double mu0, const LassoOptions& lasso);
 
+// Finite or flagged: Observe throws DivergenceError (core/finite.h) when the
+// observation (alpha, Gamma, phi), the code, rho or a basis is non-finite;
+// Policy and ZeroShot when the policy is.
 class LifelongDictionary : public Learner {
  public:
   LifelongDictionary(const LearnerContext& ctx, const DictionaryOptions& options,

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "core/finite.h"
 #include "core/registry.h"
 #include "core/rng.h"
 
@@ -61,6 +62,9 @@ struct LearnedModel {
   double lambda = 0;
 };
 
+// A learner's contract includes "finite or flagged" (core/finite.h): a
+// non-finite observation, code, basis or policy makes it throw
+// DivergenceError saying what went non-finite, never returns it.
 class Learner {
  public:
   virtual ~Learner() = default;
@@ -103,6 +107,13 @@ struct MethodInfo {
 
   bool tunable() const { return static_cast<bool>(tuned_options); }
 };
+
+// Throws DivergenceError "<what> is non-finite<detail>" unless every entry
+// of m is finite.
+inline void RequireFiniteEntries(const Eigen::Ref<const Eigen::MatrixXd>& m,
+                                 const std::string& what, const std::string& detail = "") {
+  if (!m.allFinite()) throw DivergenceError(what + " is non-finite" + detail);
+}
 
 using MethodRegistry = Registry<MethodInfo>;
 const MethodRegistry& Methods();

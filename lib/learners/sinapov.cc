@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 
 #include "core/check.h"
+#include "core/finite.h"
+#include "core/format.h"
 #include "core/parallel.h"
 #include "learners/method_options.h"
 
@@ -26,6 +28,8 @@ Sinapov::Sinapov(const LearnerContext& ctx, const SinapovOptions& options)
 }
 
 void Sinapov::Observe(const Observation& obs) {
+  RequireFiniteEntries(obs.alpha, "the observed alpha");
+  RequireFiniteEntries(obs.phi, "the descriptor phi");
   alpha_[obs.task] = obs.alpha;  // the latest session's policy
   phi_[obs.task] = obs.phi;
 }
@@ -56,6 +60,18 @@ void Sinapov::Finish() {
     if (s != t)
       transfer_(s, t) = ctx_.transfer_probe(sources_[t], alpha_.at(sources_[s]), it) - scratch_[t];
   });
+  // Finite or flagged (core/finite.h); the diagonal is NaN by design (no
+  // transfer of a task to itself: null in the report, docs/results.md).
+  for (int s = 0; s < n; ++s) {
+    if (!std::isfinite(scratch_[s]))
+      throw DivergenceError("the scratch reward of training task " + std::to_string(sources_[s]) +
+                            " is " + FormatDouble(scratch_[s]));
+    for (int t = 0; t < n; ++t)
+      if (s != t && !std::isfinite(transfer_(s, t)))
+        throw DivergenceError("the transferability of training task " +
+                              std::to_string(sources_[s]) + " to " + std::to_string(sources_[t]) +
+                              " is " + FormatDouble(transfer_(s, t)));
+  }
   // The regression, first without the held-out pairs (to report R^2 on them),
   // then on every pair (used for prediction).
   const int pairs = n * (n - 1);
@@ -92,6 +108,8 @@ void Sinapov::Finish() {
     r2_heldout_ = sst > 0 ? 1.0 - sse / sst : std::numeric_limits<double>::quiet_NaN();
   }
   weights_ = FitRidge(x, y, options_.ridge);
+  RequireFiniteEntries(weights_, "the weights of the transferability regression",
+                       " (sinapov.ridge = " + FormatDouble(options_.ridge) + ")");
 }
 
 Eigen::VectorXd Sinapov::Policy(int task) const {
