@@ -33,4 +33,14 @@ Tables MergeTables(const std::vector<const Tables*>& parts) {
   return out;
 }
 
+std::pair<std::string, std::string> FirstNonFiniteCell(const Tables& tables) {
+  std::pair<std::string, std::string> bad;
+  Tables::ForEach(tables, [&bad](const auto& rows) {
+    using Row = typename std::decay_t<decltype(rows)>::value_type;
+    if (!bad.first.empty()) return;
+    if (std::string cell = FirstNonFiniteCell(rows); !cell.empty()) bad = {Row::kFile, cell};
+  });
+  return bad;
+}
+
 }  // namespace tadell

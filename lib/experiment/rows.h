@@ -18,6 +18,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -370,5 +371,45 @@ std::vector<Row> MergeRows(const std::vector<const std::vector<Row>*>& parts) {
 
 // Every table of `parts` merged with MergeRows.
 Tables MergeTables(const std::vector<const Tables*>& parts);
+
+// Finite or flagged (docs/results.md, "Finite results"): every number of
+// every table must be finite. The first non-finite cell of `rows`, as
+// "data row <i> (<its int and string columns>): <column> is nan", or "".
+template <class Row>
+std::string FirstNonFiniteCell(const std::vector<Row>& rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::string bad;
+    auto find = [&bad](const char* name, const auto& field) {
+      using T = std::decay_t<decltype(field)>;
+      if (!bad.empty()) return;
+      if constexpr (std::is_same_v<T, double>) {
+        if (!std::isfinite(field)) bad = std::string(name) + " is " + FormatDouble(field);
+      } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+        for (std::size_t j = 0; j < field.size() && bad.empty(); ++j)
+          if (!std::isfinite(field[j]))
+            bad = std::string(name) + " entry " + std::to_string(j) + " is " +
+                  FormatDouble(field[j]);
+      }
+    };
+    Row::Visit(rows[i], find);
+    if (bad.empty()) continue;
+    std::string key;
+    auto describe = [&key](const char* name, const auto& field) {
+      using T = std::decay_t<decltype(field)>;
+      if constexpr (std::is_same_v<T, int>) {
+        key += (key.empty() ? "" : ", ") + std::string(name) + " " + std::to_string(field);
+      } else if constexpr (std::is_same_v<T, std::string>) {
+        key += (key.empty() ? "" : ", ") + std::string(name) + " " + field;
+      }
+    };
+    Row::Visit(rows[i], describe);
+    return "data row " + std::to_string(i + 1) + " (" + key + "): " + bad;
+  }
+  return "";
+}
+
+// The file and the first non-finite cell of the first table with one
+// (FirstNonFiniteCell), or two empty strings.
+std::pair<std::string, std::string> FirstNonFiniteCell(const Tables& tables);
 
 }  // namespace tadell

@@ -1,10 +1,17 @@
 #include "experiment/trial.h"
 
 #include <chrono>
+#include <cmath>
 #include <map>
+#include <mutex>
+#include <set>
+
+#include <spdlog/spdlog.h>
 
 #include "control/lqr.h"
 #include "core/check.h"
+#include "core/finite.h"
+#include "core/format.h"
 #include "core/parallel.h"
 #include "experiment/experiment.h"
 #include "experiment/results.h"
@@ -19,7 +26,124 @@ bool Selected(const ExperimentConfig& config, const std::string& experiment) {
          config.experiments.end();
 }
 
+// The k of a tunable method's options (nullopt for methods without a basis).
+std::optional<int> BasisSize(const MethodInfo& info, const MethodOptions& options) {
+  if (!info.tunable()) return std::nullopt;
+  MethodOptions copy = options;  // tuned_options hands out a mutable pointer
+  return info.tuned_options(copy)->k;
+}
+
+// Each warning once per process (by `id`): a run's trials, tune's grid
+// points and the studies would otherwise repeat it.
+void WarnOnce(const std::string& id, const std::string& warning) {
+  static std::mutex mutex;
+  static std::set<std::string> warned;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (warned.insert(id).second) spdlog::warn("warning: {}", warning);
+}
+
+// Throws InputError when `method`'s k is above the limit; warns when it is
+// above d.
+void CheckBasisSize(const std::string& method, const MethodOptions& options, int d,
+                    const std::string& domain) {
+  const MethodInfo& info = Methods().Get(method);
+  const std::optional<int> k = BasisSize(info, options);
+  if (!k) return;
+  const std::string key = info.options_section + ".k";
+  if (std::string error = BasisSizeError(key, *k, d, domain); !error.empty())
+    throw InputError(error);
+  if (std::string warning = BasisSizeWarning(key, *k, d, domain); !warning.empty())
+    WarnOnce(key + "=" + std::to_string(*k) + "/" + std::to_string(d), warning);
+}
+
+// Fills in the subject (when no layer below named one), the trial and the
+// likely causes of a divergence of trial `trial`.
+void Explain(DivergenceError& e, const ExperimentConfig& config, int trial) {
+  e.SetSubject("PG");
+  e.SetTrial(trial);
+  e.SetCauses(LikelyDivergenceCauses(config, e.subject()),
+              "no setting stands out; pg.sigma, pg.learning_rate, pg.theta_init, "
+              "domain.start_noise and the method's init_scale and lambda shape the magnitudes");
+}
+
+// The JSON path ("train[2].s[0]") of the first non-finite number in j, or "".
+// A null is not a number: Sinapov's report writes its documented markers
+// (the transferability diagonal, an undefined R^2) as null itself.
+std::string NonFiniteNumberPath(const nlohmann::json& j, const std::string& path) {
+  if (j.is_number_float()) {
+    const double v = j.get<double>();
+    return std::isfinite(v) ? "" : path + " = " + FormatDouble(v);
+  }
+  if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      if (std::string bad = NonFiniteNumberPath(j[i], path + "[" + std::to_string(i) + "]");
+          !bad.empty())
+        return bad;
+  } else if (j.is_object()) {
+    for (const auto& [key, value] : j.items())
+      if (std::string bad = NonFiniteNumberPath(value, path.empty() ? key : path + "." + key);
+          !bad.empty())
+        return bad;
+  }
+  return "";
+}
+
 }  // namespace
+
+void RequireFiniteResults(const TrialResult& result) {
+  // The guard of last resort: the checks where the numbers are made should
+  // have caught it, naming the method and the step.
+  if (const auto [file, cell] = FirstNonFiniteCell(result.tables); !file.empty())
+    throw std::move(DivergenceError(cell).SetSubject(file));
+  for (const auto& [file, model] : result.models)
+    if (std::string bad = NonFiniteNumberPath(model, ""); !bad.empty())
+      throw std::move(DivergenceError(bad).SetSubject("models/" + file));
+}
+
+void CheckBasisSizes(const ExperimentConfig& config) {
+  const DomainSpec& spec = GetDomain(config.domain.name).spec();
+  for (const std::string& method : config.methods)
+    CheckBasisSize(method, config.method_options, spec.policy_dim(), spec.name);
+}
+
+std::vector<std::string> LikelyDivergenceCauses(const ExperimentConfig& config,
+                                                const std::string& subject) {
+  // Far outside the scale of every shipped config (docs/results.md, "Finite
+  // results"); only for the message, never a limit.
+  constexpr double kLarge = 1e3;
+  std::vector<std::string> causes;
+  const auto add = [&causes](const std::string& key, double value) {
+    causes.push_back(key + "=" + FormatDouble(value));
+  };
+  const auto largest = [](const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v) m = std::max(m, std::abs(x));
+    return m;
+  };
+  if (config.pg.sigma < 1 / kLarge || config.pg.sigma > kLarge) add("pg.sigma", config.pg.sigma);
+  if (config.pg.learning_rate > kLarge) add("pg.learning_rate", config.pg.learning_rate);
+  if (largest(config.pg.theta_init) > kLarge)
+    causes.push_back("pg.theta_init (an entry of " + FormatDouble(largest(config.pg.theta_init)) +
+                     ")");
+  if (config.domain.start_noise > kLarge) add("domain.start_noise", config.domain.start_noise);
+  double box = 0;
+  for (const auto& row : config.domain.start_box) box = std::max(box, largest(row));
+  if (box > kLarge) causes.push_back("domain.start_box (a bound of " + FormatDouble(box) + ")");
+  if (config.domain.action_cost > kLarge * kLarge)
+    add("domain.action_cost", config.domain.action_cost);
+  if (std::abs(config.domain.fail_reward) > kLarge * kLarge)
+    add("domain.fail_reward", config.domain.fail_reward);
+  if (Methods().Contains(subject)) {
+    const MethodInfo& info = Methods().Get(subject);
+    if (info.tunable()) {
+      MethodOptions copy = config.method_options;
+      const DictionaryOptions& o = *info.tuned_options(copy);
+      if (o.init_scale > kLarge) add(info.options_section + ".init_scale", o.init_scale);
+      if (o.lambda < 1e-9) add(info.options_section + ".lambda", o.lambda);
+    }
+  }
+  return causes;
+}
 
 std::vector<std::unique_ptr<Learner>> MakeLearners(const std::vector<std::string>& methods,
                                                    const LearnerSetup& setup,
@@ -37,11 +161,26 @@ std::vector<std::unique_ptr<Learner>> MakeLearners(const std::vector<std::string
     ctx.seed = setup.seed(method);
     ctx.threads = setup.threads;
     if (info.probes_tasks) ctx.transfer_probe = setup.transfer_probe;
-    std::unique_ptr<Learner> learner = info.make(ctx, options);
-    for (const Presentation& p : stream)
-      if (p.task < setup.train_tasks) learner->Observe({p.task, p.alpha, p.gamma, phi[p.task]});
-    learner->Finish();
-    learners.push_back(std::move(learner));
+    CheckBasisSize(method, options, setup.policy_dim, setup.domain);
+    try {
+      std::unique_ptr<Learner> learner = info.make(ctx, options);
+      for (std::size_t i = 0; i < stream.size(); ++i) {
+        const Presentation& p = stream[i];
+        if (p.task >= setup.train_tasks) continue;
+        AddingWhere(
+            [&] {
+              return "presentation " + std::to_string(i) + " (training task " +
+                     std::to_string(p.task) + ", visit " + std::to_string(p.visit) + ")";
+            },
+            [&] { learner->Observe({p.task, p.alpha, p.gamma, phi[p.task]}); });
+      }
+      AddingWhere([] { return std::string("its fit after the stream"); },
+                  [&] { learner->Finish(); });
+      learners.push_back(std::move(learner));
+    } catch (DivergenceError& e) {
+      e.SetSubject(method);
+      throw;
+    }
   }
   return learners;
 }
@@ -105,8 +244,13 @@ void AppendCurves(TrialContext& ctx, CurvePhase phase, const std::vector<std::st
   ParallelFor(values.size(), ctx.threads, [&](std::size_t item) {
     const std::size_t c = item / n;
     const int t = static_cast<int>(item % n);
-    values[item] =
-        PgCurve(ctx.config, ctx.trial, phase, t, tasks[t], start(c, t), iterations, ctx.tick);
+    try {
+      values[item] =
+          PgCurve(ctx.config, ctx.trial, phase, t, tasks[t], start(c, t), iterations, ctx.tick);
+    } catch (DivergenceError& e) {
+      e.SetSubject("PG from the " + methods[c] + " policy");
+      throw;
+    }
   });
   for (std::size_t c = 0; c < methods.size(); ++c)
     for (std::size_t t = 0; t < n; ++t) {
@@ -129,8 +273,10 @@ std::uint64_t TrialWork(const ExperimentConfig& config, int trial) {
   return total;
 }
 
-TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const Tick& tick,
-                     Progress& progress) {
+namespace {
+
+TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, const Tick& tick,
+                         Progress& progress) {
   using Clock = std::chrono::steady_clock;
   auto seconds_since = [](Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
@@ -168,6 +314,7 @@ TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const T
   setup.train_tasks = config.tasks.train;
   setup.theta_init = ctx.theta_init;
   setup.threads = threads;
+  setup.domain = config.domain.name;
   setup.seed = [&config, r](const std::string& method) {
     return LearnerSeed(config.seed, r, method);
   };
@@ -196,8 +343,15 @@ TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const T
   // theta_init.
   ctx.zero_shot.resize(config.methods.size());
   for (std::size_t m : ctx.warm_methods)
-    for (const Eigen::VectorXd& phi : ctx.test_phi) {
-      std::optional<ZeroShotPolicy> z = ctx.learners[m]->ZeroShot(phi);
+    for (std::size_t t = 0; t < ctx.test_phi.size(); ++t) {
+      std::optional<ZeroShotPolicy> z;
+      try {
+        z = ctx.learners[m]->ZeroShot(ctx.test_phi[t]);
+      } catch (DivergenceError& e) {
+        e.AddWhere("the zero-shot policy of test task " + std::to_string(t));
+        e.SetSubject(config.methods[m]);
+        throw;
+      }
       ctx.zero_shot[m].push_back(z ? *z : ZeroShotPolicy{Eigen::VectorXd(), ctx.theta_init});
     }
 
@@ -231,6 +385,22 @@ TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const T
     }
   }
   return out;
+}
+
+}  // namespace
+
+TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const Tick& tick,
+                     Progress& progress) {
+  if (std::string error; !config.pg.IsValid(&error)) throw InputError(error);
+  CheckBasisSizes(config);
+  try {
+    TrialResult out = ComputeTrial(config, r, threads, tick, progress);
+    RequireFiniteResults(out);
+    return out;
+  } catch (DivergenceError& e) {
+    Explain(e, config, r);
+    throw;
+  }
 }
 
 }  // namespace tadell

@@ -42,6 +42,7 @@ struct LearnerSetup {
   int train_tasks = 0;     // the learners see the presentations of tasks 0..train_tasks-1
   Eigen::VectorXd theta_init;
   int threads = 1;
+  std::string domain;  // the domain's name, for messages ("" = not named)
   // The stream root of a method's learner (e.g. LearnerSeed of the trial).
   std::function<std::uint64_t(const std::string& method)> seed;
   // For methods that probe tasks (MethodInfo::probes_tasks); others get none.
@@ -52,7 +53,9 @@ struct LearnerSetup {
 // stream order, every presentation of `stream` whose task is below
 // setup.train_tasks (with descriptor phi[task]), then Finish()ed. The one
 // way learners are made: by a trial, by the appendix studies and by the
-// runtime study.
+// runtime study. Throws InputError when a method's basis size k exceeds
+// kMaxBasisPerPolicyDim * d (learners/dictionary.h); a DivergenceError of a
+// learner leaves it naming the method and the presentation.
 std::vector<std::unique_ptr<Learner>> MakeLearners(const std::vector<std::string>& methods,
                                                    const LearnerSetup& setup,
                                                    const MethodOptions& options,
@@ -122,8 +125,31 @@ struct TrialResult {
 
 // Trial `trial` of `config` (the EffectiveConfig): every method and selected
 // experiment. `progress` gets the stage names.
+//
+// Finite or flagged (docs/results.md, "Finite results"): before any work it
+// checks pg.sigma (PgOptions::IsValid) and every method's k (CheckBasisSizes);
+// a DivergenceError from anywhere in the trial leaves it naming the trial and
+// the settings that likely caused it (LikelyDivergenceCauses); and no row and
+// no saved model it returns holds a non-finite number (RequireFiniteResults),
+// apart from the documented null markers of Sinapov's report.
 TrialResult RunTrial(const ExperimentConfig& config, int trial, int threads, const Tick& tick,
                      Progress& progress);
+
+// Throws InputError when the k of a method of config.methods is above
+// kMaxBasisPerPolicyDim * d; warns (once per process and key) when it is
+// above d. (MakeLearners checks every learner it builds, those of the studies
+// and the runtime study too.)
+void CheckBasisSizes(const ExperimentConfig& config);
+
+// The settings of `config` outside their usual scale that make a divergence
+// of `subject` (PG or a method) likely, as "key=value" (e.g.
+// "pg.learning_rate=1e+100"); empty when none stands out.
+std::vector<std::string> LikelyDivergenceCauses(const ExperimentConfig& config,
+                                                const std::string& subject);
+
+// Throws DivergenceError naming the file, row and column of the first
+// non-finite number of `result`'s tables or saved models.
+void RequireFiniteResults(const TrialResult& result);
 
 // The PG iterations RunTrial does for `trial` (its progress total).
 std::uint64_t TrialWork(const ExperimentConfig& config, int trial);

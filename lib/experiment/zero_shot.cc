@@ -1,5 +1,6 @@
 #include "experiment/zero_shot.h"
 
+#include "core/finite.h"
 #include "core/parallel.h"
 #include "experiment/trial.h"
 
@@ -22,7 +23,12 @@ void RegisterZeroShot(ExperimentRegistry& registry) {
       const Eigen::VectorXd& theta = w < ctx.warm_methods.size()
                                          ? ctx.zero_shot[ctx.warm_methods[w]][t].theta
                                          : ctx.lqr_test[t];
-      reward[item] = ZeroShotReward(ctx.config, ctx.trial, t, ctx.tasks.test[t], theta);
+      try {
+        reward[item] = ZeroShotReward(ctx.config, ctx.trial, t, ctx.tasks.test[t], theta);
+      } catch (DivergenceError& e) {
+        e.SetSubject("the " + methods[w] + " zero-shot policy");
+        throw;
+      }
     });
     for (std::size_t w = 0; w < methods.size(); ++w)
       for (std::size_t t = 0; t < n; ++t) {
