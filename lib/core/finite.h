@@ -68,8 +68,8 @@ class DivergenceError : public InputError {
     std::string causes;
     for (std::size_t i = 0; i < causes_.size(); ++i)
       causes += (i == 0 ? "" : i + 1 == causes_.size() ? " and " : ", ") + causes_[i];
-    std::string m = causes.empty() ? subject + " diverged" : causes + " likely made " + subject +
-                                                                 " diverge";
+    std::string m =
+        causes.empty() ? subject + " diverged" : causes + " likely made " + subject + " diverge";
     if (trial_ >= 0) m += " on trial " + std::to_string(trial_);
     for (std::size_t i = 0; i < where_.size(); ++i) m += (i == 0 ? " in " : ", ") + where_[i];
     m += ": " + what_;

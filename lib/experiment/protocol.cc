@@ -95,8 +95,9 @@ std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
       for (int i = 0; i < config.session_iterations; ++i) {
         Rng rng = Rng::ForStream(
             config.seed, {StreamIndex(trial), kSessionLabel, StreamIndex(p), StreamIndex(i)});
-        const double r = AddingWhere([&] { return session() + ", PG iteration " + std::to_string(i); },
-                                     [&] { return pg.Iterate(alpha, rng); });
+        const double r =
+            AddingWhere([&] { return session() + ", PG iteration " + std::to_string(i); },
+                        [&] { return pg.Iterate(alpha, rng); });
         if (i == 0) out.reward_first = r;
         out.reward_last = r;
       }
@@ -129,8 +130,9 @@ std::vector<double> PgCurve(const ExperimentConfig& config, int trial, CurvePhas
   for (int i = 0;; ++i) {
     Rng eval_rng = Rng::ForStream(
         config.seed, {StreamIndex(trial), eval_label, StreamIndex(task_index), StreamIndex(i)});
-    curve.push_back(AddingWhere([&] { return where(i); },
-                                [&] { return pg.Evaluate(theta, config.evaluation.episodes, eval_rng); }));
+    curve.push_back(
+        AddingWhere([&] { return where(i); },
+                    [&] { return pg.Evaluate(theta, config.evaluation.episodes, eval_rng); }));
     if (progress) progress(1);
     if (i == iterations) break;
     Rng rng = Rng::ForStream(

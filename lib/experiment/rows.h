@@ -387,8 +387,8 @@ std::string FirstNonFiniteCell(const std::vector<Row>& rows) {
       } else if constexpr (std::is_same_v<T, std::vector<double>>) {
         for (std::size_t j = 0; j < field.size() && bad.empty(); ++j)
           if (!std::isfinite(field[j]))
-            bad = std::string(name) + " entry " + std::to_string(j) + " is " +
-                  FormatDouble(field[j]);
+            bad =
+                std::string(name) + " entry " + std::to_string(j) + " is " + FormatDouble(field[j]);
       }
     };
     Row::Visit(rows[i], find);

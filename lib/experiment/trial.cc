@@ -172,7 +172,9 @@ std::vector<std::unique_ptr<Learner>> MakeLearners(const std::vector<std::string
               return "presentation " + std::to_string(i) + " (training task " +
                      std::to_string(p.task) + ", visit " + std::to_string(p.visit) + ")";
             },
-            [&] { learner->Observe({p.task, p.alpha, p.gamma, phi[p.task]}); });
+            [&] {
+              learner->Observe({p.task, p.alpha, p.gamma, phi[p.task]});
+            });
       }
       AddingWhere([] { return std::string("its fit after the stream"); },
                   [&] { learner->Finish(); });

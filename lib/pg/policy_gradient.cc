@@ -64,9 +64,9 @@ double PolicyGradient::Iterate(Eigen::VectorXd& theta, Rng& rng) const {
   }
   if (step.allFinite()) theta += pg_.learning_rate * step;  // a degenerate batch takes no step
   if (!theta.allFinite())
-    throw DivergenceError("theta is non-finite after the step (eta = " +
-                          FormatDouble(pg_.learning_rate) + " times a step of norm " +
-                          FormatDouble(step.norm()) + ")");
+    throw DivergenceError(
+        "theta is non-finite after the step (eta = " + FormatDouble(pg_.learning_rate) +
+        " times a step of norm " + FormatDouble(step.norm()) + ")");
   const double reward = batch.MeanAverageReward();
   RequireFiniteReward(reward);
   return reward;
@@ -84,7 +84,8 @@ Eigen::MatrixXd PolicyGradient::Hessian(const Eigen::VectorXd& theta, Rng& rng) 
   RequireFinitePolicy(theta, "where Gamma is estimated");
   RolloutBatch batch;
   domain_.Rollouts(task_, theta, rollout_, pg_.trajectories, rng, &batch);
-  Eigen::MatrixXd gamma = HessianGamma(batch, pg_.sigma, domain_.spec().action_dim(), pg_.Hessian());
+  Eigen::MatrixXd gamma =
+      HessianGamma(batch, pg_.sigma, domain_.spec().action_dim(), pg_.Hessian());
   if (!gamma.allFinite())
     throw DivergenceError("the Hessian Gamma is non-finite (its data is scaled by 1/sigma^2 = " +
                           FormatDouble(1.0 / (pg_.sigma * pg_.sigma)) + ")");
