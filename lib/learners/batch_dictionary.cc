@@ -56,8 +56,8 @@ void BatchDictionary::Finish() {
     if (m.allFinite()) return;
     double alpha = 0, gamma = 0;
     for (const auto& [task, t] : tasks_) {
-      alpha = std::max(alpha, t.alpha.cwiseAbs().maxCoeff());
-      gamma = std::max(gamma, t.gamma.cwiseAbs().maxCoeff());
+      alpha = std::max(alpha, LargestMagnitude(t.alpha));
+      gamma = std::max(gamma, LargestMagnitude(t.gamma));
     }
     throw DivergenceError(what + " is non-finite in alternation " + std::to_string(it) +
                           " (|alpha| up to " + FormatDouble(alpha) + ", |Gamma| up to " +
@@ -66,7 +66,12 @@ void BatchDictionary::Finish() {
   for (int it = 0; it < options_.max_iterations; ++it) {
     // (i) every code for the current bases.
     for (const auto& [task, t] : tasks_) {
-      codes_[task] = CodeTask(l_, d_, t.alpha, t.gamma, t.phi, t.rho, options_);
+      codes_[task] = AddingWhere(
+          [&] {
+            return "alternation " + std::to_string(it) + " (the code of training task " +
+                   std::to_string(task) + ")";
+          },
+          [&] { return CodeTask(l_, d_, t.alpha, t.gamma, t.phi, t.rho, options_); });
       require(codes_[task], "the code s of training task " + std::to_string(task), it);
     }
     // (ii) the bases in closed form for these codes (basis.h).

@@ -31,12 +31,19 @@ std::string BasisSizeWarning(const std::string& key, int k, int d, const std::st
          " d = " + std::to_string(static_cast<long long>(kMaxBasisPerPolicyDim) * d) + ")";
 }
 
+double LargestMagnitude(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  double largest = 0;
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      if (std::isnan(m(i, j))) return m(i, j);
+      largest = std::max(largest, std::abs(m(i, j)));
+    }
+  return largest;
+}
+
 std::string ObservationScale(const Eigen::VectorXd& alpha, const Eigen::MatrixXd& gamma) {
-  const auto largest = [](const Eigen::Ref<const Eigen::MatrixXd>& m) {
-    return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff();
-  };
-  return " (|alpha| up to " + FormatDouble(largest(alpha)) + ", |Gamma| up to " +
-         FormatDouble(largest(gamma)) + ")";
+  return " (|alpha| up to " + FormatDouble(LargestMagnitude(alpha)) + ", |Gamma| up to " +
+         FormatDouble(LargestMagnitude(gamma)) + ")";
 }
 
 Eigen::MatrixXd RandomBasis(int rows, int k, double scale, Rng& rng) {
@@ -58,6 +65,12 @@ Eigen::VectorXd CodeTask(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
     gram.noalias() += rho * (d.transpose() * d);
     c.noalias() += rho * (d.transpose() * phi);
   }
+  // Coordinate descent would turn a nan of c into a zero code (its soft
+  // threshold of nan is 0): a silent wrong answer, so refuse it here.
+  if (!gram.allFinite() || !c.allFinite())
+    throw DivergenceError(std::string(gram.allFinite() ? "the linear term L' Gamma alpha"
+                                                       : "the Gram matrix L' Gamma L") +
+                          " of the code's LASSO is non-finite" + ObservationScale(alpha, gamma));
   return SolveLassoGram(gram, c, options.mu, options.lasso).s;
 }
 

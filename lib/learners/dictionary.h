@@ -70,6 +70,8 @@ std::string BasisSizeError(const std::string& key, int k, int d, const std::stri
 // "" when k <= d, else the warning that the basis is overcomplete.
 std::string BasisSizeWarning(const std::string& key, int k, int d, const std::string& domain);
 
+// max |m_ij| (0 for an empty m), NaN when an entry is NaN.
+double LargestMagnitude(const Eigen::Ref<const Eigen::MatrixXd>& m);
 // " (|alpha| up to A, |Gamma| up to G)": the scale of an observation, which
 // says which input grew (a huge learning rate shows in alpha, a tiny sigma
 // in Gamma).

@@ -62,10 +62,11 @@ void Sinapov::Finish() {
   });
   // Finite or flagged (core/finite.h); the diagonal is NaN by design (no
   // transfer of a task to itself: null in the report, docs/results.md).
+  for (int t = 0; t < n; ++t)
+    if (!std::isfinite(scratch_[t]))
+      throw DivergenceError("the scratch reward of training task " + std::to_string(sources_[t]) +
+                            " is " + FormatDouble(scratch_[t]));
   for (int s = 0; s < n; ++s) {
-    if (!std::isfinite(scratch_[s]))
-      throw DivergenceError("the scratch reward of training task " + std::to_string(sources_[s]) +
-                            " is " + FormatDouble(scratch_[s]));
     for (int t = 0; t < n; ++t)
       if (s != t && !std::isfinite(transfer_(s, t)))
         throw DivergenceError("the transferability of training task " +
