@@ -1,7 +1,10 @@
 #include "experiment/simulate.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "core/check.h"
@@ -21,12 +24,33 @@ std::string Trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-bool ToDouble(const std::string& s, double* out) {
+enum class Field { kFinite, kNonFinite, kNotANumber };
+
+// A whole field as a number: from_chars reads nan and inf too, which are
+// numbers but not finite ones (the message says which).
+Field ReadField(const std::string& s, double* out) {
   const std::string t = Trim(s);
-  if (t.empty()) return false;
+  if (t.empty()) return Field::kNotANumber;
   const char* begin = t.data() + (t[0] == '+' ? 1 : 0);
   auto [end, ec] = std::from_chars(begin, t.data() + t.size(), *out);
-  return ec == std::errc() && end == t.data() + t.size() && std::isfinite(*out);
+  // Out of range (1e999) reads as no number; call it what it is.
+  if (ec == std::errc::result_out_of_range && end == t.data() + t.size()) return Field::kNonFinite;
+  if (ec != std::errc() || end != t.data() + t.size()) return Field::kNotANumber;
+  return std::isfinite(*out) ? Field::kFinite : Field::kNonFinite;
+}
+
+// One number of option `what`, finite, or InputError naming it.
+double FiniteNumber(const std::string& field, const std::string& what) {
+  double v = 0;
+  switch (ReadField(field, &v)) {
+    case Field::kFinite:
+      return v;
+    case Field::kNonFinite:
+      throw InputError(what + ": '" + Trim(field) + "' is not finite");
+    case Field::kNotANumber:
+      break;
+  }
+  throw InputError(what + ": '" + field + "' is not a number");
 }
 
 std::vector<std::string> SplitFields(const std::string& text, char sep) {
@@ -38,41 +62,78 @@ std::vector<std::string> SplitFields(const std::string& text, char sep) {
   return parts;
 }
 
-Eigen::MatrixXd ReadActions(const std::string& file, int action_dim) {
+std::string Joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ",") + n;
+  return s;
+}
+
+// The actions file: rows of da numbers (comma and/or whitespace separated),
+// blank lines and # comments skipped, and one header line (no field a
+// number) allowed before the first row. Every error names file:line.
+Eigen::MatrixXd ReadActions(const std::string& file, int action_dim,
+                            const std::vector<std::string>& action_names) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError("--actions " + file + ": is a directory, not a file of actions");
   const std::string content = ReadFile(file);
   std::vector<std::vector<double>> rows;
   std::istringstream in(content);
   std::string line;
   int line_no = 0;
+  bool may_be_header = true;
   while (std::getline(in, line)) {
     ++line_no;
+    const std::string where = file + ":" + std::to_string(line_no) + ": ";
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const auto c = static_cast<unsigned char>(line[i]);
+      if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
+        char hex[8];
+        std::snprintf(hex, sizeof(hex), "0x%02x", c);
+        throw InputError(where + "binary data (byte " + hex + " at column " +
+                         std::to_string(i + 1) + "); expected text rows of " +
+                         std::to_string(action_dim) + " number(s)");
+      }
+    }
     const std::string t = Trim(line);
     if (t.empty() || t[0] == '#') continue;
     std::string normalized = t;
     for (char& c : normalized)
       if (c == ' ' || c == '\t') c = ',';
+    std::vector<std::string> fields;
+    for (const auto& field : SplitFields(normalized, ','))
+      if (!Trim(field).empty()) fields.push_back(Trim(field));
     std::vector<double> row;
-    bool numeric = true;
-    for (const auto& field : SplitFields(normalized, ',')) {
-      if (Trim(field).empty()) continue;
+    std::vector<Field> kinds;
+    for (const auto& field : fields) {
       double v = 0;
-      if (!ToDouble(field, &v)) {
-        numeric = false;
-        break;
-      }
+      kinds.push_back(ReadField(field, &v));
       row.push_back(v);
     }
-    if (!numeric) {
-      if (rows.empty()) continue;  // a header line
-      throw InputError(file + ":" + std::to_string(line_no) + ": not a row of numbers: '" + t +
-                       "'");
+    const bool header =
+        std::none_of(kinds.begin(), kinds.end(), [](Field k) { return k != Field::kNotANumber; });
+    if (may_be_header && header) {  // e.g. "F" or "u_roll,u_pitch,u_yaw"
+      may_be_header = false;
+      continue;
+    }
+    may_be_header = false;
+    for (std::size_t j = 0; j < fields.size(); ++j) {
+      if (kinds[j] == Field::kNotANumber)
+        throw InputError(where + "value " + std::to_string(j + 1) + " '" + fields[j] +
+                         "' is not a number (only the first line may be a header)");
+      if (kinds[j] == Field::kNonFinite)
+        throw InputError(where + "value " + std::to_string(j + 1) + " '" + fields[j] +
+                         "' is not finite");
     }
     if (static_cast<int>(row.size()) != action_dim)
-      throw InputError(file + ":" + std::to_string(line_no) + ": expected " +
-                       std::to_string(action_dim) + " action value(s), got " +
-                       std::to_string(row.size()));
+      throw InputError(where + "expected " + std::to_string(action_dim) + " action value(s) (" +
+                       Joined(action_names) + "), got " + std::to_string(row.size()));
     rows.push_back(row);
   }
+  if (rows.empty())
+    throw InputError("--actions " + file + ": no action rows (expected one row of " +
+                     std::to_string(action_dim) + " number(s) (" + Joined(action_names) +
+                     ") per step)");
   Eigen::MatrixXd actions(static_cast<Eigen::Index>(rows.size()), action_dim);
   for (std::size_t i = 0; i < rows.size(); ++i)
     for (int j = 0; j < action_dim; ++j) actions(static_cast<Eigen::Index>(i), j) = rows[i][j];
@@ -83,6 +144,13 @@ Eigen::VectorXd ToVector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+// A scalar option: finite and, with `non_negative`, >= 0.
+void RequireOption(const std::string& option, double v, bool non_negative) {
+  if (!std::isfinite(v) || (non_negative && v < 0))
+    throw InputError(option + " must be a finite number" + (non_negative ? " >= 0" : "") +
+                     ", got " + FormatDouble(v));
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, double>> ParseNamedNumbers(const std::string& text,
@@ -91,22 +159,17 @@ std::vector<std::pair<std::string, double>> ParseNamedNumbers(const std::string&
   if (Trim(text).empty()) return out;
   for (const auto& part : SplitFields(text, ',')) {
     const auto eq = part.find('=');
-    double v = 0;
-    if (eq == std::string::npos || Trim(part.substr(0, eq)).empty() ||
-        !ToDouble(part.substr(eq + 1), &v))
+    if (eq == std::string::npos || Trim(part.substr(0, eq)).empty())
       throw InputError(what + ": '" + part + "' is not name=number");
-    out.emplace_back(Trim(part.substr(0, eq)), v);
+    const std::string name = Trim(part.substr(0, eq));
+    out.emplace_back(name, FiniteNumber(part.substr(eq + 1), what + " " + name));
   }
   return out;
 }
 
 std::vector<double> ParseNumbers(const std::string& text, const std::string& what) {
   std::vector<double> out;
-  for (const auto& part : SplitFields(text, ',')) {
-    double v = 0;
-    if (!ToDouble(part, &v)) throw InputError(what + ": '" + part + "' is not a number");
-    out.push_back(v);
-  }
+  for (const auto& part : SplitFields(text, ',')) out.push_back(FiniteNumber(part, what));
   return out;
 }
 
@@ -115,23 +178,31 @@ std::string SimulateCsv(const SimulateRequest& req) {
   const DomainSpec& spec = domain.spec();
   Task task;
   task.params = ParamsFromNamed(spec, ParseNamedNumbers(req.task, "--task"));
+  // The ranges tasks are drawn from (DomainSpec::params): outside them the
+  // dynamics may not be defined (sm's m = 0 divides by zero).
+  for (std::size_t i = 0; i < spec.params.size(); ++i) {
+    const ParamRange& p = spec.params[i];
+    if (!(task.params[i] >= p.lo && task.params[i] <= p.hi))
+      throw InputError("--task: " + p.name + " = " + FormatDouble(task.params[i]) +
+                       " is outside the range [" + FormatDouble(p.lo) + ", " + FormatDouble(p.hi) +
+                       "] of domain '" + spec.name + "' (" + p.doc + ")");
+  }
   const std::vector<double> x0 = ParseNumbers(req.x0, "--x0");
   if (static_cast<int>(x0.size()) != spec.state_dim())
     throw InputError("--x0 has " + std::to_string(x0.size()) + " values; domain '" + spec.name +
-                     "' has state (" +
-                     [&] {
-                       std::string s;
-                       for (const auto& n : spec.state_names) s += (s.empty() ? "" : ",") + n;
-                       return s;
-                     }() +
-                     ")");
+                     "' has state (" + Joined(spec.state_names) + ")");
   task.x0 = ToVector(x0);
   if (domain.Failed(task.x0))
     throw InputError("--x0 is outside the bounds of domain '" + spec.name + "' (" + spec.failure +
                      ")");
   if (req.theta.empty() == req.actions_file.empty())
     throw InputError("give exactly one of --theta and --actions");
-  if (req.sigma < 0) throw InputError("--sigma must be >= 0");
+  RequireOption("--sigma", req.sigma, /*non_negative=*/true);
+  RequireOption("--action-cost", req.action_cost, /*non_negative=*/true);
+  RequireOption("--fail-reward", req.fail_reward, /*non_negative=*/false);
+  if (req.steps && (*req.steps < 1 || *req.steps > kMaxSimulateSteps))
+    throw InputError("--steps must be a whole number in [1, " + std::to_string(kMaxSimulateSteps) +
+                     "], got " + std::to_string(*req.steps));
   RewardOptions reward{req.action_cost, req.fail_reward};
 
   Trajectory traj;
@@ -141,17 +212,17 @@ std::string SimulateCsv(const SimulateRequest& req) {
       throw InputError("--theta has " + std::to_string(theta.size()) + " values; domain '" +
                        spec.name + "' needs d = ds * da = " + std::to_string(spec.policy_dim()) +
                        " (action-major: theta[j*ds+i] = Theta(j,i))");
-    const int steps = req.steps < 0 ? 100 : req.steps;
+    const int steps = req.steps.value_or(100);
     Rng rng = Rng::ForStream(req.seed, {StreamLabel("simulate")});
     traj = domain.SimulatePolicy(task, task.x0, ToVector(theta), req.sigma, steps, reward, rng);
   } else {
     if (req.sigma != 0) throw InputError("--sigma applies to --theta policies, not to --actions");
-    Eigen::MatrixXd actions = ReadActions(req.actions_file, spec.action_dim());
-    if (req.steps >= 0) {
-      if (req.steps > actions.rows())
-        throw InputError("--steps " + std::to_string(req.steps) + " but " + req.actions_file +
+    Eigen::MatrixXd actions = ReadActions(req.actions_file, spec.action_dim(), spec.action_names);
+    if (req.steps) {
+      if (*req.steps > actions.rows())
+        throw InputError("--steps " + std::to_string(*req.steps) + " but " + req.actions_file +
                          " has only " + std::to_string(actions.rows()) + " action rows");
-      actions.conservativeResize(req.steps, Eigen::NoChange);
+      actions.conservativeResize(*req.steps, Eigen::NoChange);
     }
     traj = domain.SimulateActions(task, task.x0, actions, reward);
   }
