@@ -24,30 +24,31 @@ std::string Trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-enum class Field { kFinite, kNonFinite, kNotANumber };
+enum class NumberText { kFinite, kNonFinite, kNotANumber };
 
 // A whole field as a number: from_chars reads nan and inf too, which are
 // numbers but not finite ones (the message says which).
-Field ReadField(const std::string& s, double* out) {
+NumberText ReadNumberText(const std::string& s, double* out) {
   const std::string t = Trim(s);
-  if (t.empty()) return Field::kNotANumber;
+  if (t.empty()) return NumberText::kNotANumber;
   const char* begin = t.data() + (t[0] == '+' ? 1 : 0);
   auto [end, ec] = std::from_chars(begin, t.data() + t.size(), *out);
   // Out of range (1e999) reads as no number; call it what it is.
-  if (ec == std::errc::result_out_of_range && end == t.data() + t.size()) return Field::kNonFinite;
-  if (ec != std::errc() || end != t.data() + t.size()) return Field::kNotANumber;
-  return std::isfinite(*out) ? Field::kFinite : Field::kNonFinite;
+  if (ec == std::errc::result_out_of_range && end == t.data() + t.size())
+    return NumberText::kNonFinite;
+  if (ec != std::errc() || end != t.data() + t.size()) return NumberText::kNotANumber;
+  return std::isfinite(*out) ? NumberText::kFinite : NumberText::kNonFinite;
 }
 
 // One number of option `what`, finite, or InputError naming it.
-double FiniteNumber(const std::string& field, const std::string& what) {
+double FiniteNumberOf(const std::string& field, const std::string& what) {
   double v = 0;
-  switch (ReadField(field, &v)) {
-    case Field::kFinite:
+  switch (ReadNumberText(field, &v)) {
+    case NumberText::kFinite:
       return v;
-    case Field::kNonFinite:
+    case NumberText::kNonFinite:
       throw InputError(what + ": '" + Trim(field) + "' is not finite");
-    case Field::kNotANumber:
+    case NumberText::kNotANumber:
       break;
   }
   throw InputError(what + ": '" + field + "' is not a number");
@@ -62,7 +63,7 @@ std::vector<std::string> SplitFields(const std::string& text, char sep) {
   return parts;
 }
 
-std::string Joined(const std::vector<std::string>& names) {
+std::string CommaJoined(const std::vector<std::string>& names) {
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : ",") + n;
   return s;
@@ -104,35 +105,35 @@ Eigen::MatrixXd ReadActions(const std::string& file, int action_dim,
     for (const auto& field : SplitFields(normalized, ','))
       if (!Trim(field).empty()) fields.push_back(Trim(field));
     std::vector<double> row;
-    std::vector<Field> kinds;
+    std::vector<NumberText> kinds;
     for (const auto& field : fields) {
       double v = 0;
-      kinds.push_back(ReadField(field, &v));
+      kinds.push_back(ReadNumberText(field, &v));
       row.push_back(v);
     }
-    const bool header =
-        std::none_of(kinds.begin(), kinds.end(), [](Field k) { return k != Field::kNotANumber; });
+    const bool header = std::none_of(kinds.begin(), kinds.end(),
+                                     [](NumberText k) { return k != NumberText::kNotANumber; });
     if (may_be_header && header) {  // e.g. "F" or "u_roll,u_pitch,u_yaw"
       may_be_header = false;
       continue;
     }
     may_be_header = false;
     for (std::size_t j = 0; j < fields.size(); ++j) {
-      if (kinds[j] == Field::kNotANumber)
+      if (kinds[j] == NumberText::kNotANumber)
         throw InputError(where + "value " + std::to_string(j + 1) + " '" + fields[j] +
                          "' is not a number (only the first line may be a header)");
-      if (kinds[j] == Field::kNonFinite)
+      if (kinds[j] == NumberText::kNonFinite)
         throw InputError(where + "value " + std::to_string(j + 1) + " '" + fields[j] +
                          "' is not finite");
     }
     if (static_cast<int>(row.size()) != action_dim)
       throw InputError(where + "expected " + std::to_string(action_dim) + " action value(s) (" +
-                       Joined(action_names) + "), got " + std::to_string(row.size()));
+                       CommaJoined(action_names) + "), got " + std::to_string(row.size()));
     rows.push_back(row);
   }
   if (rows.empty())
     throw InputError("--actions " + file + ": no action rows (expected one row of " +
-                     std::to_string(action_dim) + " number(s) (" + Joined(action_names) +
+                     std::to_string(action_dim) + " number(s) (" + CommaJoined(action_names) +
                      ") per step)");
   Eigen::MatrixXd actions(static_cast<Eigen::Index>(rows.size()), action_dim);
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -145,7 +146,7 @@ Eigen::VectorXd ToVector(const std::vector<double>& v) {
 }
 
 // A scalar option: finite and, with `non_negative`, >= 0.
-void RequireOption(const std::string& option, double v, bool non_negative) {
+void RequireFiniteOption(const std::string& option, double v, bool non_negative) {
   if (!std::isfinite(v) || (non_negative && v < 0))
     throw InputError(option + " must be a finite number" + (non_negative ? " >= 0" : "") +
                      ", got " + FormatDouble(v));
@@ -162,14 +163,14 @@ std::vector<std::pair<std::string, double>> ParseNamedNumbers(const std::string&
     if (eq == std::string::npos || Trim(part.substr(0, eq)).empty())
       throw InputError(what + ": '" + part + "' is not name=number");
     const std::string name = Trim(part.substr(0, eq));
-    out.emplace_back(name, FiniteNumber(part.substr(eq + 1), what + " " + name));
+    out.emplace_back(name, FiniteNumberOf(part.substr(eq + 1), what + " " + name));
   }
   return out;
 }
 
 std::vector<double> ParseNumbers(const std::string& text, const std::string& what) {
   std::vector<double> out;
-  for (const auto& part : SplitFields(text, ',')) out.push_back(FiniteNumber(part, what));
+  for (const auto& part : SplitFields(text, ',')) out.push_back(FiniteNumberOf(part, what));
   return out;
 }
 
@@ -190,16 +191,16 @@ std::string SimulateCsv(const SimulateRequest& req) {
   const std::vector<double> x0 = ParseNumbers(req.x0, "--x0");
   if (static_cast<int>(x0.size()) != spec.state_dim())
     throw InputError("--x0 has " + std::to_string(x0.size()) + " values; domain '" + spec.name +
-                     "' has state (" + Joined(spec.state_names) + ")");
+                     "' has state (" + CommaJoined(spec.state_names) + ")");
   task.x0 = ToVector(x0);
   if (domain.Failed(task.x0))
     throw InputError("--x0 is outside the bounds of domain '" + spec.name + "' (" + spec.failure +
                      ")");
   if (req.theta.empty() == req.actions_file.empty())
     throw InputError("give exactly one of --theta and --actions");
-  RequireOption("--sigma", req.sigma, /*non_negative=*/true);
-  RequireOption("--action-cost", req.action_cost, /*non_negative=*/true);
-  RequireOption("--fail-reward", req.fail_reward, /*non_negative=*/false);
+  RequireFiniteOption("--sigma", req.sigma, /*non_negative=*/true);
+  RequireFiniteOption("--action-cost", req.action_cost, /*non_negative=*/true);
+  RequireFiniteOption("--fail-reward", req.fail_reward, /*non_negative=*/false);
   if (req.steps && (*req.steps < 1 || *req.steps > kMaxSimulateSteps))
     throw InputError("--steps must be a whole number in [1, " + std::to_string(kMaxSimulateSteps) +
                      "], got " + std::to_string(*req.steps));

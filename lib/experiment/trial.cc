@@ -27,7 +27,7 @@ bool Selected(const ExperimentConfig& config, const std::string& experiment) {
 }
 
 // The k of a tunable method's options (nullopt for methods without a basis).
-std::optional<int> BasisSize(const MethodInfo& info, const MethodOptions& options) {
+std::optional<int> MethodBasisSize(const MethodInfo& info, const MethodOptions& options) {
   if (!info.tunable()) return std::nullopt;
   MethodOptions copy = options;  // tuned_options hands out a mutable pointer
   return info.tuned_options(copy)->k;
@@ -35,7 +35,7 @@ std::optional<int> BasisSize(const MethodInfo& info, const MethodOptions& option
 
 // Each warning once per process (by `id`): a run's trials, tune's grid
 // points and the studies would otherwise repeat it.
-void WarnOnce(const std::string& id, const std::string& warning) {
+void WarnOncePerProcess(const std::string& id, const std::string& warning) {
   static std::mutex mutex;
   static std::set<std::string> warned;
   std::lock_guard<std::mutex> lock(mutex);
@@ -47,18 +47,18 @@ void WarnOnce(const std::string& id, const std::string& warning) {
 void CheckBasisSize(const std::string& method, const MethodOptions& options, int d,
                     const std::string& domain) {
   const MethodInfo& info = Methods().Get(method);
-  const std::optional<int> k = BasisSize(info, options);
+  const std::optional<int> k = MethodBasisSize(info, options);
   if (!k) return;
   const std::string key = info.options_section + ".k";
   if (std::string error = BasisSizeError(key, *k, d, domain); !error.empty())
     throw InputError(error);
   if (std::string warning = BasisSizeWarning(key, *k, d, domain); !warning.empty())
-    WarnOnce(key + "=" + std::to_string(*k) + "/" + std::to_string(d), warning);
+    WarnOncePerProcess(key + "=" + std::to_string(*k) + "/" + std::to_string(d), warning);
 }
 
 // Fills in the subject (when no layer below named one), the trial and the
 // likely causes of a divergence of trial `trial`.
-void Explain(DivergenceError& e, const ExperimentConfig& config, int trial) {
+void ExplainDivergence(DivergenceError& e, const ExperimentConfig& config, int trial) {
   e.SetSubject("PG");
   e.SetTrial(trial);
   e.SetCauses(LikelyDivergenceCauses(config, e.subject()),
@@ -400,7 +400,7 @@ TrialResult RunTrial(const ExperimentConfig& config, int r, int threads, const T
     RequireFiniteResults(out);
     return out;
   } catch (DivergenceError& e) {
-    Explain(e, config, r);
+    ExplainDivergence(e, config, r);
     throw;
   }
 }

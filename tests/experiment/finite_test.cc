@@ -36,16 +36,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kSmokeConfig = std::string(TADELL_SOURCE_DIR) + "/configs/smoke.yaml";
+const std::string kFiniteSmokeConfig = std::string(TADELL_SOURCE_DIR) + "/configs/smoke.yaml";
 
-::testing::AssertionResult Has(const std::string& text, const std::string& part) {
+::testing::AssertionResult FiniteHas(const std::string& text, const std::string& part) {
   if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "'" << part << "' not in: " << text;
 }
 
 // The message of the InputError `f` throws ("" and a failure if none).
 template <class F>
-std::string InputErrorOf(F&& f) {
+std::string FiniteInputErrorOf(F&& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -55,9 +55,9 @@ std::string InputErrorOf(F&& f) {
   return "";
 }
 
-class ScratchDir {
+class FiniteScratchDir {
  public:
-  explicit ScratchDir(const std::string& label) {
+  explicit FiniteScratchDir(const std::string& label) {
     static std::atomic<int> counter{0};
     path_ =
         fs::temp_directory_path() / ("tadell_finite_" + label + "_" + std::to_string(::getpid()) +
@@ -65,12 +65,12 @@ class ScratchDir {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
-  ~ScratchDir() {
+  ~FiniteScratchDir() {
     std::error_code ec;
     fs::remove_all(path_, ec);
   }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
+  FiniteScratchDir(const FiniteScratchDir&) = delete;
+  FiniteScratchDir& operator=(const FiniteScratchDir&) = delete;
   const fs::path& path() const { return path_; }
 
  private:
@@ -107,13 +107,13 @@ struct RunOutcome {
 };
 
 RunOutcome RunSmoke(const std::vector<std::string>& overrides, const std::string& label) {
-  ScratchDir dir(label);
+  FiniteScratchDir dir(label);
   RunOptions options;
   options.out_dir = (dir.path() / "run").string();
   options.progress = false;
   RunOutcome out;
   try {
-    RunExperiment(LoadExperimentConfig(kSmokeConfig, overrides), options);
+    RunExperiment(LoadExperimentConfig(kFiniteSmokeConfig, overrides), options);
   } catch (const InputError& e) {
     out.error = e.what();
   }
@@ -131,15 +131,15 @@ TEST(FiniteRun, AHugeLearningRateFailsNamingItTheMethodAndTrialAndLeavesNoNan) {
   // the models.
   const RunOutcome r = RunSmoke({"pg.learning_rate=1e100"}, "eta");
   EXPECT_EQ(r.status, "failed");
-  EXPECT_TRUE(Has(r.error, "pg.learning_rate=1e+100 likely made "));
-  EXPECT_TRUE(Has(r.error, " diverge on trial "));
-  EXPECT_TRUE(Has(r.error, "is non-finite"));
-  EXPECT_TRUE(Has(r.error, "training task "));
+  EXPECT_TRUE(FiniteHas(r.error, "pg.learning_rate=1e+100 likely made "));
+  EXPECT_TRUE(FiniteHas(r.error, " diverge on trial "));
+  EXPECT_TRUE(FiniteHas(r.error, "is non-finite"));
+  EXPECT_TRUE(FiniteHas(r.error, "training task "));
   // It names the method whose learner overflowed (the first in the
   // config's order that does).
   bool names_method = false;
   for (const char* m : {"pg_ella", "tadell", "go_mtl", "tademtl", "sinapov"})
-    names_method = names_method || Has(r.error, std::string("made ") + m + " diverge");
+    names_method = names_method || FiniteHas(r.error, std::string("made ") + m + " diverge");
   EXPECT_TRUE(names_method) << r.error;
   EXPECT_TRUE(r.non_finite.empty()) << r.non_finite.front();
 }
@@ -148,27 +148,27 @@ TEST(FiniteRun, ALearningRateThatOverflowsThetaFailsInTheSessionNamingTheIterati
   const RunOutcome r = RunSmoke({"pg.learning_rate=1e308", "methods=[pg]"}, "eta308");
   EXPECT_EQ(r.status, "failed");
   EXPECT_TRUE(
-      Has(r.error, "pg.learning_rate=1e+308 likely made PG diverge on trial 0 in session "));
-  EXPECT_TRUE(Has(r.error, ", PG iteration "));
-  EXPECT_TRUE(Has(r.error, "theta is non-finite after the step"));
+      FiniteHas(r.error, "pg.learning_rate=1e+308 likely made PG diverge on trial 0 in session "));
+  EXPECT_TRUE(FiniteHas(r.error, ", PG iteration "));
+  EXPECT_TRUE(FiniteHas(r.error, "theta is non-finite after the step"));
   EXPECT_TRUE(r.non_finite.empty()) << r.non_finite.front();
 }
 
 TEST(FiniteRun, HugeStartNoiseAndThetaInitNameTheirKeys) {
   const RunOutcome noise = RunSmoke({"domain.start_noise=1e200"}, "noise");
   EXPECT_EQ(noise.status, "failed");
-  EXPECT_TRUE(Has(noise.error, "domain.start_noise=1e+200 likely made "));
+  EXPECT_TRUE(FiniteHas(noise.error, "domain.start_noise=1e+200 likely made "));
   EXPECT_TRUE(noise.non_finite.empty()) << noise.non_finite.front();
   const RunOutcome init = RunSmoke({"pg.theta_init=[1e200,1e200]"}, "init");
   EXPECT_EQ(init.status, "failed");
-  EXPECT_TRUE(Has(init.error, "pg.theta_init (an entry of 1e+200) likely made "));
+  EXPECT_TRUE(FiniteHas(init.error, "pg.theta_init (an entry of 1e+200) likely made "));
   EXPECT_TRUE(init.non_finite.empty()) << init.non_finite.front();
 }
 
 TEST(FiniteRun, ATinySigmaIsRefusedBeforeAnyWork) {
   const RunOutcome r = RunSmoke({"pg.sigma=1e-100"}, "sigma");
   EXPECT_EQ(r.status, "failed");
-  EXPECT_TRUE(Has(r.error, "'pg.sigma' must be >= 1e-06, got 1e-100"));
+  EXPECT_TRUE(FiniteHas(r.error, "'pg.sigma' must be >= 1e-06, got 1e-100"));
   EXPECT_TRUE(r.non_finite.empty()) << r.non_finite.front();
 }
 
@@ -176,9 +176,10 @@ TEST(FiniteRun, ABasisAboveFourTimesThePolicyDimensionIsAnInputErrorNamingTheKey
   for (const char* k : {"300", "2147483647"}) {
     const RunOutcome r = RunSmoke({std::string("tadell.k=") + k}, "k");
     EXPECT_EQ(r.status, "failed");
-    EXPECT_TRUE(Has(r.error, std::string("tadell.k = ") + k +
-                                 " exceeds the limit 4 d = 8 for the policy dimension d = 2 of "
-                                 "domain sm"));
+    EXPECT_TRUE(
+        FiniteHas(r.error, std::string("tadell.k = ") + k +
+                               " exceeds the limit 4 d = 8 for the policy dimension d = 2 of "
+                               "domain sm"));
   }
 }
 
@@ -192,12 +193,12 @@ TEST(Finite, PgSigmaHasADocumentedMinimum) {
   EXPECT_TRUE(pg.IsValid(&error));
   pg.sigma = 0.99 * kMinPgSigma;
   EXPECT_FALSE(pg.IsValid(&error));
-  EXPECT_TRUE(Has(error, "'pg.sigma' must be >= 1e-06"));
+  EXPECT_TRUE(FiniteHas(error, "'pg.sigma' must be >= 1e-06"));
   const Domain& sm = GetDomain("sm");
   Rng rng(1);
   const Task task = SampleTask(sm.spec(), sm.spec().start_box, rng);
-  EXPECT_TRUE(Has(InputErrorOf([&] { PolicyGradient(sm, task, pg, RolloutOptions()); }),
-                  "'pg.sigma' must be >= 1e-06"));
+  EXPECT_TRUE(FiniteHas(FiniteInputErrorOf([&] { PolicyGradient(sm, task, pg, RolloutOptions()); }),
+                        "'pg.sigma' must be >= 1e-06"));
 }
 
 TEST(Finite, PolicyGradientThrowsWhenThetaOrTheRewardIsNonFinite) {
@@ -214,21 +215,22 @@ TEST(Finite, PolicyGradientThrowsWhenThetaOrTheRewardIsNonFinite) {
   const PolicyGradient learner(sm, task, pg, RolloutOptions());
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(2);
   Rng rng(2);
-  EXPECT_TRUE(Has(InputErrorOf([&] { learner.Iterate(theta, rng); }),
-                  "theta is non-finite after the step (eta = 1.7976931348623157e+308 times a "
-                  "step of norm "));
+  EXPECT_TRUE(FiniteHas(FiniteInputErrorOf([&] { learner.Iterate(theta, rng); }),
+                        "theta is non-finite after the step (eta = 1.7976931348623157e+308 times a "
+                        "step of norm "));
   Eigen::VectorXd bad(2);
   bad << 0, std::nan("");
-  EXPECT_TRUE(Has(InputErrorOf([&] { learner.Iterate(bad, rng); }),
-                  "theta is non-finite at the start of the iteration"));
-  EXPECT_TRUE(Has(InputErrorOf([&] { learner.Evaluate(bad, 3, rng); }),
-                  "theta is non-finite where its reward is measured"));
+  EXPECT_TRUE(FiniteHas(FiniteInputErrorOf([&] { learner.Iterate(bad, rng); }),
+                        "theta is non-finite at the start of the iteration"));
+  EXPECT_TRUE(FiniteHas(FiniteInputErrorOf([&] { learner.Evaluate(bad, 3, rng); }),
+                        "theta is non-finite where its reward is measured"));
   RolloutOptions inf_cost;
   inf_cost.reward.action_cost = std::numeric_limits<double>::max();
   const PolicyGradient costly(sm, task, PgOptions(), inf_cost);
   // c_u ||a|| = DBL_MAX |noise| per step: the sum overflows to -inf.
-  EXPECT_TRUE(Has(InputErrorOf([&] { costly.Evaluate(Eigen::VectorXd::Zero(2), 3, rng); }),
-                  "the mean per-step reward of the batch is -inf"));
+  EXPECT_TRUE(
+      FiniteHas(FiniteInputErrorOf([&] { costly.Evaluate(Eigen::VectorXd::Zero(2), 3, rng); }),
+                "the mean per-step reward of the batch is -inf"));
 }
 
 TEST(Finite, DivergenceMessagesComposeFromTheLayers) {
@@ -247,14 +249,14 @@ TEST(Finite, DivergenceMessagesComposeFromTheLayers) {
                "PG diverged on trial 1 in session 5 (training task 3, visit 0), PG iteration 2: "
                "theta is non-finite after the step (no setting stands out)");
   e.SetCauses({"a=1", "b=2", "c=3"}, "");
-  EXPECT_TRUE(Has(e.what(), "a=1, b=2 and c=3 likely made PG diverge"));
+  EXPECT_TRUE(FiniteHas(e.what(), "a=1, b=2 and c=3 likely made PG diverge"));
   // An InputError: exit status 2.
   const InputError& as_input = e;
   EXPECT_STREQ(as_input.what(), e.what());
 }
 
 TEST(Finite, LikelyCausesAreTheExtremeSettingsOnly) {
-  ExperimentConfig c = LoadExperimentConfig(kSmokeConfig, {});
+  ExperimentConfig c = LoadExperimentConfig(kFiniteSmokeConfig, {});
   EXPECT_TRUE(LikelyDivergenceCauses(c, "tadell").empty());
   c.pg.learning_rate = 1e100;
   c.pg.sigma = 1e-5;
@@ -267,7 +269,7 @@ TEST(Finite, LikelyCausesAreTheExtremeSettingsOnly) {
   EXPECT_EQ(LikelyDivergenceCauses(c, "PG").size(), 2u) << "method options only for a method";
 }
 
-LearnerContext Context(int d, int dm) {
+LearnerContext FiniteContext(int d, int dm) {
   LearnerContext ctx;
   ctx.policy_dim = d;
   ctx.descriptor_dim = dm;
@@ -280,58 +282,59 @@ TEST(Finite, OnlineDictionaryRefusesNonFiniteInputsAndOverflowingBases) {
   const Eigen::VectorXd phi = Eigen::VectorXd::Constant(2, 0.5);
   const Eigen::MatrixXd gamma = Eigen::MatrixXd::Identity(2, 2);
   {
-    LifelongDictionary tadell(Context(2, 2), DictionaryOptions(), /*use_descriptors=*/true);
+    LifelongDictionary tadell(FiniteContext(2, 2), DictionaryOptions(), /*use_descriptors=*/true);
     const Eigen::VectorXd alpha = Eigen::VectorXd::Constant(2, std::nan(""));
-    EXPECT_TRUE(Has(InputErrorOf([&] {
-                      tadell.Observe({0, alpha, gamma, phi});
-                    }),
-                    "the observed alpha is non-finite (|alpha| up to nan, |Gamma| up to 1)"));
+    EXPECT_TRUE(FiniteHas(FiniteInputErrorOf([&] {
+                            tadell.Observe({0, alpha, gamma, phi});
+                          }),
+                          "the observed alpha is non-finite (|alpha| up to nan, |Gamma| up to 1)"));
   }
   {
     // Gamma alpha overflows: the code cannot be finite.
-    LifelongDictionary pg_ella(Context(2, 2), DictionaryOptions(), /*use_descriptors=*/false);
+    LifelongDictionary pg_ella(FiniteContext(2, 2), DictionaryOptions(), /*use_descriptors=*/false);
     const Eigen::VectorXd alpha = Eigen::VectorXd::Constant(2, 1e300);
     const Eigen::MatrixXd huge = 1e300 * gamma;
-    const std::string error = InputErrorOf([&] { pg_ella.Observe({0, alpha, huge, phi}); });
-    EXPECT_TRUE(Has(error, "is non-finite (|alpha| up to 1e+300, |Gamma| up to 1e+300)"));
+    const std::string error = FiniteInputErrorOf([&] { pg_ella.Observe({0, alpha, huge, phi}); });
+    EXPECT_TRUE(FiniteHas(error, "is non-finite (|alpha| up to 1e+300, |Gamma| up to 1e+300)"));
   }
   {
-    LifelongDictionary fine(Context(2, 2), DictionaryOptions(), /*use_descriptors=*/true);
+    LifelongDictionary fine(FiniteContext(2, 2), DictionaryOptions(), /*use_descriptors=*/true);
     fine.Observe({0, Eigen::Vector2d(-1, -0.5), 100 * gamma, phi});
     EXPECT_TRUE(fine.Policy(0).allFinite());
     EXPECT_TRUE(fine.ZeroShot(phi)->theta.allFinite());
-    EXPECT_TRUE(Has(InputErrorOf([&] { fine.ZeroShot(Eigen::Vector2d(0, INFINITY)); }),
-                    "the descriptor phi is non-finite"));
+    EXPECT_TRUE(FiniteHas(FiniteInputErrorOf([&] { fine.ZeroShot(Eigen::Vector2d(0, INFINITY)); }),
+                          "the descriptor phi is non-finite"));
   }
 }
 
 TEST(Finite, BatchDictionaryRefusesAnOverflowingFit) {
-  BatchDictionary go_mtl(Context(2, 2), BatchOptions(), /*use_descriptors=*/false);
+  BatchDictionary go_mtl(FiniteContext(2, 2), BatchOptions(), /*use_descriptors=*/false);
   const Eigen::MatrixXd huge = 1e300 * Eigen::MatrixXd::Identity(2, 2);
   go_mtl.Observe({0, Eigen::VectorXd::Constant(2, 1e300), huge, Eigen::VectorXd::Zero(2)});
-  const std::string error = InputErrorOf([&] { go_mtl.Finish(); });
-  EXPECT_TRUE(Has(error,
-                  "diverged in alternation 0 (the code of training task 0): the linear "
-                  "term L' Gamma alpha of the code's LASSO is non-finite (|alpha| up to "
-                  "1e+300, |Gamma| up to 1e+300)"));
-  BatchDictionary other(Context(2, 2), BatchOptions(), /*use_descriptors=*/false);
-  EXPECT_TRUE(Has(InputErrorOf([&] {
-                    other.Observe({0, Eigen::Vector2d(1, 2), Eigen::Matrix2d::Constant(INFINITY),
-                                   Eigen::VectorXd::Zero(2)});
-                  }),
-                  "the observed Gamma is non-finite"));
+  const std::string error = FiniteInputErrorOf([&] { go_mtl.Finish(); });
+  EXPECT_TRUE(FiniteHas(error,
+                        "diverged in alternation 0 (the code of training task 0): the linear "
+                        "term L' Gamma alpha of the code's LASSO is non-finite (|alpha| up to "
+                        "1e+300, |Gamma| up to 1e+300)"));
+  BatchDictionary other(FiniteContext(2, 2), BatchOptions(), /*use_descriptors=*/false);
+  EXPECT_TRUE(FiniteHas(FiniteInputErrorOf([&] {
+                          other.Observe({0, Eigen::Vector2d(1, 2),
+                                         Eigen::Matrix2d::Constant(INFINITY),
+                                         Eigen::VectorXd::Zero(2)});
+                        }),
+                        "the observed Gamma is non-finite"));
 }
 
 TEST(Finite, SinapovRefusesANonFiniteTransferabilityButKeepsItsNullDiagonal) {
-  LearnerContext ctx = Context(2, 2);
+  LearnerContext ctx = FiniteContext(2, 2);
   ctx.transfer_probe = [](int target, const Eigen::VectorXd& theta, int) {
     return target == 1 && theta.isZero() ? -std::numeric_limits<double>::infinity() : -1.0;
   };
   Sinapov sinapov(ctx, SinapovOptions());
   for (int t = 0; t < 3; ++t)
     sinapov.Observe({t, Eigen::Vector2d(t, 1), Eigen::Matrix2d::Identity(), Eigen::Vector2d(t, 0)});
-  EXPECT_TRUE(Has(InputErrorOf([&] { sinapov.Finish(); }),
-                  "the scratch reward of training task 1 is -inf"));
+  EXPECT_TRUE(FiniteHas(FiniteInputErrorOf([&] { sinapov.Finish(); }),
+                        "the scratch reward of training task 1 is -inf"));
 }
 
 TEST(Finite, TheBasisLimitIsFourTimesThePolicyDimension) {
@@ -339,12 +342,12 @@ TEST(Finite, TheBasisLimitIsFourTimesThePolicyDimension) {
   EXPECT_EQ(BasisSizeError("tadell.k", 300, 2, "sm"),
             "tadell.k = 300 exceeds the limit 4 d = 8 for the policy dimension d = 2 of domain sm "
             "(a basis update costs O(k^2 d^3) time and O(k^2 d^2) memory)");
-  EXPECT_TRUE(Has(BasisSizeError("go_mtl.k", INT_MAX, 18, ""),
-                  "go_mtl.k = 2147483647 exceeds the limit 4 d = 72 for the policy dimension "
-                  "d = 18 ("));
+  EXPECT_TRUE(FiniteHas(BasisSizeError("go_mtl.k", INT_MAX, 18, ""),
+                        "go_mtl.k = 2147483647 exceeds the limit 4 d = 72 for the policy dimension "
+                        "d = 18 ("));
   EXPECT_EQ(BasisSizeWarning("tadell.k", 2, 2, "sm"), "");
-  EXPECT_TRUE(Has(BasisSizeWarning("tadell.k", 3, 2, "sm"),
-                  "tadell.k = 3 is above the policy dimension d = 2 of domain sm"));
+  EXPECT_TRUE(FiniteHas(BasisSizeWarning("tadell.k", 3, 2, "sm"),
+                        "tadell.k = 3 is above the policy dimension d = 2 of domain sm"));
   // The shipped configs are within it (CheckBasisSizes throws otherwise).
   for (const char* name : {"sm", "cartpole", "bicycle", "quadrotor", "runtime", "smoke"})
     EXPECT_NO_THROW(CheckBasisSizes(
@@ -361,8 +364,9 @@ TEST(Finite, MakeLearnersChecksTheBasisOfEveryLearnerItBuilds) {
   setup.seed = [](const std::string&) { return 1; };
   MethodOptions options;
   options.tademtl.k = 9;
-  EXPECT_TRUE(Has(InputErrorOf([&] { MakeLearners({"tademtl"}, setup, options, {}, {}); }),
-                  "tademtl.k = 9 exceeds the limit 4 d = 8 for the policy dimension d = 2 ("));
+  EXPECT_TRUE(
+      FiniteHas(FiniteInputErrorOf([&] { MakeLearners({"tademtl"}, setup, options, {}, {}); }),
+                "tademtl.k = 9 exceeds the limit 4 d = 8 for the policy dimension d = 2 ("));
 }
 
 TEST(Finite, MakeLearnersNamesTheMethodAndPresentationOfADivergence) {
@@ -376,21 +380,24 @@ TEST(Finite, MakeLearnersNamesTheMethodAndPresentationOfADivergence) {
   stream[0] = {0, 0, Eigen::Vector2d(-1, -0.5), 100 * Eigen::Matrix2d::Identity(), 0, 0};
   stream[1] = {1, 0, Eigen::Vector2d(-1, std::nan("")), 100 * Eigen::Matrix2d::Identity(), 0, 0};
   const std::vector<Eigen::VectorXd> phi(2, Eigen::Vector2d(0.5, 0.5));
-  EXPECT_EQ(InputErrorOf([&] { MakeLearners({"tadell"}, setup, MethodOptions(), stream, phi); }),
-            "tadell diverged in presentation 1 (training task 1, visit 0): the observed alpha is "
-            "non-finite (|alpha| up to nan, |Gamma| up to 100)");
+  EXPECT_EQ(
+      FiniteInputErrorOf([&] { MakeLearners({"tadell"}, setup, MethodOptions(), stream, phi); }),
+      "tadell diverged in presentation 1 (training task 1, visit 0): the observed alpha is "
+      "non-finite (|alpha| up to nan, |Gamma| up to 100)");
 }
 
 TEST(Finite, TheLastGuardNamesTheFileRowAndColumnOfANonFiniteResult) {
   TrialResult r;
   r.tables.curves = {{"learning", "tadell", 0, 3, 0, -1.0},
                      {"learning", "tadell", 0, 3, 1, std::nan("")}};
-  EXPECT_TRUE(Has(InputErrorOf([&] { RequireFiniteResults(r); }),
-                  "curves.csv diverged: data row 2 (phase learning, method tadell, trial 0, task "
-                  "3, iteration 1): reward is nan"));
+  EXPECT_TRUE(
+      FiniteHas(FiniteInputErrorOf([&] { RequireFiniteResults(r); }),
+                "curves.csv diverged: data row 2 (phase learning, method tadell, trial 0, task "
+                "3, iteration 1): reward is nan"));
   r.tables.curves.pop_back();
   r.tables.policies = {{0, "train", 1, "tadell", {0.5, -INFINITY}}};
-  EXPECT_TRUE(Has(InputErrorOf([&] { RequireFiniteResults(r); }), "theta entry 1 is -inf"));
+  EXPECT_TRUE(
+      FiniteHas(FiniteInputErrorOf([&] { RequireFiniteResults(r); }), "theta entry 1 is -inf"));
   r.tables.policies.clear();
   EXPECT_NO_THROW(RequireFiniteResults(r));
   // Sinapov's documented markers are nulls, not numbers: allowed.
@@ -400,8 +407,8 @@ TEST(Finite, TheLastGuardNamesTheFileRowAndColumnOfANonFiniteResult) {
   EXPECT_NO_THROW(RequireFiniteResults(r));
   r.models.emplace_back("tadell_trial0.json",
                         nlohmann::json{{"train", {{{"s", {1.0, std::nan("")}}}}}});
-  EXPECT_TRUE(Has(InputErrorOf([&] { RequireFiniteResults(r); }),
-                  "models/tadell_trial0.json diverged: train[0].s[1] = nan"));
+  EXPECT_TRUE(FiniteHas(FiniteInputErrorOf([&] { RequireFiniteResults(r); }),
+                        "models/tadell_trial0.json diverged: train[0].s[1] = nan"));
 }
 
 }  // namespace

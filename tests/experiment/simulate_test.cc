@@ -25,7 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-SimulateRequest SmRequest() {
+SimulateRequest SimulateSmRequest() {
   SimulateRequest r;
   r.domain = "sm";
   r.task = "m=1,d=0.1,k=2";
@@ -35,7 +35,7 @@ SimulateRequest SmRequest() {
 }
 
 // The error SimulateCsv throws for `r` (and a failure when it does not).
-std::string ErrorOf(const SimulateRequest& r) {
+std::string SimulateErrorOf(const SimulateRequest& r) {
   try {
     SimulateCsv(r);
   } catch (const InputError& e) {
@@ -46,20 +46,20 @@ std::string ErrorOf(const SimulateRequest& r) {
 }
 
 // A file under a scratch directory of this process, removed at exit.
-class Files {
+class SimulateFiles {
  public:
-  Files() {
+  SimulateFiles() {
     static std::atomic<int> counter{0};
     dir_ = fs::temp_directory_path() /
            ("tadell_simulate_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     fs::create_directories(dir_);
   }
-  ~Files() {
+  ~SimulateFiles() {
     std::error_code ec;
     fs::remove_all(dir_, ec);
   }
-  Files(const Files&) = delete;
-  Files& operator=(const Files&) = delete;
+  SimulateFiles(const SimulateFiles&) = delete;
+  SimulateFiles& operator=(const SimulateFiles&) = delete;
   std::string Write(const std::string& name, const std::string& content) {
     const fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << content;
@@ -72,7 +72,7 @@ class Files {
 };
 
 TEST(Simulate, AGoodRequestGivesTheSameBytesAsBefore) {
-  SimulateRequest r = SmRequest();
+  SimulateRequest r = SimulateSmRequest();
   r.steps = 5;
   // The README example, printed by tadell 0.2.1 before the checks were added.
   EXPECT_EQ(SimulateCsv(r),
@@ -83,7 +83,7 @@ TEST(Simulate, AGoodRequestGivesTheSameBytesAsBefore) {
             "0.15000000000000002,0.9670379643983203,-0.4313724240831144,-0.7513517523567632,-1."
             "1721930994465237\n"
             "0.2,0.9421913056131426,-0.5619712027326801,-0.6612057042468025,-1.2057045723027546\n");
-  Files files;
+  SimulateFiles files;
   r.theta.clear();
   r.steps.reset();
   r.actions_file = files.Write("a.csv", "# a comment\nF\n1\n\n -2 \n");
@@ -94,12 +94,12 @@ TEST(Simulate, AGoodRequestGivesTheSameBytesAsBefore) {
 }
 
 TEST(Simulate, StepsDefaultTo100WithThetaAndAreNeverSilentlyReplaced) {
-  SimulateRequest r = SmRequest();
+  SimulateRequest r = SimulateSmRequest();
   const std::string csv = SimulateCsv(r);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 101) << "header + 100 steps";
   for (int steps : {-5, -1, 0, kMaxSimulateSteps + 1}) {
     r.steps = steps;
-    EXPECT_EQ(ErrorOf(r),
+    EXPECT_EQ(SimulateErrorOf(r),
               "--steps must be a whole number in [1, 1000000], got " + std::to_string(steps));
   }
   r.steps = 1;
@@ -127,11 +127,11 @@ TEST(Simulate, EveryBadScalarOptionIsRejectedNamingIt) {
        "--fail-reward must be a finite number, got -inf"},
   };
   for (const Case& c : cases) {
-    SimulateRequest r = SmRequest();
+    SimulateRequest r = SimulateSmRequest();
     c.set(r);
-    EXPECT_EQ(ErrorOf(r), c.error);
+    EXPECT_EQ(SimulateErrorOf(r), c.error);
   }
-  SimulateRequest ok = SmRequest();
+  SimulateRequest ok = SimulateSmRequest();
   ok.sigma = 0.3;
   ok.action_cost = 0;
   ok.fail_reward = 5;
@@ -152,12 +152,12 @@ TEST(Simulate, TaskParametersMustBeFiniteAndInTheirRanges) {
       {"m=1,d=0.1,k=2,q=3", "domain 'sm' has no task parameter 'q'"},
   };
   for (const auto& [task, error] : cases) {
-    SimulateRequest r = SmRequest();
+    SimulateRequest r = SimulateSmRequest();
     r.task = task;
-    const std::string e = ErrorOf(r);
+    const std::string e = SimulateErrorOf(r);
     EXPECT_NE(e.find(error), std::string::npos) << task << ": " << e;
   }
-  SimulateRequest edge = SmRequest();
+  SimulateRequest edge = SimulateSmRequest();
   edge.task = "m=0.5,d=0.2,k=10";  // the ranges are closed
   EXPECT_NO_THROW(SimulateCsv(edge));
 }
@@ -177,15 +177,15 @@ TEST(Simulate, X0AndThetaMustBeFiniteAndOfTheRightCount) {
       {[](SimulateRequest& r) { r.domain = "smm"; }, "unknown domain 'smm'"},
   };
   for (const auto& [set, error] : cases) {
-    SimulateRequest r = SmRequest();
+    SimulateRequest r = SimulateSmRequest();
     set(r);
-    const std::string e = ErrorOf(r);
+    const std::string e = SimulateErrorOf(r);
     EXPECT_NE(e.find(error), std::string::npos) << e;
   }
 }
 
 TEST(Simulate, AMalformedActionsFileIsRejectedWithFileLineAndCause) {
-  Files files;
+  SimulateFiles files;
   const std::vector<std::pair<std::string, std::string>> cases = {
       {std::string("\x7f"
                    "ELF\x02\x01\x01\x00\x00",
@@ -205,29 +205,29 @@ TEST(Simulate, AMalformedActionsFileIsRejectedWithFileLineAndCause) {
   };
   int n = 0;
   for (const auto& [content, error] : cases) {
-    SimulateRequest r = SmRequest();
+    SimulateRequest r = SimulateSmRequest();
     r.theta.clear();
     r.actions_file = files.Write("case" + std::to_string(n++) + ".csv", content);
-    const std::string e = ErrorOf(r);
+    const std::string e = SimulateErrorOf(r);
     EXPECT_EQ(e.rfind(r.actions_file, 0) == 0 || e.rfind("--actions " + r.actions_file, 0) == 0,
               true)
         << "names the file first: " << e;
     EXPECT_NE(e.find(error), std::string::npos) << e;
   }
-  SimulateRequest r = SmRequest();
+  SimulateRequest r = SimulateSmRequest();
   r.theta.clear();
   r.actions_file = files.dir().string();
-  EXPECT_NE(ErrorOf(r).find("is a directory"), std::string::npos);
+  EXPECT_NE(SimulateErrorOf(r).find("is a directory"), std::string::npos);
   r.actions_file = (files.dir() / "missing.csv").string();
-  EXPECT_NE(ErrorOf(r).find("cannot read"), std::string::npos);
+  EXPECT_NE(SimulateErrorOf(r).find("cannot read"), std::string::npos);
   r.actions_file = files.Write("two.csv", "F\n1\n2\n");
   r.steps = 3;
-  EXPECT_EQ(ErrorOf(r), "--steps 3 but " + r.actions_file + " has only 2 action rows");
+  EXPECT_EQ(SimulateErrorOf(r), "--steps 3 but " + r.actions_file + " has only 2 action rows");
   r.steps = 1;
   const std::string one = SimulateCsv(r);
   EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 2);
   r.sigma = 0.1;
-  EXPECT_EQ(ErrorOf(r), "--sigma applies to --theta policies, not to --actions");
+  EXPECT_EQ(SimulateErrorOf(r), "--sigma applies to --theta policies, not to --actions");
 }
 
 TEST(Simulate, ThetaAndItsOwnActionsGiveTheSameTrajectory) {
@@ -249,7 +249,7 @@ TEST(Simulate, ThetaAndItsOwnActionsGiveTheSameTrajectory) {
     for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
     actions += cells.at(5) + "\n";  // t, x, xdot, th, thdot, F, reward
   }
-  Files files;
+  SimulateFiles files;
   r.theta.clear();
   r.steps.reset();
   r.actions_file = files.Write("theta_actions.csv", actions);
