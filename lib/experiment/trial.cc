@@ -63,7 +63,8 @@ void ExplainDivergence(DivergenceError& e, const ExperimentConfig& config, int t
   e.SetTrial(trial);
   e.SetCauses(LikelyDivergenceCauses(config, e.subject()),
               "no setting stands out; pg.sigma, pg.learning_rate, pg.theta_init, "
-              "domain.start_noise and the method's init_scale and lambda shape the magnitudes");
+              "domain.start_noise and the method's init_scale, lambda and rho shape the "
+              "magnitudes");
 }
 
 // The JSON path ("train[2].s[0]") of the first non-finite number in j, or "".
@@ -140,6 +141,8 @@ std::vector<std::string> LikelyDivergenceCauses(const ExperimentConfig& config,
       const DictionaryOptions& o = *info.tuned_options(copy);
       if (o.init_scale > kLarge) add(info.options_section + ".init_scale", o.init_scale);
       if (o.lambda < 1e-9) add(info.options_section + ".lambda", o.lambda);
+      if (!o.rho.is_auto && o.rho.value > kLarge * kLarge)
+        add(info.options_section + ".rho", o.rho.value);
     }
   }
   return causes;

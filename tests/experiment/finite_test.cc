@@ -266,6 +266,8 @@ TEST(Finite, LikelyCausesAreTheExtremeSettingsOnly) {
   EXPECT_EQ(causes[0], "pg.sigma=1e-05");
   EXPECT_EQ(causes[1], "pg.learning_rate=1e+100");
   EXPECT_EQ(causes[2], "tadell.init_scale=1e+10");
+  c.method_options.tadell.rho = {/*is_auto=*/false, 1e300};
+  EXPECT_EQ(LikelyDivergenceCauses(c, "tadell").back(), "tadell.rho=1e+300");
   EXPECT_EQ(LikelyDivergenceCauses(c, "PG").size(), 2u) << "method options only for a method";
 }
 
