@@ -67,9 +67,19 @@ void ExplainDivergence(DivergenceError& e, const ExperimentConfig& config, int t
               "magnitudes");
 }
 
-// The JSON path ("train[2].s[0]") of the first non-finite number in j, or "".
-// A null is not a number: Sinapov's report writes its documented markers
-// (the transferability diagonal, an undefined R^2) as null itself.
+// Whether j holds a non-finite number. A null is not a number: Sinapov's
+// report writes its documented markers (the transferability diagonal, an
+// undefined R^2) as null itself.
+bool HasNonFiniteNumber(const nlohmann::json& j) {
+  if (j.is_number_float()) return !std::isfinite(j.get<double>());
+  if (j.is_structured())
+    for (const auto& value : j)
+      if (HasNonFiniteNumber(value)) return true;
+  return false;
+}
+
+// The JSON path ("train[2].s[0]") of the first non-finite number in j, or ""
+// (building the paths costs: only called once HasNonFiniteNumber says so).
 std::string NonFiniteNumberPath(const nlohmann::json& j, const std::string& path) {
   if (j.is_number_float()) {
     const double v = j.get<double>();
@@ -97,8 +107,8 @@ void RequireFiniteResults(const TrialResult& result) {
   if (const auto [file, cell] = FirstNonFiniteCell(result.tables); !file.empty())
     throw std::move(DivergenceError(cell).SetSubject(file));
   for (const auto& [file, model] : result.models)
-    if (std::string bad = NonFiniteNumberPath(model, ""); !bad.empty())
-      throw std::move(DivergenceError(bad).SetSubject("models/" + file));
+    if (HasNonFiniteNumber(model))
+      throw std::move(DivergenceError(NonFiniteNumberPath(model, "")).SetSubject("models/" + file));
 }
 
 void CheckBasisSizes(const ExperimentConfig& config) {

@@ -51,18 +51,22 @@ void BatchDictionary::Finish() {
   const int k = options_.k;
   // Finite or flagged (core/finite.h), with the scale of the inputs, which
   // says which one grew, worked out only for the message.
-  const auto require = [this](const Eigen::Ref<const Eigen::MatrixXd>& m, const std::string& what,
-                              int it) {
+  // (`what` is a C string so the normal path builds no strings; task < 0:
+  // not a task's.)
+  const auto require = [this](const Eigen::Ref<const Eigen::MatrixXd>& m, const char* what, int it,
+                              int task = -1) {
     if (m.allFinite()) return;
     double alpha = 0, gamma = 0;
-    for (const auto& [task, t] : tasks_) {
-      alpha = std::max(alpha, LargestMagnitude(t.alpha));
-      gamma = std::max(gamma, LargestMagnitude(t.gamma));
+    for (const auto& [t, data] : tasks_) {
+      alpha = std::max(alpha, LargestMagnitude(data.alpha));
+      gamma = std::max(gamma, LargestMagnitude(data.gamma));
     }
-    throw DivergenceError(what + " is non-finite in alternation " + std::to_string(it) +
-                          " (|alpha| up to " + FormatDouble(alpha) + ", |Gamma| up to " +
-                          FormatDouble(gamma) + ")");
+    throw DivergenceError(
+        std::string(what) + (task >= 0 ? " of training task " + std::to_string(task) : "") +
+        " is non-finite in alternation " + std::to_string(it) + " (|alpha| up to " +
+        FormatDouble(alpha) + ", |Gamma| up to " + FormatDouble(gamma) + ")");
   };
+
   for (int it = 0; it < options_.max_iterations; ++it) {
     // (i) every code for the current bases.
     for (const auto& [task, t] : tasks_) {
@@ -72,7 +76,7 @@ void BatchDictionary::Finish() {
                    std::to_string(task) + ")";
           },
           [&] { return CodeTask(l_, d_, t.alpha, t.gamma, t.phi, t.rho, options_); });
-      require(codes_[task], "the code s of training task " + std::to_string(task), it);
+      require(codes_[task], "the code s", it, task);
     }
     // (ii) the bases in closed form for these codes (basis.h).
     std::map<int, OnlineBasis::Triple> l_triples, d_triples;
@@ -90,7 +94,9 @@ void BatchDictionary::Finish() {
       require(d_, "the basis D", it);
     }
     history_.push_back(Objective());
-    require(Eigen::Matrix<double, 1, 1>::Constant(history_.back()), "the objective J", it);
+    if (!std::isfinite(history_.back()))
+      throw DivergenceError("the objective J is " + FormatDouble(history_.back()) +
+                            " after alternation " + std::to_string(it));
     if (history_.size() >= 2) {
       const double prev = history_[history_.size() - 2];
       if ((prev - history_.back()) / std::max(std::abs(prev), 1e-300) < options_.tolerance) break;

@@ -141,7 +141,8 @@ void LifelongDictionary::Observe(const Observation& obs) {
   if (use_descriptors_) require(obs.phi, "the descriptor phi");
   RedrawZeroColumns();
   const double rho = use_descriptors_ ? Rho(options_, obs.gamma) : 0.0;
-  require(Eigen::Matrix<double, 1, 1>::Constant(rho), "rho");
+  if (!std::isfinite(rho))
+    throw DivergenceError("rho is " + FormatDouble(rho) + ObservationScale(obs.alpha, obs.gamma));
   const Eigen::VectorXd s = CodeTask(l_, d_, obs.alpha, obs.gamma, obs.phi, rho, options_);
   require(s, "the code s");
   codes_[obs.task] = s;
