@@ -9,7 +9,7 @@
 # slower than Release) with ctest -j2 on 2 busy cores, so a loaded CI machine
 # does not time out. Measured there: unit tests <= 3 s each, e2e GoogleTests
 # <= 44 s (ScaleTest.SigtermStopsCleanlyAndTheRunResumes), smoke_run 5 s,
-# simulate_reference 35 s, plot_smoke 16 s, kill_resume 97 s, slurm_array 15 s,
+# simulate_reference 6 s in Release (not run under the sanitizers: label python), plot_smoke 16 s, kill_resume 97 s, slurm_array 15 s,
 # reproduction_plots 37 s.
 find_package(GTest REQUIRED)
 include(GoogleTest)

@@ -6,6 +6,7 @@
 #include "config/loader.h"
 #include "core/format.h"
 #include "experiment/experiment.h"
+#include "learners/dictionary.h"
 #include "learners/learner.h"
 
 namespace tadell {
@@ -51,6 +52,10 @@ std::string QuotedKeyOf(const std::string& message, const std::string& section) 
 
 void Validate(const ExperimentConfig& c, config::Context& ctx) {
   const DomainSpec& spec = GetDomain(c.domain.name).spec();
+  // pg.sigma below kMinPgSigma overflows Gamma (~1/sigma^2): refused at load
+  // time, not only when the first PG iteration runs. (sigma <= 0 the schema
+  // reports already.)
+  if (std::string e; c.pg.sigma > 0 && !c.pg.IsValid(&e)) ctx.Error("pg.sigma", e);
   if (!c.pg.theta_init.empty() && static_cast<int>(c.pg.theta_init.size()) != spec.policy_dim())
     ctx.Error("pg.theta_init", "'pg.theta_init' has " + std::to_string(c.pg.theta_init.size()) +
                                    " entries; domain '" + spec.name + "' needs d = ds * da = " +
@@ -78,18 +83,50 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
   // select `runtime` may keep runtime.tasks beyond its tasks.train. The
   // bound is the run's training tasks, which `tuning` replaces.
   const int train = EffectiveConfig(c).tasks.train;
+  const std::string bound = c.tuning ? "the tuning run's training tasks (" +
+                                           std::to_string(train) + ", from tasks.tune)"
+                                     : "tasks.train (" + std::to_string(train) + ")";
   const bool runtime = Selected(c, "runtime");
   for (double n : c.runtime.tasks)
     if (n != std::floor(n) || (runtime && n > train))
       ctx.Error("runtime.tasks",
-                "'runtime.tasks' entries must be whole numbers <= the training tasks (" +
-                    std::to_string(train) + "), got " + FormatDouble(n));
+                "'runtime.tasks' entries must be whole numbers <= " + bound + ", got " +
+                    FormatDouble(n));
   const bool train_tasks_study = Selected(c, "train_tasks");
   for (double n : c.studies.train_tasks)
     if (n != std::floor(n) || (train_tasks_study && n > train))
       ctx.Error("studies.train_tasks",
-                "'studies.train_tasks' entries must be whole numbers <= the training tasks (" +
-                    std::to_string(train) + "), got " + FormatDouble(n));
+                "'studies.train_tasks' entries must be whole numbers <= " + bound + ", got " +
+                    FormatDouble(n));
+  // The basis size limit k <= 4 d (learners/dictionary.h), at load time for
+  // every tunable method the run will build (the trial checks it again), and
+  // for the tune grid's k.
+  {
+    const int d = spec.policy_dim();
+    std::vector<std::string> built = c.methods;
+    if (Selected(c, "feature_subsets") || Selected(c, "train_tasks"))
+      built.insert(built.end(), c.studies.methods.begin(), c.studies.methods.end());
+    if (Selected(c, "runtime")) built.push_back("tadell");
+    std::sort(built.begin(), built.end());
+    built.erase(std::unique(built.begin(), built.end()), built.end());
+    MethodOptions options = c.method_options;
+    for (const std::string& name : built) {
+      if (!Methods().Contains(name)) continue;  // reported above with a did-you-mean
+      const MethodInfo& info = Methods().Get(name);
+      if (!info.tunable()) continue;
+      const std::string key = info.options_section + ".k";
+      if (const std::string e = BasisSizeError(key, info.tuned_options(options)->k, d, spec.name);
+          !e.empty())
+        ctx.Error(key, e);
+    }
+    const double limit = static_cast<double>(kMaxBasisPerPolicyDim) * d;
+    for (double k : c.tune.k)
+      if (k > limit)
+        ctx.Error("tune.k", "'tune.k' entry " + FormatDouble(k) + " exceeds the limit " +
+                                std::to_string(kMaxBasisPerPolicyDim) + " d = " +
+                                FormatDouble(limit) + " for the policy dimension d = " +
+                                std::to_string(d) + " of domain " + spec.name);
+  }
   // TuneOptions::IsValid names the key it rejects first ("'tune.k' ..."):
   // blame that key, so that an override `tune.k=[1,1]` is named, not the
   // file's `tune:` line.

@@ -228,6 +228,15 @@ std::string SimulateCsv(const SimulateRequest& req) {
     traj = domain.SimulateActions(task, task.x0, actions, reward);
   }
 
+  // A finite but huge --action-cost (or action) can overflow c_u ||a|| to
+  // inf; the failure reward is finite and the state in bounds is too, so a
+  // non-finite reward can only come from there.
+  for (Eigen::Index h = 0; h < traj.rewards.size(); ++h)
+    if (!std::isfinite(traj.rewards[h]))
+      throw InputError("--action-cost " + FormatDouble(req.action_cost) +
+                       " times the action's norm overflows at step " + std::to_string(h) +
+                       ": the reward is not finite");
+
   std::string out = "t";
   for (const auto& n : spec.state_names) out += "," + n;
   for (const auto& n : spec.action_names) out += "," + n;

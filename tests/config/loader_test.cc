@@ -677,14 +677,14 @@ TEST_F(LoaderTest, ExperimentKeysAreCheckedOnlyWhenTheExperimentRuns) {
   const auto errors = ExperimentErrors(file, {"experiments=[learning, runtime]"});
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0], file +
-                           ":2:11: 'runtime.tasks' entries must be whole numbers <= the training "
-                           "tasks (3), got 5");
+                           ":2:11: 'runtime.tasks' entries must be whole numbers <= tasks.train "
+                           "(3), got 5");
   EXPECT_TRUE(Contains(errors[1], "got 10"));
   // Their types and ranges are always checked.
   EXPECT_EQ(ExperimentErrors(file, {"runtime.tasks=[2.5]"}),
             std::vector<std::string>{
                 "command-line override 'runtime.tasks=[2.5]': 'runtime.tasks' entries must be "
-                "whole numbers <= the training tasks (3), got 2.5"});
+                "whole numbers <= tasks.train (3), got 2.5"});
   EXPECT_EQ(ExperimentErrors(file, {"runtime.tasks=[1]"}).size(), 1u);
 }
 
@@ -698,7 +698,7 @@ TEST_F(LoaderTest, RuntimeTasksAreBoundedByTheTuningHalf) {
                                  "experiments: [runtime]\n");
   const auto errors = ExperimentErrors(file);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_TRUE(Contains(errors[0], "<= the training tasks (3), got 4"));
+  EXPECT_TRUE(Contains(errors[0], "<= the tuning run's training tasks (3, from tasks.tune), got 4"));
   EXPECT_TRUE(ExperimentErrors(file, {"runtime.tasks=[2, 3]"}).empty());
 }
 

@@ -165,22 +165,33 @@ TEST(FiniteRun, HugeStartNoiseAndThetaInitNameTheirKeys) {
   EXPECT_TRUE(init.non_finite.empty()) << init.non_finite.front();
 }
 
+// Both limits are checked when the config is read (experiment/config.cc),
+// so nothing is written; the trial checks them again (the pieces below).
+std::string LoadError(const std::vector<std::string>& overrides) {
+  try {
+    LoadExperimentConfig(kFiniteSmokeConfig, overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(FiniteRun, ATinySigmaIsRefusedBeforeAnyWork) {
-  const RunOutcome r = RunSmoke({"pg.sigma=1e-100"}, "sigma");
-  EXPECT_EQ(r.status, "failed");
-  EXPECT_TRUE(FiniteHas(r.error, "'pg.sigma' must be >= 1e-06, got 1e-100"));
-  EXPECT_TRUE(r.non_finite.empty()) << r.non_finite.front();
+  const std::string e = LoadError({"pg.sigma=1e-100"});
+  EXPECT_TRUE(FiniteHas(e, "override 'pg.sigma=1e-100': 'pg.sigma' must be >= 1e-06, got 1e-100"))
+      << e;
 }
 
 TEST(FiniteRun, ABasisAboveFourTimesThePolicyDimensionIsAnInputErrorNamingTheKey) {
   for (const char* k : {"300", "2147483647"}) {
-    const RunOutcome r = RunSmoke({std::string("tadell.k=") + k}, "k");
-    EXPECT_EQ(r.status, "failed");
-    EXPECT_TRUE(
-        FiniteHas(r.error, std::string("tadell.k = ") + k +
-                               " exceeds the limit 4 d = 8 for the policy dimension d = 2 of "
-                               "domain sm"));
+    const std::string e = LoadError({std::string("tadell.k=") + k});
+    EXPECT_TRUE(FiniteHas(e, std::string("tadell.k = ") + k +
+                                 " exceeds the limit 4 d = 8 for the policy dimension d = 2 of "
+                                 "domain sm"))
+        << e;
   }
+  EXPECT_TRUE(FiniteHas(LoadError({"tune.k=[1, 9]"}), "'tune.k' entry 9 exceeds the limit 4 d = 8"));
+  EXPECT_EQ(LoadError({"tadell.k=8"}), "");
 }
 
 // --- The pieces -------------------------------------------------------------

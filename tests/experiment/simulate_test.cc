@@ -131,6 +131,13 @@ TEST(Simulate, EveryBadScalarOptionIsRejectedNamingIt) {
     c.set(r);
     EXPECT_EQ(SimulateErrorOf(r), c.error);
   }
+  // A finite cost so large that c_u ||a|| overflows: refused, not an inf reward.
+  SimulateRequest huge = SimulateSmRequest();
+  huge.action_cost = 1e308;
+  huge.theta = "-3,-0.5";  // |a_0| = 3: 3e308 overflows
+  EXPECT_NE(SimulateErrorOf(huge).find("--action-cost 1e+308 times the action's norm overflows"),
+            std::string::npos)
+      << SimulateErrorOf(huge);
   SimulateRequest ok = SimulateSmRequest();
   ok.sigma = 0.3;
   ok.action_cost = 0;

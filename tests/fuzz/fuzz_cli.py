@@ -306,7 +306,12 @@ def main():
                     problems.append("build path in the message: %s\n    %s" % (label, message[-300:]))
                     continue
                 if case.kind == "config":
-                    located = re.search(re.escape(case.args[-1]) + r":\d+", message) is not None
+                    # file:line:col, or file: 'key' for a default the file lacks
+                    located = re.search(re.escape(case.args[-1]) + r":(\d+|\s+')", message) is not None
+                elif case.kind == "override":
+                    key = case.expect.split("=")[0]
+                    located = case.expect in message or (key and ("'%s'" % key in message or
+                                                                  " %s " % key in message))
                 else:
                     expect = case.expect if isinstance(case.expect, list) else [case.expect]
                     located = any(e and e in message for e in expect)
