@@ -125,7 +125,7 @@ else()
 endif()
 add_test(NAME fuzz_cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cli.py $<TARGET_FILE:tadell>
-    ${CMAKE_SOURCE_DIR} --cases ${TADELL_FUZZ_CASES} --seed 14 --timeout 60)
+    ${CMAKE_SOURCE_DIR} --cases ${TADELL_FUZZ_CASES} --seed 14 --timeout 60 --strict)
 set_tests_properties(fuzz_cli PROPERTIES LABELS "e2e;fuzz" TIMEOUT 600)
 
 # Saved models re-computed independently (scripts/check_models.py): the bases

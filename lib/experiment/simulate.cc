@@ -178,7 +178,13 @@ std::string SimulateCsv(const SimulateRequest& req) {
   const Domain& domain = GetDomain(req.domain);
   const DomainSpec& spec = domain.spec();
   Task task;
-  task.params = ParamsFromNamed(spec, ParseNamedNumbers(req.task, "--task"));
+  try {
+    task.params = ParamsFromNamed(spec, ParseNamedNumbers(req.task, "--task"));
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind("--task", 0) == 0) throw;
+    throw InputError("--task: " + what);  // name the option, as every other error here does
+  }
   // The ranges tasks are drawn from (DomainSpec::params): outside them the
   // dynamics may not be defined (sm's m = 0 divides by zero).
   for (std::size_t i = 0; i < spec.params.size(); ++i) {

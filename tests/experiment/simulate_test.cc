@@ -155,8 +155,8 @@ TEST(Simulate, TaskParametersMustBeFiniteAndInTheirRanges) {
       {"m=1,d=inf,k=2", "--task d: 'inf' is not finite"},
       {"m=1e999,d=0.1,k=2", "--task m: '1e999' is not finite"},
       {"m=abc,d=0.1,k=2", "--task m: 'abc' is not a number"},
-      {"m=1,d=0.1", "missing task parameter(s) for domain 'sm': k"},
-      {"m=1,d=0.1,k=2,q=3", "domain 'sm' has no task parameter 'q'"},
+      {"m=1,d=0.1", "--task: missing task parameter(s) for domain 'sm': k"},
+      {"m=1,d=0.1,k=2,q=3", "--task: domain 'sm' has no task parameter 'q'"},
   };
   for (const auto& [task, error] : cases) {
     SimulateRequest r = SimulateSmRequest();
