@@ -362,7 +362,10 @@ class KeyChecker {
     if (!node.IsMap()) return;
     std::map<std::string, YAML::Mark> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
-      const YAML::Node& key = it->first;
+      // A copy: yaml-cpp's iterator hands out a temporary pair, so a reference
+      // to its `first` dangles after this statement (ASan:
+      // stack-use-after-scope).
+      const YAML::Node key = it->first;
       if (!key.IsScalar()) {
         report_(key.Mark(), "a key must be a name, got " + internal::Describe(key) +
                                 (prefix.empty() ? "" : " in '" + prefix + "'"));
