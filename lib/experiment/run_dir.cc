@@ -162,6 +162,14 @@ DirContents InspectDir(const fs::path& dir) {
           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
         c.shard_records[name.substr(0, name.size() - suffix.size())] = ReadJsonOrNull(e.path());
     }
+  // shards/ without a record yet is a shard starting beside us: it takes its
+  // lock (shards/I-of-N.lock) after its own check and writes its record
+  // next, so a second shard that looks in between must not take the
+  // directory for someone else's (the slurm array test hit that window
+  // under ASan). A plain run still cannot enter: the starting shard holds
+  // the directory's lock shared.
+  if (c.shard_records.empty())
+    c.entries.erase(std::remove(c.entries.begin(), c.entries.end(), "shards"), c.entries.end());
   return c;
 }
 
