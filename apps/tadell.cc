@@ -23,6 +23,7 @@
 #include "experiment/report.h"
 #include "experiment/selection.h"
 #include "experiment/simulate.h"
+#include "experiment/sweep.h"
 #include "experiment/tune.h"
 #include "learners/learner.h"
 #include "pg/estimators.h"
@@ -81,6 +82,42 @@ int ParseThreads(const std::string& text) {
   const int n = digits ? std::stoi(text) : 0;
   if (n < 1) throw tadell::InputError("--threads must be a positive integer, got '" + text + "'");
   return n;
+}
+
+// --shard I/N into options.
+void ParseShard(const std::string& shard, tadell::RunOptions* options) {
+  const auto slash = shard.find('/');
+  std::size_t end_i = 0, end_n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no /");
+    options->shard_index = std::stoi(shard.substr(0, slash), &end_i);
+    options->shard_count = std::stoi(shard.substr(slash + 1), &end_n);
+  } catch (const std::exception&) {
+    throw tadell::InputError("--shard '" + shard + "': expected I/N with whole numbers, e.g. 0/4");
+  }
+  if (end_i != slash || end_n != shard.size() - slash - 1 || options->shard_count < 1 ||
+      options->shard_index < 0 || options->shard_index >= options->shard_count)
+    throw tadell::InputError("--shard '" + shard + "': expected I/N with 0 <= I < N, e.g. 0/4");
+}
+
+// `sweep|tune [CONFIG] [args] --resume DIR`: the config is DIR/base.yaml
+// when CONFIG is not given (the first key=value argument took its place).
+void ResolveSweepConfig(const std::string& command, std::string* config_file,
+                        std::vector<std::string>* args, const std::string& resume_dir) {
+  std::error_code ec;
+  if (!resume_dir.empty() && config_file->find('=') != std::string::npos &&
+      !std::filesystem::exists(*config_file, ec)) {
+    args->insert(args->begin(), *config_file);
+    config_file->clear();
+  }
+  if (!config_file->empty()) return;
+  if (resume_dir.empty())
+    throw tadell::InputError(command + ": give the CONFIG (or --resume DIR to continue a " +
+                             command + "); see tadell " + command + " --help");
+  if (!tadell::IsSweepDir(resume_dir))
+    throw tadell::InputError("--resume " + resume_dir + ": it holds no " + command +
+                             " (no sweep.json); give the config: tadell " + command +
+                             " CONFIG ... --resume " + resume_dir);
 }
 
 // A config argument that names a directory (a forgotten file name) is an
@@ -146,16 +183,51 @@ int main(int argc, char** argv) {
   units->add_option("config", config_file, "experiment YAML file")->required();
   units->add_option("overrides", overrides, "key.path=value overrides");
 
-  auto* tune =
-      app.add_subcommand("tune", "grid over k, mu, lambda on the tuning tasks (docs/tuning.md)");
-  tune->add_option("config", config_file, "experiment YAML file")->required();
-  tune->add_option("overrides", overrides, "key.path=value overrides (e.g. 'tune.k=[1,2]')");
+  std::string grid_file;
+  bool count_units = false;
+  auto* sweep = app.add_subcommand(
+      "sweep", "a run per combination of config values (docs/configuration.md, Sweeps)");
+  sweep->add_option("config", config_file,
+                    "experiment YAML file (with --resume DIR: default DIR/base.yaml)");
+  sweep->add_option("overrides", overrides,
+                    "key=v1,v2,... (an axis; 'key=[0,1]|[1,0]' for list values; k1,k2=... sets "
+                    "keys together) or key=value (every point)");
+  sweep->add_option("--grid", grid_file, "YAML file of axes, key: [values to try]");
+  sweep->add_option("--out", out_dir,
+                    "sweep directory (default results/<name>-sweep/): new, empty, or holding "
+                    "this sweep");
+  sweep->add_option("--threads", threads_arg, "worker threads (results do not depend on it)")
+      ->type_name("N");
+  sweep->add_option("--shard", shard,
+                    "I/N: run only the units whose index modulo N is I, numbering the units of "
+                    "all points in a row; combine with `tadell merge DIR`");
+  sweep->add_option("--resume", resume_dir,
+                    "sweep directory of an interrupted sweep: keep its complete units, run the "
+                    "rest");
+  sweep->add_flag("--force", force, force_help);
+  sweep->add_flag("--units", count_units,
+                  "print the number of units of the whole sweep and exit (for --shard)");
+  bool dry_run = false;
+  sweep->add_flag("--dry-run", dry_run,
+                  "print the points, their units and the directory, and exit");
+
+  auto* tune = app.add_subcommand(
+      "tune", "a sweep on the tuning tasks, scored: k, mu, lambda and any key (docs/tuning.md)");
+  tune->add_option("config", config_file,
+                   "experiment YAML file (with --resume DIR: default DIR/base.yaml)");
+  tune->add_option("overrides", overrides,
+                   "key.path=value overrides (e.g. 'tune.k=[1,2]'), or key=v1,v2 axes swept "
+                   "beside k, mu, lambda");
+  tune->add_option("--grid", grid_file, "YAML file of further axes, key: [values to try]");
   tune->add_option("--out", out_dir, "tuning directory (default results/<name>-tune/)");
   tune->add_option("--threads", threads_arg, "worker threads (results do not depend on it)")
       ->type_name("N");
-  tune->add_flag("--force", force,
-                 "move each grid point's directory (points/<label>/) aside to <dir>.old-<UTC "
-                 "time> first and compute it afresh");
+  tune->add_option("--shard", shard, "I/N, as for sweep; `tadell merge DIR` scores the whole");
+  tune->add_option("--resume", resume_dir,
+                   "tuning directory of an interrupted tune: keep its complete units");
+  tune->add_flag("--force", force, force_help);
+  tune->add_flag("--units", count_units, "print the number of units of the tune and exit");
+  tune->add_flag("--dry-run", dry_run, "print the grid points, their units and the directory");
 
   auto* validate = app.add_subcommand("validate", "check a config and print it resolved");
   validate->add_option("config", config_file, "experiment YAML file")->required();
@@ -196,7 +268,10 @@ int main(int argc, char** argv) {
   std::string report_format = "text";
   auto* report =
       app.add_subcommand("report", "tables of finished runs' summary.json, side by side");
-  report->add_option("dirs", report_dirs, "run directories (each with summary.json)")->required();
+  report->add_option("dirs", report_dirs,
+                     "run directories (each with summary.json); a sweep directory stands for its "
+                     "points")
+      ->required();
   report->add_option("--format", report_format, "text, markdown or json (default text)");
 
   // No arguments: the help, as an error (a script that forgot its command
@@ -271,22 +346,7 @@ int main(int argc, char** argv) {
         options.out_dir = resume_dir;
         options.resume = true;
       }
-      if (!shard.empty()) {
-        const auto slash = shard.find('/');
-        std::size_t end_i = 0, end_n = 0;
-        try {
-          if (slash == std::string::npos) throw std::invalid_argument("no /");
-          options.shard_index = std::stoi(shard.substr(0, slash), &end_i);
-          options.shard_count = std::stoi(shard.substr(slash + 1), &end_n);
-        } catch (const std::exception&) {
-          throw tadell::InputError("--shard '" + shard +
-                                   "': expected I/N with whole numbers, e.g. 0/4");
-        }
-        if (end_i != slash || end_n != shard.size() - slash - 1 || options.shard_count < 1 ||
-            options.shard_index < 0 || options.shard_index >= options.shard_count)
-          throw tadell::InputError("--shard '" + shard +
-                                   "': expected I/N with 0 <= I < N, e.g. 0/4");
-      }
+      if (!shard.empty()) ParseShard(shard, &options);
       options.threads = threads;
       options.command_line = command_line;
       for (const auto& w : tadell::NothingToComputeWarnings(config)) spdlog::warn("{}", w);
@@ -318,6 +378,22 @@ int main(int argc, char** argv) {
       tadell::RunOptions options;
       options.command_line = command_line;
       options.force = force;
+      if (std::any_of(merge_dirs.begin(), merge_dirs.end(), tadell::IsSweepDir)) {
+        // A sweep's shards share its directory: one at a time, merged in place.
+        if (merge_dirs.size() != 1 || !out_dir.empty() || force)
+          throw tadell::InputError(
+              "merge of a sweep: name its one directory (its shards share it), without --out "
+              "or --force");
+        const tadell::SweepResult result = tadell::MergeSweep(merge_dirs[0], options);
+        if (result.kind == "tune") {
+          const tadell::TuneResult tuned = tadell::FinishTune(result);
+          std::cout << tadell::TuneReport(tuned.rows, tuned.plan);
+        } else {
+          std::cout << tadell::SweepTable(result);
+        }
+        spdlog::info("merged the sweep: {}", merge_dirs[0]);
+        return 0;
+      }
       const tadell::RunSummary summary = tadell::MergeRuns(merge_dirs, out_dir, options);
       if (summary.unchanged)
         spdlog::info(
@@ -334,22 +410,91 @@ int main(int argc, char** argv) {
       std::printf("%d\n", tadell::CountUnits(config));
       return 0;
     }
-    if (*tune) {
+    if (*sweep || *tune) {
+      const std::string command = *sweep ? "sweep" : "tune";
       const int threads = ParseThreads(threads_arg);
       if (!out_dir.empty()) tadell::CheckDirArgument("--out", out_dir);
-      CheckConfigFile(config_file);
-      const tadell::ExperimentConfig config = tadell::LoadExperimentConfig(config_file, overrides);
-      tadell::CheckRunName(config.name);
+      if (!resume_dir.empty()) {
+        tadell::CheckDirArgument("--resume", resume_dir);
+        if (!out_dir.empty() && out_dir != resume_dir)
+          throw tadell::InputError("--resume DIR and --out name different directories (" +
+                                   resume_dir + ", " + out_dir +
+                                   "); --resume is the output directory");
+      }
+      ResolveSweepConfig(command, &config_file, &overrides, resume_dir);
+      tadell::SweepPlan plan;
+      if (config_file.empty()) {
+        // --resume DIR alone: the plan and config it was started with.
+        if (!overrides.empty() || !grid_file.empty())
+          throw tadell::InputError("--resume " + resume_dir +
+                                   " without CONFIG continues its own plan: give CONFIG with "
+                                   "the arguments to check them against it");
+        const tadell::StoredSweep stored = tadell::ReadStoredSweep(resume_dir);
+        if (stored.kind != command)
+          throw tadell::InputError(resume_dir + " was made by `tadell " + stored.kind +
+                                   "`: continue it with tadell " + stored.kind + " --resume " +
+                                   resume_dir);
+        config_file = stored.config_file;
+        plan = stored.plan;
+      } else {
+        CheckConfigFile(config_file);
+        plan = *sweep ? tadell::PlanFromArguments(overrides, grid_file)
+                      : tadell::TunePlan(config_file, overrides, grid_file);
+      }
+      if (*sweep && plan.axes.empty())
+        throw tadell::InputError(
+            "sweep: nothing varies; give an axis key=v1,v2 (or --grid FILE), or use tadell run");
+      const std::vector<tadell::ExperimentConfig> configs =
+          tadell::LoadPointConfigs(config_file, plan);
+      if (count_units) {
+        std::printf("%d\n", tadell::CountSweepUnits(configs));
+        return 0;
+      }
       tadell::RunOptions options;
-      options.out_dir = out_dir.empty() ? "results/" + config.name + "-tune" : out_dir;
+      options.out_dir = !resume_dir.empty() ? resume_dir
+                        : !out_dir.empty()  ? out_dir
+                                            : "results/" +
+                                                 tadell::LoadExperimentConfig(config_file,
+                                                                              plan.fixed)
+                                                     .name +
+                                                 "-" + command;
+      if (dry_run) {
+        // The first line is read by scripts/slurm/submit.sh.
+        std::printf("%s: %zu points, %d units into %s\n", command.c_str(), plan.points.size(),
+                    tadell::CountSweepUnits(configs), options.out_dir.c_str());
+        for (std::size_t i = 0; i < plan.points.size(); ++i)
+          std::printf("  %zu  %s  (%d units)\n", i, plan.points[i].label.c_str(),
+                      tadell::CountUnits(configs[i]));
+        return 0;
+      }
+      options.resume = !resume_dir.empty();
       options.threads = threads;
       options.force = force;
       options.command_line = command_line;
-      spdlog::info("tuning {} ({} grid points) into {}", config.name,
-                   tadell::ExpandGrid(config.tune).size(), options.out_dir);
-      const tadell::TuneResult result = tadell::RunTune(config, options);
-      std::cout << tadell::TuneReport(result.rows, config);
-      spdlog::info("done: {}/tune.csv, {}/best.yaml", options.out_dir, options.out_dir);
+      if (!shard.empty()) ParseShard(shard, &options);
+      for (const auto& w : tadell::NothingToComputeWarnings(configs.front())) spdlog::warn("{}", w);
+      spdlog::info("{} {} points ({} units) into {}", *sweep ? "sweeping" : "tuning",
+                   plan.points.size(), tadell::CountSweepUnits(configs), options.out_dir);
+      tadell::InstallInterruptHandlers();
+      if (*tune) {
+        const tadell::TuneResult result =
+            tadell::RunTune(config_file, plan, options);
+        if (options.shard_count > 1) {
+          spdlog::info("shard done: {} (merge and score with `tadell merge {}`)", options.out_dir,
+                       options.out_dir);
+          return 0;
+        }
+        std::cout << tadell::TuneReport(result.rows, result.plan);
+        spdlog::info("done: {}/tune.csv, {}/best.yaml", options.out_dir, options.out_dir);
+        return 0;
+      }
+      const tadell::SweepResult result = tadell::RunSweep(config_file, plan, options, "sweep");
+      if (options.shard_count > 1) {
+        spdlog::info("shard done: {} (merge with `tadell merge {}`)", options.out_dir,
+                     options.out_dir);
+        return 0;
+      }
+      std::cout << tadell::SweepTable(result);
       return 0;
     }
     if (*validate) {
@@ -388,7 +533,17 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*report) {
-      std::cout << tadell::Report(report_dirs, tadell::ParseReportFormat(report_format));
+      // A sweep directory stands for its points, in grid order.
+      std::vector<std::string> dirs;
+      for (const std::string& d : report_dirs) {
+        if (!tadell::IsSweepDir(d)) {
+          dirs.push_back(d);
+          continue;
+        }
+        for (const auto& p : tadell::ReadStoredSweep(d).plan.points)
+          dirs.push_back((std::filesystem::path(d) / "points" / p.label).string());
+      }
+      std::cout << tadell::Report(dirs, tadell::ParseReportFormat(report_format));
       return 0;
     }
     if (*simulate) {

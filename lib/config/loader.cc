@@ -501,4 +501,11 @@ YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& ove
   return root;
 }
 
+YAML::Node LoadStrictYamlFile(const std::string& file) {
+  Context ctx(file);
+  YAML::Node root = ParseConfigFile(file, ctx);
+  ctx.ThrowIfErrors();
+  return root;
+}
+
 }  // namespace tadell::config

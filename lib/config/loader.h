@@ -273,6 +273,10 @@ class Writer {
 YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& overrides,
                     Context& ctx);
 
+// Reads any YAML file as strictly as a config file (one document, every key
+// of every mapping once); throws ConfigError naming file, line and column.
+YAML::Node LoadStrictYamlFile(const std::string& file);
+
 // Reads `file` with `overrides` into `options`; throws ConfigError listing
 // every problem. `validate(options, ctx)` adds cross-field checks.
 template <Visitable T, class Validate>

@@ -258,7 +258,9 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   const std::string yaml = ResolvedYaml(config);
   const int n_units = CountUnits(config);
   std::vector<int> mine;
-  for (int u = options.shard_index; u < n_units; u += options.shard_count) mine.push_back(u);
+  if (options.unit_offset < 0) throw InputError("unit offset must be >= 0");
+  for (int u = 0; u < n_units; ++u)
+    if ((options.unit_offset + u) % options.shard_count == options.shard_index) mine.push_back(u);
   const std::string shard_name =
       std::to_string(options.shard_index) + "-of-" + std::to_string(options.shard_count);
 

@@ -24,6 +24,10 @@ struct RunOptions {
   // the merge to `tadell merge`. N = 1 is a whole run.
   int shard_index = 0;
   int shard_count = 1;
+  // The shard takes unit u when (unit_offset + u) modulo N is I: a sweep
+  // numbers the units of all its points in a row (experiment/sweep.h), so
+  // its shards share out every point's units evenly.
+  int unit_offset = 0;
   // --resume: keep the units of `out_dir` that are complete and belong to
   // this config; compute only the others. `out_dir` must hold a run of this
   // config.

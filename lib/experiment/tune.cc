@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
 
 #include "core/check.h"
 #include "core/files.h"
@@ -59,51 +60,69 @@ bool TuneOptions::IsValid(std::string* error) const {
   return true;
 }
 
-std::string GridPoint::Label() const {
-  std::string label;
-  auto add = [&label](const std::string& part) { label += (label.empty() ? "" : "_") + part; };
-  if (k) add("k" + std::to_string(*k));
-  if (mu) add("mu" + FormatDouble(*mu));
-  if (lambda) add("lambda" + FormatDouble(*lambda));
-  return label.empty() ? "config" : label;
-}
+namespace {
 
-std::vector<GridPoint> ExpandGrid(const TuneOptions& tune) {
-  // An empty list is one "keep the config's value" entry.
-  auto axis = [](const std::vector<double>& values) {
-    std::vector<std::optional<double>> out(values.begin(), values.end());
-    if (out.empty()) out.push_back(std::nullopt);
-    return out;
-  };
-  const auto ks = axis(tune.k), mus = axis(tune.mu), lambdas = axis(tune.lambda);
-  std::vector<GridPoint> grid;
-  for (const auto& k : ks)
-    for (const auto& mu : mus)
-      for (const auto& lambda : lambdas) {
-        GridPoint p;
-        p.index = grid.size();
-        if (k) p.k = static_cast<int>(*k);
-        p.mu = mu;
-        p.lambda = lambda;
-        grid.push_back(p);
-      }
-  return grid;
-}
-
-ExperimentConfig PointConfig(const ExperimentConfig& config, const GridPoint& point) {
-  ExperimentConfig c = config;
-  // SPEC 5, step 9: on the tuning tasks only (EffectiveConfig splits them).
-  c.tuning = true;
-  c.experiments = {"learning", "zero_shot", "warm_start"};
-  if (config.tune.trials > 0) c.trials = config.tune.trials;
-  for (const std::string& m : config.tune.methods) {
-    DictionaryOptions* o = TunedOptions(c.method_options, m);
-    TADELL_CHECK(o != nullptr);
-    if (point.k) o->k = *point.k;
-    if (point.mu) o->mu = *point.mu;
-    if (point.lambda) o->lambda = *point.lambda;
+// The part of the config that `tadell tune` sets itself: no axis may.
+bool TuneSets(const std::string& key) {
+  for (const char* k : {"tune", "tuning", "experiments", "trials"}) {
+    const std::string t = k;
+    if (key == t || key.rfind(t + ".", 0) == 0) return true;
   }
-  return c;
+  return false;
+}
+
+}  // namespace
+
+SweepPlan TunePlan(const std::string& config_file, const std::vector<std::string>& args,
+                   const std::string& grid_file) {
+  const SweepPlan user = PlanFromArguments(args, grid_file);
+  const ExperimentConfig config = LoadExperimentConfig(config_file, user.fixed);
+  const TuneOptions& tune = config.tune;
+  std::string error;
+  if (!tune.IsValid(&error)) throw InputError(error);
+  if (config.tasks.tune < 2)
+    throw InputError("'tadell tune' needs at least 2 tuning tasks ('tasks.tune'), got " +
+                     std::to_string(config.tasks.tune));
+  for (const SweepAxis& a : user.axes)
+    for (const std::string& k : a.keys)
+      if (TuneSets(k))
+        throw InputError("'" + k + "' cannot be swept by tadell tune, which sets it itself (" +
+                         "docs/tuning.md); the grid of k, mu, lambda is tune.k, tune.mu, "
+                         "tune.lambda");
+  const bool pg = tune.score == "pg";
+  if (pg && !(tune.k.empty() && tune.mu.empty() && tune.lambda.empty()))
+    throw InputError(
+        "tune.score pg scores single-task PG, which has no k, mu, lambda: set 'tune.k=[]' "
+        "'tune.mu=[]' 'tune.lambda=[]' and sweep the base learner's keys (e.g. "
+        "pg.sigma=0.1,0.5)");
+  // SPEC 5, step 9: on the tuning tasks only (EffectiveConfig splits them).
+  std::vector<std::string> fixed = user.fixed;
+  fixed.push_back("tuning=true");
+  if (pg) {
+    fixed.push_back("experiments=[learning]");
+    fixed.push_back("methods=[pg]");
+  } else {
+    fixed.push_back("experiments=[learning, zero_shot, warm_start]");
+  }
+  if (tune.trials > 0) fixed.push_back("trials=" + std::to_string(tune.trials));
+  std::vector<SweepAxis> axes;
+  auto add = [&](const char* name, const std::vector<double>& values, bool whole) {
+    if (values.empty()) return;
+    SweepAxis a;
+    a.name = name;
+    for (const std::string& m : tune.methods) a.keys.push_back(m + "." + name);
+    for (double v : values)
+      a.values.push_back(whole ? std::to_string(static_cast<int>(v)) : FormatDouble(v));
+    axes.push_back(std::move(a));
+  };
+  add("k", tune.k, true);
+  add("mu", tune.mu, false);
+  add("lambda", tune.lambda, false);
+  for (const auto& a : user.axes) axes.push_back(a);
+  // A tuned list of one value stays an axis, so that tune.csv and best.yaml
+  // name it.
+  SweepPlan plan = MakeSweepPlan(fixed, axes, /*keep_single_axes=*/true);
+  return plan;
 }
 
 namespace {
@@ -137,6 +156,11 @@ double CurveMean(const nlohmann::json& summary, const std::string& phase,
 
 TuneScore ScoreSummary(const nlohmann::json& summary, const ExperimentConfig& config) {
   TuneScore s;
+  if (config.tune.score == "pg") {
+    s.parts.emplace_back("pg_learning", CurveMean(summary, "learning", "pg"));
+    s.score = s.parts.front().second;
+    return s;
+  }
   // docs/tuning.md: the learning curve of every method that has one, then
   // the zero-shot reward and the warm-start curve of every zero-shot method.
   for (const std::string& m : config.methods)
@@ -165,24 +189,42 @@ void SortRows(std::vector<TuneRow>* rows) {
 
 namespace {
 
-// A tuned value, or else the value every tune method shares ("" if they differ).
-template <class T, class Get>
-std::string Column(const std::optional<T>& v, const ExperimentConfig& config, Get get) {
-  auto text = [](double x) { return FormatDouble(x); };
-  if (v) return text(static_cast<double>(*v));
+// The value the tune methods share in `config` ("" if they differ).
+template <class Get>
+std::string Shared(const ExperimentConfig& config, Get get) {
   std::optional<double> shared;
   for (const std::string& m : config.tune.methods) {
     const double x = static_cast<double>(get(*TunedOptions(config.method_options, m)));
     if (shared && *shared != x) return "";
     shared = x;
   }
-  return shared ? text(*shared) : "";
+  return shared ? FormatDouble(*shared) : "";
 }
 
-std::vector<std::string> PointColumns(const GridPoint& p, const ExperimentConfig& config) {
-  return {Column(p.k, config, [](const DictionaryOptions& o) { return o.k; }),
-          Column(p.mu, config, [](const DictionaryOptions& o) { return o.mu; }),
-          Column(p.lambda, config, [](const DictionaryOptions& o) { return o.lambda; })};
+bool IsDictionaryAxis(const SweepAxis& a) {
+  return a.name == "k" || a.name == "mu" || a.name == "lambda";
+}
+
+// The names and values of a row's columns before the score.
+std::vector<std::string> PointHeader(const TuneRow& row, const SweepPlan& plan) {
+  std::vector<std::string> h;
+  if (row.config.tune.score == "combined") h = {"k", "mu", "lambda"};
+  for (const auto& a : plan.axes)
+    if (!IsDictionaryAxis(a) || row.config.tune.score != "combined") h.push_back(a.name);
+  return h;
+}
+
+std::vector<std::string> PointColumns(const TuneRow& row, const SweepPlan& plan) {
+  std::vector<std::string> c;
+  if (row.config.tune.score == "combined") {
+    c.push_back(Shared(row.config, [](const DictionaryOptions& o) { return o.k; }));
+    c.push_back(Shared(row.config, [](const DictionaryOptions& o) { return o.mu; }));
+    c.push_back(Shared(row.config, [](const DictionaryOptions& o) { return o.lambda; }));
+  }
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    if (!IsDictionaryAxis(plan.axes[a]) || row.config.tune.score != "combined")
+      c.push_back(row.point.values[a]);
+  return c;
 }
 
 std::string Fixed(double v, int digits) {
@@ -192,16 +234,24 @@ std::string Fixed(double v, int digits) {
   return buf;
 }
 
+std::string Quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 }  // namespace
 
-std::string TuneCsv(const std::vector<TuneRow>& rows, const ExperimentConfig& config) {
-  std::string out = "k,mu,lambda,score";
-  if (!rows.empty())
-    for (const auto& part : rows.front().score.parts) out += "," + part.first;
+std::string TuneCsv(const std::vector<TuneRow>& rows, const SweepPlan& plan) {
+  std::string out;
+  if (rows.empty()) return "score\n";
+  for (const auto& h : PointHeader(rows.front(), plan)) out += Quoted(h) + ",";
+  out += "score";
+  for (const auto& part : rows.front().score.parts) out += "," + part.first;
   out += "\n";
   for (const TuneRow& row : rows) {
-    const auto cols = PointColumns(row.point, config);
-    out += cols[0] + "," + cols[1] + "," + cols[2] + ",";
+    for (const auto& c : PointColumns(row, plan)) out += Quoted(c) + ",";
     AppendDouble(out, row.score.score);
     for (const auto& part : row.score.parts) {
       out += ",";
@@ -212,40 +262,66 @@ std::string TuneCsv(const std::vector<TuneRow>& rows, const ExperimentConfig& co
   return out;
 }
 
-std::vector<std::string> BestOverrides(const GridPoint& best, const TuneOptions& tune) {
+std::vector<std::string> BestOverrides(const TuneRow& best, const SweepPlan& plan) {
   std::vector<std::string> out;
-  for (const std::string& m : tune.methods) {
-    if (best.k) out.push_back(m + ".k=" + std::to_string(*best.k));
-    if (best.mu) out.push_back(m + ".mu=" + FormatDouble(*best.mu));
-    if (best.lambda) out.push_back(m + ".lambda=" + FormatDouble(*best.lambda));
-  }
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    for (const std::string& k : plan.axes[a].keys) out.push_back(k + "=" + best.point.values[a]);
   return out;
 }
 
-std::string BestYaml(const TuneRow& best, const TuneOptions& tune) {
-  const GridPoint& p = best.point;
-  std::string values;
-  auto add = [&values](const std::string& kv) { values += (values.empty() ? "" : ", ") + kv; };
-  if (p.k) add("k: " + std::to_string(*p.k));
-  if (p.mu) add("mu: " + FormatDouble(*p.mu));
-  if (p.lambda) add("lambda: " + FormatDouble(*p.lambda));
-  std::string out = "# tadell tune: the best grid point (" + p.Label() + "), score " +
+std::string BestYaml(const TuneRow& best, const SweepPlan& plan) {
+  // The overrides as nested mappings, in order: `tadell: {k: 3, mu: 100}`.
+  YAML::Node root(YAML::NodeType::Map);
+  std::vector<std::string> order;
+  for (const std::string& o : BestOverrides(best, plan)) {
+    const auto eq = o.find('=');
+    const std::string key = o.substr(0, eq);
+    std::vector<std::string> parts;
+    for (std::size_t start = 0;;) {
+      const auto dot = key.find('.', start);
+      parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    if (std::find(order.begin(), order.end(), parts[0]) == order.end()) order.push_back(parts[0]);
+    YAML::Node cur;
+    cur.reset(root);
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (!cur[parts[i]]) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = cur[parts[i]];
+      cur.reset(next);
+    }
+    cur[parts.back()] = YAML::Load(o.substr(eq + 1));
+  }
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  for (const std::string& top : order) {
+    e << YAML::Key << top << YAML::Value;
+    if (root[top].IsMap())
+      e << YAML::Flow << root[top];
+    else
+      e << root[top];
+  }
+  e << YAML::EndMap;
+  std::string out = "# tadell tune: the best grid point (" + best.point.label + "), score " +
                     FormatDouble(best.score.score) + " on the tuning tasks (docs/tuning.md).\n";
   out += "# As command-line overrides:";
-  for (const std::string& o : BestOverrides(p, tune)) out += " " + o;
+  for (const std::string& o : BestOverrides(best, plan)) out += " " + o;
   out += "\n";
-  for (const std::string& m : tune.methods) out += m + ": {" + values + "}\n";
+  if (!order.empty()) out += std::string(e.c_str()) + "\n";
   return out;
 }
 
-std::string TuneReport(const std::vector<TuneRow>& rows, const ExperimentConfig& config) {
-  std::vector<std::string> header = {"rank", "k", "mu", "lambda", "score"};
-  if (!rows.empty())
-    for (const auto& part : rows.front().score.parts) header.push_back(part.first);
+std::string TuneReport(const std::vector<TuneRow>& rows, const SweepPlan& plan) {
+  if (rows.empty()) return "no grid points\n";
+  std::vector<std::string> header = {"rank"};
+  for (const auto& h : PointHeader(rows.front(), plan)) header.push_back(h);
+  header.push_back("score");
+  for (const auto& part : rows.front().score.parts) header.push_back(part.first);
   std::vector<std::vector<std::string>> table = {header};
   for (std::size_t i = 0; i < rows.size(); ++i) {
     std::vector<std::string> line = {std::to_string(i + 1)};
-    for (const auto& c : PointColumns(rows[i].point, config)) line.push_back(c.empty() ? "-" : c);
+    for (const auto& c : PointColumns(rows[i], plan)) line.push_back(c.empty() ? "-" : c);
     line.push_back(Fixed(rows[i].score.score, 4));
     for (const auto& part : rows[i].score.parts) line.push_back(Fixed(part.second, 4));
     table.push_back(line);
@@ -260,44 +336,48 @@ std::string TuneReport(const std::vector<TuneRow>& rows, const ExperimentConfig&
     }
     out += "\n";
   }
-  if (!rows.empty()) {
-    const auto cols = PointColumns(rows.front().point, config);
-    out += "\nbest: k=" + cols[0] + " mu=" + cols[1] + " lambda=" + cols[2] + "  score " +
-           Fixed(rows.front().score.score, 4) + "\n";
-    out += "overrides:";
-    for (const std::string& o : BestOverrides(rows.front().point, config.tune)) out += " " + o;
-    out += "\n";
-  }
+  const std::vector<std::string> names = PointHeader(rows.front(), plan);
+  const std::vector<std::string> values = PointColumns(rows.front(), plan);
+  out += "\nbest:";
+  for (std::size_t i = 0; i < names.size(); ++i) out += " " + names[i] + "=" + values[i];
+  out += "  score " + Fixed(rows.front().score.score, 4) + "\n";
+  out += "overrides:";
+  for (const std::string& o : BestOverrides(rows.front(), plan)) out += " " + o;
+  out += "\n";
   return out;
 }
 
-TuneResult RunTune(const ExperimentConfig& config, const RunOptions& options) {
-  std::string error;
-  if (!config.tune.IsValid(&error)) throw InputError(error);
-  if (config.tasks.tune < 2)
-    throw InputError("'tadell tune' needs at least 2 tuning tasks ('tasks.tune'), got " +
-                     std::to_string(config.tasks.tune));
-  const fs::path dir(options.out_dir);
-  const std::vector<GridPoint> grid = ExpandGrid(config.tune);
+TuneResult FinishTune(const SweepResult& sweep) {
+  TADELL_CHECK(sweep.complete && sweep.rows.size() == sweep.configs.size());
   TuneResult result;
-  result.out_dir = options.out_dir;
-  for (const GridPoint& point : grid) {
-    const auto start = std::chrono::steady_clock::now();
-    const ExperimentConfig c = PointConfig(config, point);
-    RunOptions o = options;
-    o.out_dir = (dir / "points" / point.Label()).string();
-    o.progress = false;  // one log line per point instead
-    const RunSummary run = RunExperiment(c, o);
-    TuneRow row{point, ScoreSummary(run.summary, c)};
-    spdlog::info("point {}/{} {}: score {} ({:.1f} s)", point.index + 1, grid.size(), point.Label(),
-                 Fixed(row.score.score, 4),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  result.out_dir = sweep.out_dir;
+  result.plan = sweep.plan;
+  for (std::size_t i = 0; i < sweep.rows.size(); ++i) {
+    TuneRow row{sweep.rows[i].point, sweep.configs[i],
+                ScoreSummary(sweep.rows[i].summary, sweep.configs[i])};
+    spdlog::info("point {}/{} {}: score {}", i + 1, sweep.rows.size(), row.point.label,
+                 Fixed(row.score.score, 4));
     result.rows.push_back(std::move(row));
   }
   SortRows(&result.rows);
-  WriteFileAtomic(dir / "tune.csv", TuneCsv(result.rows, config));
-  WriteFileAtomic(dir / "best.yaml", BestYaml(result.rows.front(), config.tune));
+  const fs::path dir(sweep.out_dir);
+  WriteFileAtomic(dir / "tune.csv", TuneCsv(result.rows, result.plan));
+  WriteFileAtomic(dir / "best.yaml", BestYaml(result.rows.front(), result.plan));
   return result;
+}
+
+TuneResult RunTune(const std::string& config_file, const SweepPlan& plan,
+                   const RunOptions& options) {
+  RunOptions o = options;
+  o.progress = false;  // one log line per point instead
+  const SweepResult sweep = RunSweep(config_file, plan, o, "tune");
+  if (!sweep.complete) {
+    TuneResult shard;
+    shard.out_dir = sweep.out_dir;
+    shard.plan = plan;
+    return shard;
+  }
+  return FinishTune(sweep);
 }
 
 }  // namespace tadell

@@ -1,10 +1,12 @@
 // `tadell tune CONFIG`: choosing k, mu, lambda on the tuning tasks by a grid
 // that the config names (SPEC section 5, step 9; docs/tuning.md).
 //
-// Every grid point is a whole `tuning: true` run (the protocol on the tuning
-// tasks only, so the test tasks are never touched) with the point's values
-// set on every method of `tune.methods`; a point's score is the combined
-// performance of all the config's methods (ScoreSummary).
+// A tune is a sweep (experiment/sweep.h) with a score: every grid point is
+// a whole `tuning: true` run (the protocol on the tuning tasks only, so the
+// test tasks are never touched) with the point's values set on every method
+// of `tune.methods`, and any other keys swept beside them; a point's score
+// is the combined performance of all the config's methods, or single-task
+// PG's (ScoreSummary).
 #pragma once
 
 #include <cstddef>
@@ -15,6 +17,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "experiment/config.h"
+#include "experiment/sweep.h"
 #include "experiment/tune_options.h"
 #include "learners/dictionary.h"
 #include "learners/method_options.h"
@@ -28,26 +31,19 @@ struct RunOptions;  // runner.h
 DictionaryOptions* TunedOptions(MethodOptions& options, const std::string& method);
 const DictionaryOptions* TunedOptions(const MethodOptions& options, const std::string& method);
 
-// One point of the grid. An absent value is not tuned: each method keeps
-// its own.
-struct GridPoint {
-  std::size_t index = 0;  // position in grid order (k outermost, then mu, then lambda)
-  std::optional<int> k;
-  std::optional<double> mu;
-  std::optional<double> lambda;
-
-  // A directory-safe name, e.g. "k1_mu0.1_lambda0.001" ("config" if nothing is tuned).
-  std::string Label() const;
-};
-
-// The grid in order: the product of the non-empty lists, k outermost and
-// lambda innermost (itertools.product order).
-std::vector<GridPoint> ExpandGrid(const TuneOptions& tune);
-
-// The config of one grid point: `tuning: true`, experiments [learning,
-// zero_shot, warm_start], tune.trials if set, and the point's values on
-// every method of tune.methods.
-ExperimentConfig PointConfig(const ExperimentConfig& config, const GridPoint& point);
+// The sweep of `tadell tune` (experiment/sweep.h): the config (with the
+// fixed overrides among `args`) changed in exactly these ways on every point
+// (docs/tuning.md):
+//   tuning=true                                   (the tuning tasks only)
+//   experiments=[learning, zero_shot, warm_start] (score combined), or
+//   experiments=[learning], methods=[pg]          (score pg)
+//   trials=<tune.trials>                          (when not 0)
+// and the axes k, mu, lambda (each set on every method of tune.methods,
+// in that order, k outermost; an empty list is not an axis), then the axes
+// of `args` (key=v1,v2) and of `grid_file`. Throws InputError when the tune
+// section is not valid or an axis sets what the tune sets.
+SweepPlan TunePlan(const std::string& config_file, const std::vector<std::string>& args,
+                   const std::string& grid_file);
 
 // A point's score and the parts it averages, in order.
 struct TuneScore {
@@ -55,49 +51,56 @@ struct TuneScore {
   std::vector<std::pair<std::string, double>> parts;  // e.g. {"tadell_learning", -0.51}
 };
 
-// The combined performance of all methods (docs/tuning.md): the mean of
+// The score of a point (docs/tuning.md), from its summary.json.
+// tune.score `combined`: the mean of
 //   <m>_learning   = mean over iterations 0..N of the mean learning curve,
 //                    for every method m of config.methods with learning curves;
 //   <m>_zero_shot  = the mean zero-shot reward, and
 //   <m>_warm_start = the mean over iterations of the mean warm-start curve,
-//                    for every zero-shot method m of config.methods,
-// each a per-step reward averaged over trials, read from a run's summary.json.
-// Throws InputError naming a missing entry; a null (non-finite) value makes
-// the score NaN.
+//                    for every zero-shot method m of config.methods;
+// tune.score `pg`: pg_learning alone. Each a per-step reward averaged over
+// trials. Throws InputError naming a missing entry; a null (non-finite)
+// value makes the score NaN.
 TuneScore ScoreSummary(const nlohmann::json& summary, const ExperimentConfig& config);
 
 struct TuneRow {
-  GridPoint point;
+  SweepPoint point;
+  ExperimentConfig config;  // the point's
   TuneScore score;
 };
 
 // Rows sorted by score, best first; NaN scores last; ties keep grid order.
 void SortRows(std::vector<TuneRow>* rows);
 
-// tune.csv: `k,mu,lambda,score,<parts>`, one row per point in the given
-// order. An untuned column holds the value the tune methods share, or is
-// empty when they differ.
-std::string TuneCsv(const std::vector<TuneRow>& rows, const ExperimentConfig& config);
+// tune.csv: with score combined `k,mu,lambda,` (the point's value, shared by
+// the tune methods, or empty when they differ), then every other axis,
+// then `score,<parts>`; one row per point in the given order.
+std::string TuneCsv(const std::vector<TuneRow>& rows, const SweepPlan& plan);
 
-// The best point as dotted overrides, e.g. {"tadell.k=3", "tadell.mu=100", ...},
-// for every method of tune.methods and every tuned value.
-std::vector<std::string> BestOverrides(const GridPoint& best, const TuneOptions& tune);
+// The best point's axes as dotted overrides, e.g. {"pg_ella.k=3", "tadell.k=3", ...}.
+std::vector<std::string> BestOverrides(const TuneRow& best, const SweepPlan& plan);
 // best.yaml: the same as a YAML snippet, `tadell: {k: 3, mu: 100, lambda: 100}`,
 // with the score and the command-line overrides as comments.
-std::string BestYaml(const TuneRow& best, const TuneOptions& tune);
+std::string BestYaml(const TuneRow& best, const SweepPlan& plan);
 
 // The rows as an aligned text table (best first), then the best point.
-std::string TuneReport(const std::vector<TuneRow>& rows, const ExperimentConfig& config);
+std::string TuneReport(const std::vector<TuneRow>& rows, const SweepPlan& plan);
 
 struct TuneResult {
-  std::vector<TuneRow> rows;  // sorted, best first
+  std::vector<TuneRow> rows;  // sorted, best first; empty for a shard
   std::string out_dir;
+  SweepPlan plan;
 };
 
-// Runs every grid point into <out_dir>/points/<label>/ (RunExperiment with
-// options.threads), scores it, and writes <out_dir>/tune.csv and
-// <out_dir>/best.yaml. Logs one line per point. Throws InputError when
-// config.tune is not valid.
-TuneResult RunTune(const ExperimentConfig& config, const RunOptions& options);
+// Scores a complete sweep of `tadell tune` and writes <out_dir>/tune.csv
+// and <out_dir>/best.yaml (after RunSweep, or MergeSweep of its shards).
+TuneResult FinishTune(const SweepResult& sweep);
+
+// RunSweep of a TunePlan (or the plan a tuning directory stored) into
+// options.out_dir (its points/<label>/, sweep.json, sweep.csv; --shard,
+// --resume as for any sweep), then FinishTune when it is whole. Logs one
+// line per point.
+TuneResult RunTune(const std::string& config_file, const SweepPlan& plan,
+                   const RunOptions& options);
 
 }  // namespace tadell

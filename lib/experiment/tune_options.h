@@ -18,6 +18,10 @@ struct TuneOptions {
   std::vector<double> lambda = {0.001, 0.1, 10};  // ridge weights lambda
   std::vector<std::string> methods = {"pg_ella", "tadell", "go_mtl", "tademtl"};
   int trials = 0;  // trials per grid point; 0 = the config's `trials`
+  // What a point is scored by (docs/tuning.md): `combined`, every method's
+  // performance (the learners' k, mu, lambda); `pg`, single-task PG's
+  // learning curve (the base learner's settings, swept as key=v1,v2).
+  std::string score = "combined";
 
   template <class V>
   void Visit(V& v) {
@@ -29,6 +33,10 @@ struct TuneOptions {
     v("methods", methods, "methods whose k, mu, lambda every grid point sets",
       config::EachOneOf{MethodNames([](const MethodInfo& m) { return m.tunable(); })});
     v("trials", trials, "trials per grid point; 0 = the config's trials", config::AtLeast(0));
+    v("score", score,
+      "combined: the mean of every method's learning, zero-shot and warm-start numbers; pg: "
+      "single-task PG's mean learning curve (tuning the base learner)",
+      config::OneOf{{"combined", "pg"}});
   }
 
   // Checks what the schema cannot: whole-number k, no repeated values, at

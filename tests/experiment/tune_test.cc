@@ -123,85 +123,117 @@ TEST(TuneOptions, LoaderRejectsMethodsWithoutKMuLambdaAndOutOfRangeValues) {
 
 // ---------------------------------------------------------------- grid
 
-TEST(ExpandGrid, IsTheProductInKMuLambdaOrder) {
-  TuneOptions t;
-  t.k = {1, 3};
-  t.mu = {0.1, 1, 10};
-  t.lambda = {0.001, 100};
-  const auto grid = ExpandGrid(t);
-  ASSERT_EQ(grid.size(), 2u * 3u * 2u);
-  std::size_t i = 0;
-  for (double k : t.k)
-    for (double mu : t.mu)
-      for (double lambda : t.lambda) {
-        EXPECT_EQ(grid[i].index, i);
-        ASSERT_TRUE(grid[i].k && grid[i].mu && grid[i].lambda);
-        EXPECT_EQ(*grid[i].k, static_cast<int>(k));
-        EXPECT_EQ(*grid[i].mu, mu);
-        EXPECT_EQ(*grid[i].lambda, lambda);
-        ++i;
-      }
-  EXPECT_EQ(grid[0].Label(), "k1_mu0.1_lambda0.001");
-  EXPECT_EQ(grid.back().Label(), "k3_mu10_lambda100");
-  std::set<std::string> labels;
-  for (const auto& p : grid) labels.insert(p.Label());
-  EXPECT_EQ(labels.size(), grid.size());  // one directory per point
+// The point configs of a tune of configs/smoke.yaml with `args`.
+std::vector<ExperimentConfig> PointConfigs(const SweepPlan& plan) {
+  return LoadPointConfigs(kSmoke, plan);
 }
 
-TEST(ExpandGrid, AnEmptyListIsNotTunedAndKeepsEachMethodsValue) {
-  TuneOptions t;
-  t.k = {};
-  t.mu = {5, 50};
-  t.lambda = {};
-  t.methods = {"pg_ella", "tadell"};
-  const auto grid = ExpandGrid(t);
-  ASSERT_EQ(grid.size(), 2u);
-  EXPECT_FALSE(grid[0].k.has_value());
-  EXPECT_FALSE(grid[0].lambda.has_value());
-  EXPECT_EQ(grid[1].Label(), "mu50");
+TEST(TunePlan, IsTheProductInKMuLambdaOrderSetOnEveryTuneMethod) {
+  const SweepPlan plan =
+      TunePlan(kSmoke, {"tune.k=[1,3]", "tune.mu=[0.1,1,10]", "tune.lambda=[0.001,100]"}, "");
+  ASSERT_EQ(plan.points.size(), 2u * 3u * 2u);
+  const auto configs = PointConfigs(plan);
+  std::size_t i = 0;
+  for (int k : {1, 3})
+    for (double mu : {0.1, 1.0, 10.0})
+      for (double lambda : {0.001, 100.0}) {
+        EXPECT_EQ(plan.points[i].index, i);
+        for (const std::string& m : configs[i].tune.methods) {
+          const DictionaryOptions* o = TunedOptions(configs[i].method_options, m);
+          EXPECT_EQ(o->k, k) << m;
+          EXPECT_EQ(o->mu, mu) << m;
+          EXPECT_EQ(o->lambda, lambda) << m;
+        }
+        ++i;
+      }
+  EXPECT_EQ(plan.points[0].label, "k=1,mu=0.1,lambda=0.001");
+  EXPECT_EQ(plan.points.back().label, "k=3,mu=10,lambda=100");
+  std::set<std::string> labels;
+  for (const auto& p : plan.points) labels.insert(p.label);
+  EXPECT_EQ(labels.size(), plan.points.size());  // one directory per point
+}
 
-  ExperimentConfig config;
-  config.tune = t;
-  config.method_options.pg_ella.k = 2;
-  config.method_options.tadell.k = 3;  // the methods differ: each keeps its own
-  config.method_options.pg_ella.lambda = 0.5;
-  config.method_options.tadell.lambda = 0.5;
-  const ExperimentConfig c = PointConfig(config, grid[1]);
+TEST(TunePlan, AnEmptyListIsNotTunedAndKeepsEachMethodsValue) {
+  const SweepPlan plan =
+      TunePlan(kSmoke,
+               {"tune.k=[]", "tune.mu=[5,50]", "tune.lambda=[]", "tune.methods=[pg_ella,tadell]",
+                "pg_ella.k=2", "tadell.k=3", "pg_ella.lambda=0.5", "tadell.lambda=0.5"},
+               "");
+  ASSERT_EQ(plan.points.size(), 2u);
+  EXPECT_EQ(plan.points[1].label, "mu=50");
+  const auto configs = PointConfigs(plan);
+  const ExperimentConfig& c = configs[1];
   EXPECT_EQ(c.method_options.pg_ella.k, 2);
   EXPECT_EQ(c.method_options.tadell.k, 3);
   EXPECT_EQ(c.method_options.pg_ella.mu, 50);
   EXPECT_EQ(c.method_options.tadell.mu, 50);
   EXPECT_EQ(c.method_options.tadell.lambda, 0.5);
   // Methods not in tune.methods are untouched.
-  EXPECT_EQ(c.method_options.go_mtl.mu, config.method_options.go_mtl.mu);
+  EXPECT_EQ(c.method_options.go_mtl.mu, ExperimentConfig().method_options.go_mtl.mu);
 
   // The csv shows the shared lambda and leaves the differing k empty.
-  TuneRow row{grid[1], {-1.0, {{"pg_learning", -1.0}}}};
-  EXPECT_EQ(TuneCsv({row}, config), "k,mu,lambda,score,pg_learning\n,50,0.5,-1,-1\n");
-  EXPECT_TRUE(ExpandGrid(TuneOptions{{}, {}, {}, {"tadell"}, 0}).front().Label() == "config");
+  TuneRow row{plan.points[1], c, {-1.0, {{"pg_learning", -1.0}}}};
+  EXPECT_EQ(TuneCsv({row}, plan), "k,mu,lambda,score,pg_learning\n,50,0.5,-1,-1\n");
+  // Nothing tuned: one point, the config itself.
+  const SweepPlan none = TunePlan(kSmoke, {"tune.k=[]", "tune.mu=[]", "tune.lambda=[]"}, "");
+  ASSERT_EQ(none.points.size(), 1u);
+  EXPECT_EQ(none.points[0].label, "config");
 }
 
-TEST(PointConfig, RunsOnTheTuningTasksWithTheThreeExperimentsAndTuneTrials) {
-  ExperimentConfig config;
-  config.trials = 7;
-  config.experiments = {"learning", "runtime"};
-  config.tune.trials = 3;
-  GridPoint p;
-  p.k = 2;
-  p.mu = 0.25;
-  p.lambda = 4;
-  const ExperimentConfig c = PointConfig(config, p);
+TEST(TunePlan, RunsOnTheTuningTasksWithTheThreeExperimentsAndTuneTrials) {
+  const std::vector<std::string> base = {"trials=7", "experiments=[learning, runtime]",
+                                         "tune.k=[2]", "tune.mu=[0.25]", "tune.lambda=[4]"};
+  std::vector<std::string> args = base;
+  args.push_back("tune.trials=3");
+  const auto configs = PointConfigs(TunePlan(kSmoke, args, ""));
+  ASSERT_EQ(configs.size(), 1u);
+  const ExperimentConfig& c = configs[0];
   EXPECT_TRUE(c.tuning);
   EXPECT_EQ(c.trials, 3);
   EXPECT_EQ(c.experiments, (std::vector<std::string>{"learning", "zero_shot", "warm_start"}));
-  for (const std::string& m : config.tune.methods) {
+  for (const std::string& m : c.tune.methods) {
     const DictionaryOptions* o = TunedOptions(c.method_options, m);
     EXPECT_EQ(o->k, 2) << m;
     EXPECT_EQ(o->mu, 0.25) << m;
     EXPECT_EQ(o->lambda, 4) << m;
   }
-  config.tune.trials = 0;
-  EXPECT_EQ(PointConfig(config, p).trials, 7);
+  args = base;
+  args.push_back("tune.trials=0");
+  EXPECT_EQ(PointConfigs(TunePlan(kSmoke, args, ""))[0].trials, 7);
+}
+
+TEST(TunePlan, ScorePgSweepsTheBaseLearnerOnSingleTaskPgAlone) {
+  const SweepPlan plan = TunePlan(kSmoke,
+                                  {"tune.score=pg", "tune.k=[]", "tune.mu=[]", "tune.lambda=[]",
+                                   "pg.sigma=0.25,0.5", "pg.learning_rate=0.1|0.2"},
+                                  "");
+  ASSERT_EQ(plan.points.size(), 4u);
+  EXPECT_EQ(plan.points[1].label, "pg.sigma=0.25,pg.learning_rate=0.2");
+  const auto configs = PointConfigs(plan);
+  EXPECT_EQ(configs[1].methods, (std::vector<std::string>{"pg"}));
+  EXPECT_EQ(configs[1].experiments, (std::vector<std::string>{"learning"}));
+  EXPECT_TRUE(configs[1].tuning);
+  EXPECT_EQ(configs[1].pg.sigma, 0.25);
+  EXPECT_EQ(configs[1].pg.learning_rate, 0.2);
+  // The score is PG's mean curve alone.
+  json summary;
+  summary["phases"]["learning"]["pg"]["curve"]["mean"] = {-3.0, -1.0};
+  const TuneScore s = ScoreSummary(summary, configs[1]);
+  ASSERT_EQ(s.parts.size(), 1u);
+  EXPECT_EQ(s.parts[0].first, "pg_learning");
+  EXPECT_EQ(s.score, -2.0);
+  // Errors: a pg score with a k grid; sweeping what the tune sets.
+  auto error_of = [](const std::vector<std::string>& args) {
+    try {
+      TunePlan(kSmoke, args, "");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of({"tune.score=pg"}).find("tune.k=[]"), std::string::npos);
+  EXPECT_NE(error_of({"trials=1,2"}).find("'trials' cannot be swept"), std::string::npos);
+  EXPECT_NE(error_of({"tune.k=[1,2]", "tadell.k=3,4"}).find("tadell.k"), std::string::npos);
 }
 
 // ---------------------------------------------------------------- score
@@ -288,23 +320,31 @@ TEST(SortRows, BestFirstTiesInGridOrderNaNLast) {
   EXPECT_EQ(order, (std::vector<std::size_t>{4, 2, 5, 0, 3, 1}));
 }
 
-TEST(BestYaml, NamesEveryTunedMethodAndTheOverrides) {
-  TuneOptions t;
-  t.methods = {"pg_ella", "tadell"};
+TEST(BestYaml, NamesEveryTunedKeyAndTheOverrides) {
+  const SweepPlan plan = TunePlan(kSmoke,
+                                  {"tune.methods=[pg_ella,tadell]", "tune.k=[3]", "tune.mu=[100]",
+                                   "tune.lambda=[0.001]", "pg.sigma=0.1,0.5"},
+                                  "");
+  ASSERT_EQ(plan.points.size(), 2u);
   TuneRow best;
-  best.point.k = 3;
-  best.point.mu = 100;
-  best.point.lambda = 0.001;
+  best.point = plan.points[1];
+  best.config = PointConfigs(plan)[1];
   best.score.score = -4.5;
-  EXPECT_EQ(BestOverrides(best.point, t),
-            (std::vector<std::string>{"pg_ella.k=3", "pg_ella.mu=100", "pg_ella.lambda=0.001",
-                                      "tadell.k=3", "tadell.mu=100", "tadell.lambda=0.001"}));
-  const YAML::Node y = YAML::Load(BestYaml(best, t));
+  EXPECT_EQ(BestOverrides(best, plan),
+            (std::vector<std::string>{"pg_ella.k=3", "tadell.k=3", "pg_ella.mu=100",
+                                      "tadell.mu=100", "pg_ella.lambda=0.001",
+                                      "tadell.lambda=0.001", "pg.sigma=0.5"}));
+  const YAML::Node y = YAML::Load(BestYaml(best, plan));
   ASSERT_TRUE(y.IsMap());
-  EXPECT_EQ(y.size(), 2u);
+  EXPECT_EQ(y.size(), 3u);
   EXPECT_EQ(y["tadell"]["k"].as<int>(), 3);
   EXPECT_EQ(y["pg_ella"]["mu"].as<double>(), 100);
   EXPECT_EQ(y["tadell"]["lambda"].as<double>(), 0.001);
+  EXPECT_EQ(y["pg"]["sigma"].as<double>(), 0.5);
+  // One line per method, as in a config.
+  EXPECT_NE(BestYaml(best, plan).find("\ntadell: {k: 3, mu: 100, lambda: 0.001}\n"),
+            std::string::npos)
+      << BestYaml(best, plan);
 }
 
 // ---------------------------------------------------------------- end to end
@@ -343,7 +383,7 @@ TEST(RunTune, SmokeGridWritesASortedTableABestThatRoundTripsAndNeverTouchesTestT
   RunOptions options;
   options.out_dir = (dir / "tune").string();
   options.threads = 2;
-  const TuneResult result = RunTune(config, options);
+  const TuneResult result = RunTune(kSmoke, TunePlan(kSmoke, overrides, ""), options);
 
   // tune.csv: the header, two rows sorted by score (best first).
   const auto csv = ReadCsv(dir / "tune" / "tune.csv");
@@ -353,7 +393,7 @@ TEST(RunTune, SmokeGridWritesASortedTableABestThatRoundTripsAndNeverTouchesTestT
   EXPECT_GE(std::stod(csv[1][3]), std::stod(csv[2][3]));
   EXPECT_EQ(std::set<std::string>({csv[1][0], csv[2][0]}), (std::set<std::string>{"1", "2"}));
   ASSERT_EQ(result.rows.size(), 2u);
-  EXPECT_EQ(std::to_string(*result.rows[0].point.k), csv[1][0]);
+  EXPECT_EQ(result.rows[0].point.values[0], csv[1][0]);
   // Each row's score is the mean of its parts.
   for (std::size_t r = 1; r < csv.size(); ++r) {
     double sum = 0;
@@ -386,10 +426,10 @@ TEST(RunTune, SmokeGridWritesASortedTableABestThatRoundTripsAndNeverTouchesTestT
   auto reference = TasksBySplit(dir / "plain" / "tasks.csv");
   ASSERT_EQ(reference["tune"].size(), 4u);
   for (const auto& row : result.rows) {
-    auto tuning = TasksBySplit(dir / "tune" / "points" / row.point.Label() / "tasks.csv");
+    auto tuning = TasksBySplit(dir / "tune" / "points" / row.point.label / "tasks.csv");
     std::multiset<std::string> seen = tuning["train"];
     seen.insert(tuning["test"].begin(), tuning["test"].end());
-    EXPECT_EQ(seen, reference["tune"]) << row.point.Label();
+    EXPECT_EQ(seen, reference["tune"]) << row.point.label;
     for (const auto& task : seen) {
       EXPECT_EQ(reference["train"].count(task), 0u);
       EXPECT_EQ(reference["test"].count(task), 0u);

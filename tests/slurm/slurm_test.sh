@@ -310,4 +310,34 @@ while read -r f; do
   fi
   n=$((n + 1))
 done <<<"$plain_files"
-log "PASS: $n result files of 2 Slurm shards + merge identical to a plain run ($((SECONDS - t_start)) s in all)"
+log "$n result files of 2 Slurm shards + merge identical to a plain run"
+
+# --- a sweep: 2 points x 1 trial shared out over 2 shards, against a plain sweep ---
+t_jobs=$SECONDS
+sweep_args=(trials=1 'experiments=[learning, zero_shot]' session_iterations=2
+  evaluation.iterations=2 pg.sigma=0.4,0.5)
+ids=$(cd "$src" && TADELL_BIN=$bin TADELL_SHARDS=2 TADELL_OUT=$tmp/sweep \
+  scripts/slurm/submit.sh --sweep configs/smoke.yaml "${sweep_args[@]}" --chdir=/ --time=10) ||
+  fail "submit.sh --sweep failed"
+read -r array_id merge_id <<<"$ids"
+job_ids+=("$array_id" "$merge_id")
+wait_queue_empty 300
+check_completed "$array_id" 2
+check_completed "$merge_id" 1
+log "a sweep's 2 shards and its merge ran in $((SECONDS - t_jobs)) s"
+"$bin" sweep "$src/configs/smoke.yaml" "${sweep_args[@]}" --out "$tmp/sweep_plain" \
+  >"$tmp/work/sweep_plain.out" 2>&1 || fail "plain tadell sweep failed: $(cat "$tmp/work/sweep_plain.out")"
+sweep_files() {
+  (cd "$1" && find . -type f ! -name meta.json ! -path '*/units/*' ! -path '*/shards/*' \
+    ! -path './slurm/*' | sort)
+}
+plain_files=$(sweep_files "$tmp/sweep_plain")
+[ "$plain_files" = "$(sweep_files "$tmp/sweep")" ] ||
+  fail "the merged sweep has other files than the plain one: $(diff <(echo "$plain_files") <(sweep_files "$tmp/sweep"))"
+grep -q 'points/pg.sigma=0.5/summary.json' <<<"$plain_files" || fail "the sweep has no point pg.sigma=0.5"
+m=0
+while read -r f; do
+  cmp "$tmp/sweep_plain/$f" "$tmp/sweep/$f" >&2 || fail "$f differs between the Slurm and the plain sweep"
+  m=$((m + 1))
+done <<<"$plain_files"
+log "PASS: $n result files of 2 Slurm shards + merge identical to a plain run, and $m of a Slurm sweep to a plain sweep ($((SECONDS - t_start)) s in all)"
