@@ -441,11 +441,13 @@ int main(int argc, char** argv) {
         plan = *sweep ? tadell::PlanFromArguments(overrides, grid_file)
                       : tadell::TunePlan(config_file, overrides, grid_file);
       }
+      // Every point's config first, so that a bad override is named even
+      // when nothing varies.
+      const std::vector<tadell::ExperimentConfig> configs =
+          tadell::LoadPointConfigs(config_file, plan);
       if (*sweep && plan.axes.empty())
         throw tadell::InputError(
             "sweep: nothing varies; give an axis key=v1,v2 (or --grid FILE), or use tadell run");
-      const std::vector<tadell::ExperimentConfig> configs =
-          tadell::LoadPointConfigs(config_file, plan);
       if (count_units) {
         std::printf("%d\n", tadell::CountSweepUnits(configs));
         return 0;

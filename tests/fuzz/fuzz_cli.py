@@ -11,7 +11,12 @@ Cases, each run under a timeout:
             config (and misspelt ones) and extreme or ill-typed values; the
             ones that validate are run;
   simulate  a valid `tadell simulate` command of every domain with one
-            argument mutated, dropped, or an actions file that is malformed.
+            argument mutated, dropped, or an actions file that is malformed;
+  sweep     `tadell sweep configs/smoke.yaml ARGS --dry-run` with axes of
+            config keys (and bad ones), lists of extreme values, bad
+            separators and brackets, tied keys and keys set twice, or a
+            malformed --grid file (--sweep-cases of them, from a stream of
+            their own, so the cases above are the same with or without).
 
 Every case must exit 0 or 2 (1 only for `run`, an environment failure), and
 then:
@@ -204,6 +209,50 @@ def make_cases(repo, rng, n, tmp):
     return cases
 
 
+SWEEP_VALID = {"pg.sigma": ["0.1", "0.5", "1"], "trials": ["1", "2", "3"], "seed": ["1", "2", "3"],
+               "tadell.mu": ["0.1", "1", "10"], "pg.theta_init": ["[0,0]", "[-1,-1]", "[]"],
+               "methods": ["[pg]", "[pg,tadell]", "[tadell, sinapov]"]}
+
+
+def make_sweep_cases(repo, rng, n, tmp):
+    smoke = os.path.join(repo, "configs", "smoke.yaml")
+    cases = []
+    for i in range(n):
+        if i % 4 == 3:
+            path = os.path.join(tmp, "grid%04d.yaml" % i)
+            key = rng.choice(OVERRIDE_KEYS)
+            content = rng.choice([
+                "%s: [%s, %s]\n" % (key, rng.choice(EXTREME), rng.choice(SMALL)),
+                "%s: %s\n" % (key, rng.choice(EXTREME)),
+                "%s: [1, 2]\n%s: [3]\n" % (key, key),
+                "%s: []\n" % key, "", "- 1\n- 2\n", rng.choice(GARBAGE) + "\n",
+                "%s,%s: [1, 2]\n" % (key, rng.choice(OVERRIDE_KEYS))])
+            cases.append(Case("sweep", ["sweep", smoke, "--grid", path, "--dry-run"], [path],
+                              {path: content}))
+            continue
+        args = []
+        expect = []
+        for _ in range(rng.choice([1, 1, 2])):
+            if rng.random() < 0.4:
+                # Mostly valid: the fuzzed part is then the separators and brackets.
+                key = rng.choice(sorted(SWEEP_VALID))
+                keys = [key]
+                values = rng.sample(SWEEP_VALID[key], rng.choice([1, 2, 3]))
+            else:
+                keys = [rng.choice(OVERRIDE_KEYS) for _ in range(rng.choice([1, 1, 1, 2]))]
+                values = [rng.choice(SMALL if k.split(".")[-1] in SIZE_KEYS else EXTREME)
+                          for k in keys for _ in range(rng.choice([1, 2, 3]))]
+            sep = rng.choice([",", ",", "|", ",,", "|,"])
+            text = sep.join(values)
+            if rng.random() < 0.15:
+                text = rng.choice(["[", "]", "'", "{", ""]) + text
+            arg = ",".join(keys) + "=" + text
+            args.append(arg)
+            expect += [arg] + ["'%s'" % k for k in keys if k] + [" %s " % k for k in keys if k]
+        cases.append(Case("sweep", ["sweep", smoke] + args + ["--dry-run"], expect))
+    return cases
+
+
 def run(tadell, args, timeout):
     try:
         p = subprocess.run([tadell] + args, capture_output=True, timeout=timeout)
@@ -268,6 +317,7 @@ def main():
     ap.add_argument("tadell")
     ap.add_argument("repo")
     ap.add_argument("--cases", type=int, default=300)
+    ap.add_argument("--sweep-cases", type=int, default=60)
     ap.add_argument("--seed", type=int, default=14)
     ap.add_argument("--timeout", type=float, default=60.0)
     ap.add_argument("--strict", action="store_true", help="also fail on rejections without a location")
@@ -280,7 +330,9 @@ def main():
                              "runs", "crash", "hang", "nan", "partial", "bad exit"]}
     problems = []
     try:
-        for case in make_cases(args.repo, rng, args.cases, tmp):
+        cases = make_cases(args.repo, rng, args.cases, tmp)
+        cases += make_sweep_cases(args.repo, random.Random(args.seed + 1), args.sweep_cases, tmp)
+        for case in cases:
             for path, content in case.files.items():
                 with open(path, "wb") as f:
                     f.write(content.encode() if isinstance(content, str) else content)
@@ -315,6 +367,11 @@ def main():
                 else:
                     expect = case.expect if isinstance(case.expect, list) else [case.expect]
                     located = any(e and e in message for e in expect)
+                    if case.kind == "sweep" and "sweep point " in message:
+                        # A value the config refuses: named by its point and override.
+                        located = located or "command-line override '" in message
+                    if case.kind == "sweep" and "nothing varies" in message:
+                        located = True  # fixed overrides only: about the command, not a value
                 if located:
                     counts["rejected clearly"] += 1
                 else:
