@@ -120,12 +120,15 @@ set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 3
 # tadell call being about 5x slower there; 300 in Release.
 if(TADELL_SANITIZE)
   set(TADELL_FUZZ_CASES 100)
+  set(TADELL_FUZZ_SWEEP_CASES 20)
 else()
   set(TADELL_FUZZ_CASES 300)
+  set(TADELL_FUZZ_SWEEP_CASES 60)
 endif()
 add_test(NAME fuzz_cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cli.py $<TARGET_FILE:tadell>
-    ${CMAKE_SOURCE_DIR} --cases ${TADELL_FUZZ_CASES} --seed 14 --timeout 60 --strict)
+    ${CMAKE_SOURCE_DIR} --cases ${TADELL_FUZZ_CASES} --sweep-cases ${TADELL_FUZZ_SWEEP_CASES}
+    --seed 14 --timeout 60 --strict)
 set_tests_properties(fuzz_cli PROPERTIES LABELS "e2e;fuzz" TIMEOUT 600)
 
 # Saved models re-computed independently (scripts/check_models.py): the bases
