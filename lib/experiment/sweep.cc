@@ -172,7 +172,11 @@ json PlanJson(const SweepPlan& plan, const std::vector<ExperimentConfig>& config
   j["fixed"] = plan.fixed;
   j["axes"] = json::array();
   for (const auto& a : plan.axes)
-    j["axes"].push_back({{"name", a.name}, {"keys", a.keys}, {"values", a.values}});
+  {
+    json axis = {{"name", a.name}, {"keys", a.keys}, {"values", a.values}};
+    if (!a.variant_overrides.empty()) axis["variant_overrides"] = a.variant_overrides;
+    j["axes"].push_back(axis);
+  }
   j["points"] = json::array();
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
     const SweepPoint& p = plan.points[i];
@@ -393,6 +397,43 @@ std::vector<SweepAxis> ReadSweepFile(const std::string& file) {
     const YAML::Node value = it->second;
     const std::string at = where(key.Mark());
     SweepAxis axis;
+    if (key.Scalar() == "variants") {
+      if (!value.IsMap() || value.size() == 0)
+        throw InputError(at + ": 'variants' must map names to mappings of key: value, e.g. "
+                              "'variants: {literal: {descriptor.constant: 0}, shipped: {}}'");
+      axis.name = "variant";
+      std::set<std::string> all_keys;
+      for (auto v = value.begin(); v != value.end(); ++v) {
+        const YAML::Node name = v->first;
+        const YAML::Node sets = v->second;
+        const std::string vat = where(name.Mark());
+        const std::string label = LabelValue(name.Scalar());
+        if (!name.IsScalar() || label != name.Scalar())
+          throw InputError(vat + ": a variant's name is letters, digits and ._+- (got '" +
+                           name.Scalar() + "')");
+        if (!sets.IsMap() && !sets.IsNull())
+          throw InputError(vat + ": variant '" + name.Scalar() +
+                           "' must be a mapping of key: value ({} for none)");
+        std::vector<std::string> overrides;
+        if (sets.IsMap())
+          for (auto kv = sets.begin(); kv != sets.end(); ++kv) {
+            const YAML::Node k = kv->first;
+            const YAML::Node val = kv->second;
+            for (const std::string& one : ParseKeys(k.Scalar(), where(k.Mark()))) {
+              YAML::Emitter out;
+              out << YAML::Flow << val;
+              overrides.push_back(one + "=" + out.c_str());
+              all_keys.insert(one);
+            }
+          }
+        axis.values.push_back(name.Scalar());
+        axis.variant_overrides.push_back(std::move(overrides));
+      }
+      axis.keys.assign(all_keys.begin(), all_keys.end());
+      if (axis.keys.empty()) axis.keys.push_back("variant");  // none sets anything
+      axes.push_back(std::move(axis));
+      continue;
+    }
     axis.keys = ParseKeys(key.Scalar(), at);
     if (!value.IsSequence() || value.size() == 0)
       throw InputError(at + ": '" + key.Scalar() +
@@ -419,7 +460,10 @@ SweepPlan MakeSweepPlan(std::vector<std::string> fixed, const std::vector<SweepA
   for (const SweepAxis& a : axes) {
     if (a.values.empty() || a.keys.empty()) throw InputError("the axis " + a.name + " is empty");
     if (a.values.size() == 1 && !keep_single_axes) {
-      for (const auto& k : a.keys) plan.fixed.push_back(k + "=" + a.values[0]);
+      if (!a.variant_overrides.empty())
+        for (const auto& o : a.variant_overrides[0]) plan.fixed.push_back(o);
+      else
+        for (const auto& k : a.keys) plan.fixed.push_back(k + "=" + a.values[0]);
     } else {
       plan.axes.push_back(a);
     }
@@ -467,7 +511,10 @@ SweepPlan MakeSweepPlan(std::vector<std::string> fixed, const std::vector<SweepA
     for (std::size_t a = 0; a < plan.axes.size(); ++a) {
       const std::string& v = plan.axes[a].values[at[a]];
       p.values.push_back(v);
-      for (const auto& k : plan.axes[a].keys) p.overrides.push_back(k + "=" + v);
+      if (!plan.axes[a].variant_overrides.empty())
+        for (const auto& o : plan.axes[a].variant_overrides[at[a]]) p.overrides.push_back(o);
+      else
+        for (const auto& k : plan.axes[a].keys) p.overrides.push_back(k + "=" + v);
       p.label += (a ? "," : "") + plan.axes[a].name + "=" + LabelValue(v);
     }
     if (p.label.empty()) p.label = "config";
@@ -733,9 +780,16 @@ StoredSweep ReadStoredSweep(const std::string& dir) {
   s.kind = j.value("kind", std::string("sweep"));
   std::vector<SweepAxis> axes;
   try {
-    for (const auto& a : j.at("axes"))
-      axes.push_back({a.at("name").get<std::string>(), a.at("keys").get<std::vector<std::string>>(),
-                      a.at("values").get<std::vector<std::string>>()});
+    for (const auto& a : j.at("axes")) {
+      SweepAxis axis{a.at("name").get<std::string>(),
+                     a.at("keys").get<std::vector<std::string>>(),
+                     a.at("values").get<std::vector<std::string>>(),
+                     {}};
+      if (a.contains("variant_overrides"))
+        axis.variant_overrides =
+            a.at("variant_overrides").get<std::vector<std::vector<std::string>>>();
+      axes.push_back(std::move(axis));
+    }
     s.plan = MakeSweepPlan(j.at("fixed").get<std::vector<std::string>>(), axes,
                            /*keep_single_axes=*/true);
   } catch (const json::exception& e) {

@@ -34,6 +34,10 @@ struct SweepAxis {
   std::string name;  // its column in sweep.csv and its part of a point's label
   std::vector<std::string> keys;
   std::vector<std::string> values;
+  // A variants axis (a grid file's `variants:`): value i is a name and sets
+  // the overrides variant_overrides[i] ("key=value" each); `keys` is then
+  // every key some variant sets.
+  std::vector<std::vector<std::string>> variant_overrides;
 };
 
 struct SweepPoint {
@@ -62,8 +66,11 @@ std::vector<std::string> SplitSweepValues(const std::string& text);
 SweepAxis ParseSweepArgument(const std::string& text);
 
 // A grid file: a YAML mapping of `key: [values to try]` (or `key1,key2:`),
-// in order; a value that is not a list is an error naming its line. Throws
-// config::ConfigError / InputError.
+// in order; a value that is not a list is an error naming its line. The
+// key `variants` is a mapping of names to mappings of `key: value`: one
+// axis, named `variant`, whose points set those keys (an ablation: the
+// named combinations rather than a product). Throws config::ConfigError /
+// InputError.
 std::vector<SweepAxis> ReadSweepFile(const std::string& file);
 
 // The plan of `fixed` overrides and `axes` (axes of one value become fixed

@@ -163,6 +163,35 @@ TEST(ReadSweepFile, AxesInOrderListValuesAndLocatedErrors) {
   EXPECT_NE(ErrorOf([&] { ReadSweepFile(empty.path()); }).find("mapping"), std::string::npos);
 }
 
+TEST(ReadSweepFile, VariantsAreNamedSetsOfOverridesCrossedWithTheOtherAxes) {
+  GridFile f("pg.sigma: [0.1, 0.5]\n"
+             "variants:\n"
+             "  literal: {}\n"
+             "  theta: {pg.theta_init: [0, 30], pg.learning_rate: 0.25}\n"
+             "  k2: {\"tadell.k,pg_ella.k\": 2}\n");  // quoted: a flow map splits at commas
+  const SweepPlan plan = PlanFromArguments({"trials=1"}, f.path());
+  ASSERT_EQ(plan.axes.size(), 2u);
+  EXPECT_EQ(plan.axes[1].name, "variant");
+  EXPECT_EQ(plan.axes[1].values, (std::vector<std::string>{"literal", "theta", "k2"}));
+  ASSERT_EQ(plan.points.size(), 6u);
+  EXPECT_EQ(plan.points[1].label, "pg.sigma=0.1,variant=theta");
+  EXPECT_EQ(plan.points[1].overrides,
+            (std::vector<std::string>{"trials=1", "pg.sigma=0.1", "pg.theta_init=[0, 30]",
+                                      "pg.learning_rate=0.25"}));
+  EXPECT_EQ(plan.points[0].overrides, (std::vector<std::string>{"trials=1", "pg.sigma=0.1"}));
+  const auto configs = LoadPointConfigs(kSweepSmoke, plan);
+  EXPECT_EQ(configs[4].pg.theta_init, (std::vector<double>{0, 30}));
+  EXPECT_EQ(configs[5].method_options.tadell.k, 2);
+  EXPECT_EQ(configs[5].method_options.pg_ella.k, 2);
+  EXPECT_EQ(configs[3].pg.learning_rate, configs[0].pg.learning_rate);
+  // A variant may not set what a fixed override or another axis sets.
+  EXPECT_NE(ErrorOf([&] { PlanFromArguments({"pg.learning_rate=0.5"}, f.path()); })
+                .find("'pg.learning_rate' is swept"),
+            std::string::npos);
+  GridFile bad("variants: {a/b: {}}\n");
+  EXPECT_NE(ErrorOf([&] { ReadSweepFile(bad.path()); }).find(":1:"), std::string::npos);
+}
+
 TEST(LoadPointConfigs, ABadValueNamesThePointAndTheOverride) {
   const SweepPlan plan = PlanFromArguments({"pg.sigma=0.5,oops"}, "");
   const std::string e = ErrorOf([&] { LoadPointConfigs(kSweepSmoke, plan); });
