@@ -1,7 +1,9 @@
 # Bicycle (SPEC section 2), the paper's protocol at full scale.
 #
-# PG settings are SPEC's suggested starting points (eNAC, sigma 0.5, eta 0.5,
-# 20 trajectories of 100 steps), used unchanged; every method is compared.
+# PG: eNAC, 20 trajectories of 100 steps (SPEC's starting point); sigma and
+# the learning rate chosen on the tuning tasks for single-task PG (issue 13
+# stage 1, docs/tuning.md; grid docs/tuning/0.3.0/bicycle_pg.csv; SPEC's
+# sigma 0.5, eta 0.5 before). Every method is compared.
 name: bicycle
 seed: 1
 trials: 7
@@ -11,7 +13,7 @@ domain:
 tasks: {train: 40, tune: 20, test: 40}
 pg:
   learner: enac
-  sigma: 0.5
+  sigma: 0.125         # issue 13 stage 1 (was 0.5)
   learning_rate: 0.5
   trajectories: 20
 session_iterations: 30

@@ -2,12 +2,14 @@
 #
 # Cart-pole is the hard domain: from theta = 0 the pole falls in about half a
 # second and single-task eNAC stalls in a local optimum (cart damped, pole
-# falling): -9.1 -> -8.6 in 30 iterations at sigma 1, eta 1. The PG settings
-# below were chosen by the sweep in docs/results.md ("Tuning the PG
-# defaults"): a weak, non-balancing initial gain on the pole angle and its
-# rate, theta_init = [0, 0, 10, 2] (average reward -7.9, close to the zero
-# policy's -9.1), shared by every method, is enough for PG to find balancing
-# controllers within 30 iterations on most tasks. The physics are SPEC's.
+# falling): -9.1 -> -8.6 in 30 iterations at sigma 1, eta 1. The first
+# reproduction used theta_init = [0, 0, 10, 2], eta 1 (docs/results.md,
+# "Tuning the PG defaults"), with which 36% of tasks balance after 30
+# iterations. theta_init, sigma and the learning rate are now chosen on the
+# tuning tasks for single-task PG (issue 13 stage 1, docs/tuning.md; grid
+# docs/tuning/0.3.0/cartpole_pg.csv): theta_init = [0, 0, 30, 6] (a gain that
+# does not balance on its own), sigma 1, eta 4, shared by every method. The
+# physics are SPEC's.
 name: cartpole
 seed: 1
 trials: 7
@@ -18,9 +20,9 @@ tasks: {train: 40, tune: 20, test: 40}
 pg:
   learner: enac
   sigma: 1.0
-  learning_rate: 1.0
+  learning_rate: 4      # issue 13 stage 1 (was 1)
   trajectories: 20
-  theta_init: [0, 0, 10, 2]   # action-major (F on x, xdot, th, thdot)
+  theta_init: [0, 0, 30, 6]   # action-major (F on x, xdot, th, thdot); issue 13 stage 1 (was [0, 0, 10, 2])
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}
 warm_start: {iterations: 30}

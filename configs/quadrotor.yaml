@@ -1,8 +1,10 @@
 # Quadrotor attitude (SPEC section 2), the paper's protocol at full scale.
 #
-# PG settings are SPEC's suggested starting points (REINFORCE, as the paper
-# uses for this domain; sigma 0.1, eta 0.3, 20 trajectories of 100 steps),
-# used unchanged; every method is compared.
+# PG: REINFORCE (as the paper uses for this domain), 20 trajectories of 100
+# steps; sigma and the learning rate chosen on the tuning tasks for
+# single-task PG (issue 13 stage 1, docs/tuning.md; grid
+# docs/tuning/0.3.0/quadrotor_pg.csv; SPEC's sigma 0.1, eta 0.3 before).
+# Every method is compared.
 name: quadrotor
 seed: 1
 trials: 7
@@ -12,8 +14,8 @@ domain:
 tasks: {train: 40, tune: 20, test: 40}
 pg:
   learner: reinforce
-  sigma: 0.1
-  learning_rate: 0.3
+  sigma: 0.025         # issue 13 stage 1 (was 0.1)
+  learning_rate: 0.075  # issue 13 stage 1 (was 0.3)
   trajectories: 20
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}

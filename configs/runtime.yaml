@@ -9,7 +9,7 @@ seed: 1
 trials: 7
 domain: {name: sm, horizon: 100}
 tasks: {train: 40, tune: 20, test: 40}
-pg: {learner: enac, sigma: 0.5, learning_rate: 0.5, trajectories: 20}
+pg: {learner: enac, sigma: 0.25, learning_rate: 2, trajectories: 20}  # configs/sm.yaml's (issue 13 stage 1)
 session_iterations: 30
 tadell: {k: 1, mu: 0.1, lambda: 0.001}
 sinapov: {pg_iterations: 10}

@@ -1,4 +1,6 @@
 # Spring-mass-damper (SPEC section 2), the paper's protocol at full scale.
+# The base learner's sigma and learning rate were chosen on the tuning tasks
+# for single-task PG (issue 13 stage 1, docs/tuning.md; grid docs/tuning/0.3.0/sm_pg.csv).
 name: sm
 seed: 1
 trials: 7
@@ -8,8 +10,8 @@ domain:
 tasks: {train: 40, tune: 20, test: 40}
 pg:
   learner: enac
-  sigma: 0.5
-  learning_rate: 0.5
+  sigma: 0.25          # issue 13 stage 1 (was 0.5)
+  learning_rate: 2      # issue 13 stage 1 (was 0.5)
   trajectories: 20
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}
