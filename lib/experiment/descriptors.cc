@@ -7,7 +7,8 @@
 namespace tadell {
 
 DescriptorMap::DescriptorMap(const DomainSpec& spec, const DescriptorOptions& options,
-                             const std::vector<Task>& train) {
+                             const std::vector<Task>& train)
+    : constant_(options.constant) {
   if (options.features.empty()) {
     for (std::size_t i = 0; i < spec.params.size(); ++i) index_.push_back(static_cast<int>(i));
   } else {
@@ -44,7 +45,9 @@ DescriptorMap::DescriptorMap(const DomainSpec& spec, const DescriptorOptions& op
 
 Eigen::VectorXd DescriptorMap::Phi(const Task& task) const {
   Eigen::VectorXd phi(dim());
-  for (int f = 0; f < dim(); ++f) phi[f] = (task.params[index_[f]] - offset_[f]) / scale_[f];
+  const int n = static_cast<int>(index_.size());
+  for (int f = 0; f < n; ++f) phi[f] = (task.params[index_[f]] - offset_[f]) / scale_[f];
+  if (constant_features() > 0) phi[n] = constant_;
   return phi;
 }
 

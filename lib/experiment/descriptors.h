@@ -3,6 +3,12 @@
 //   range:       (m - lo) / (hi - lo), by the parameter's sampling range (default)
 //   raw:         m as is (the paper's choice)
 //   standardize: (m - mean) / std over the trial's training tasks
+// and, with descriptor.constant = c != 0, the constant feature c appended
+// last (SPEC section 8: the intercept of the linear model D s ~ phi, which
+// the paper's "linear features" suggest; phi in [0, 1] alone has none):
+//   phi(m) = [f(m_1), ..., f(m_n), c],  dm = n + 1.
+// Every consumer of phi builds it here (the trial, the appendix studies, the
+// runtime study, `tadell predict`), so all of them see the same phi.
 #pragma once
 
 #include <string>
@@ -18,6 +24,7 @@ namespace tadell {
 struct DescriptorOptions {
   std::string transform = "range";
   std::vector<std::string> features;  // parameter names; [] = all
+  double constant = 0.0;              // c of the appended constant feature; 0 = none
 
   template <class V>
   void Visit(V& v) {
@@ -25,6 +32,8 @@ struct DescriptorOptions {
       config::OneOf{{"range", "raw", "standardize"}});
     v("features", features, "task parameters used as descriptor features; [] = all",
       config::AnyString{});
+    v("constant", constant, "constant feature c appended to phi (an intercept for D); 0 = none",
+      config::AnyNumber());
   }
 };
 
@@ -32,12 +41,17 @@ class DescriptorMap {
  public:
   DescriptorMap(const DomainSpec& spec, const DescriptorOptions& options,
                 const std::vector<Task>& train);
+  // phi(m(t)): the transformed task parameters, then the constant (if any).
   Eigen::VectorXd Phi(const Task& task) const;
-  int dim() const { return static_cast<int>(index_.size()); }
+  // dm: the task-parameter features plus the constant feature.
+  int dim() const { return static_cast<int>(index_.size()) + constant_features(); }
+  // 1 when the constant feature is appended (the last entry of phi), else 0.
+  int constant_features() const { return constant_ != 0.0 ? 1 : 0; }
 
  private:
   std::vector<int> index_;  // parameter index of each feature
   std::vector<double> offset_, scale_;
+  double constant_ = 0.0;
 };
 
 }  // namespace tadell

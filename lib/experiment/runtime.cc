@@ -46,6 +46,7 @@ std::vector<RuntimeRow> RunRuntime(const ExperimentConfig& config, int trial,
       LearnerSetup setup;
       setup.policy_dim = d;
       setup.descriptor_dim = descriptors.dim();
+      setup.descriptor_constant_features = descriptors.constant_features();
       setup.train_tasks = n;
       setup.theta_init = config.pg.ThetaInit(d);
       const std::uint64_t seed =

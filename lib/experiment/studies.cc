@@ -34,6 +34,7 @@ std::vector<Eigen::VectorXd> ZeroShotPolicies(const ExperimentConfig& config, in
   LearnerSetup setup;
   setup.policy_dim = spec.policy_dim();
   setup.descriptor_dim = descriptors.dim();
+  setup.descriptor_constant_features = descriptors.constant_features();
   setup.train_tasks = n_train;
   setup.theta_init = config.pg.ThetaInit(setup.policy_dim);
   // The learner's own stream, the same as in the main run: variants differ

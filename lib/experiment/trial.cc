@@ -169,6 +169,7 @@ std::vector<std::unique_ptr<Learner>> MakeLearners(const std::vector<std::string
     LearnerContext ctx;
     ctx.policy_dim = setup.policy_dim;
     ctx.descriptor_dim = setup.descriptor_dim;
+    ctx.descriptor_constant_features = setup.descriptor_constant_features;
     ctx.train_tasks = setup.train_tasks;
     ctx.theta_init = setup.theta_init;
     ctx.seed = setup.seed(method);
@@ -326,6 +327,7 @@ TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, con
   LearnerSetup setup;
   setup.policy_dim = ctx.domain.spec().policy_dim();
   setup.descriptor_dim = ctx.descriptors.dim();
+  setup.descriptor_constant_features = ctx.descriptors.constant_features();
   setup.train_tasks = config.tasks.train;
   setup.theta_init = ctx.theta_init;
   setup.threads = threads;

@@ -38,8 +38,9 @@ using Tick = std::function<void(std::uint64_t)>;
 // What every learner of one MakeLearners call is built with.
 struct LearnerSetup {
   int policy_dim = 0;      // d = ds * da
-  int descriptor_dim = 0;  // dm
-  int train_tasks = 0;     // the learners see the presentations of tasks 0..train_tasks-1
+  int descriptor_dim = 0;  // dm, the constant feature included
+  int descriptor_constant_features = 0;  // DescriptorMap::constant_features()
+  int train_tasks = 0;  // the learners see the presentations of tasks 0..train_tasks-1
   Eigen::VectorXd theta_init;
   int threads = 1;
   std::string domain;  // the domain's name, for messages ("" = not named)

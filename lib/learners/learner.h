@@ -32,7 +32,10 @@ struct Observation {
 struct LearnerContext {
   int policy_dim = 0;      // d = ds * da
   int descriptor_dim = 0;  // dm
-  int train_tasks = 0;     // number of training tasks
+  // The trailing entries of phi that are the constant feature
+  // (descriptor.constant), not task parameters: 0 or 1, included in dm.
+  int descriptor_constant_features = 0;
+  int train_tasks = 0;  // number of training tasks
   Eigen::VectorXd theta_init;
   std::uint64_t seed = 0;  // the learner's own stream root (trial, method)
   int threads = 1;         // for learners with parallel inner work (Sinapov)

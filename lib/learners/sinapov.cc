@@ -31,7 +31,12 @@ void Sinapov::Observe(const Observation& obs) {
   RequireFiniteEntries(obs.alpha, "the observed alpha");
   RequireFiniteEntries(obs.phi, "the descriptor phi");
   alpha_[obs.task] = obs.alpha;  // the latest session's policy
-  phi_[obs.task] = obs.phi;
+  phi_[obs.task] = TaskFeatures(obs.phi);
+}
+
+Eigen::VectorXd Sinapov::TaskFeatures(const Eigen::VectorXd& phi) const {
+  TADELL_CHECK_GE(phi.size(), ctx_.descriptor_constant_features);
+  return phi.head(phi.size() - ctx_.descriptor_constant_features);
 }
 
 Eigen::VectorXd Sinapov::PairFeatures(const Eigen::VectorXd& phi_s, const Eigen::VectorXd& phi_t) {
@@ -125,7 +130,7 @@ std::optional<ZeroShotPolicy> Sinapov::ZeroShot(const Eigen::VectorXd& phi) cons
   int best = 0;
   double best_value = -std::numeric_limits<double>::infinity();
   for (int s = 0; s < static_cast<int>(sources_.size()); ++s) {
-    const double v = weights_.dot(PairFeatures(phi_.at(sources_[s]), phi));
+    const double v = weights_.dot(PairFeatures(phi_.at(sources_[s]), TaskFeatures(phi)));
     if (v > best_value) {
       best_value = v;
       best = s;

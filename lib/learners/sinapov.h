@@ -10,6 +10,12 @@
 // numbers). A ridge regression from [phi_s, phi_t, |phi_s - phi_t|, 1] to
 // transferability predicts it for a new task, which warm-starts from the
 // source with the highest prediction.
+//
+// phi here is the task-parameter features only: the constant feature of
+// descriptor.constant (the intercept of TaDeLL's D) is dropped. The
+// regression has its own intercept, the 1; the constant would only add two
+// columns collinear with it and a |phi_s - phi_t| column of zeros (singular
+// at sinapov.ridge = 0), so Sinapov's results do not depend on it.
 #pragma once
 
 #include <functional>
@@ -52,6 +58,9 @@ class Sinapov final : public Learner {
   static Eigen::VectorXd PairFeatures(const Eigen::VectorXd& phi_s, const Eigen::VectorXd& phi_t);
 
  private:
+  // phi without its trailing constant feature (LearnerContext).
+  Eigen::VectorXd TaskFeatures(const Eigen::VectorXd& phi) const;
+
   SinapovOptions options_;
   LearnerContext ctx_;
   Rng rng_;

@@ -4,6 +4,7 @@
 #include "learners/sinapov.h"
 
 #include <atomic>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -58,6 +59,43 @@ TEST(Sinapov, RecoversALinearTransferabilityAndPicksTheBestSource) {
     if ((phis[s] - phi_new).lpNorm<1>() < (phis[nearest] - phi_new).lpNorm<1>()) nearest = s;
   EXPECT_EQ(z.source, nearest);
   EXPECT_EQ(z.theta, phis[nearest]);
+}
+
+// descriptor.constant: Sinapov's regression has its own intercept, so it
+// drops the constant feature (LearnerContext::descriptor_constant_features)
+// and its report and choices are those without it, bit for bit.
+TEST(Sinapov, IgnoresTheConstantDescriptorFeature) {
+  const int d = 2, n = 6;
+  Rng rng(2);
+  std::vector<Eigen::VectorXd> phis, with_constant;
+  for (int t = 0; t < n; ++t) {
+    phis.push_back(Eigen::Vector2d(rng.Uniform(), rng.Uniform()));
+    with_constant.push_back(Eigen::Vector3d(phis.back()[0], phis.back()[1], 30.0));
+  }
+  const auto run = [&](const std::vector<Eigen::VectorXd>& phi, int constant_features) {
+    LearnerContext ctx;
+    ctx.policy_dim = d;
+    ctx.descriptor_dim = static_cast<int>(phi[0].size());
+    ctx.descriptor_constant_features = constant_features;
+    ctx.theta_init = Eigen::VectorXd::Zero(d);
+    ctx.seed = 6;
+    ctx.transfer_probe = [&](int target, const Eigen::VectorXd& theta, int) {
+      return -(theta - phis[target]).squaredNorm();
+    };
+    auto learner = std::make_unique<Sinapov>(ctx, SinapovOptions{});
+    for (int t = 0; t < n; ++t)
+      learner->Observe({t, phis[t], Eigen::MatrixXd::Identity(d, d), phi[t]});
+    learner->Finish();
+    return learner;
+  };
+  const auto plain = run(phis, 0);
+  const auto constant = run(with_constant, 1);
+  EXPECT_EQ(plain->Report().dump(), constant->Report().dump());
+  for (double x : {0.1, 0.5, 0.9}) {
+    const Eigen::Vector2d phi(x, 1 - x);
+    EXPECT_EQ(plain->ZeroShot(phi)->source,
+              constant->ZeroShot(Eigen::Vector3d(x, 1 - x, 30.0))->source);
+  }
 }
 
 }  // namespace
