@@ -153,6 +153,7 @@ std::vector<std::string> LikelyDivergenceCauses(const ExperimentConfig& config,
       if (o.lambda < 1e-9) add(info.options_section + ".lambda", o.lambda);
       if (!o.rho.is_auto && o.rho.value > kLarge * kLarge)
         add(info.options_section + ".rho", o.rho.value);
+      if (o.rho_scale > kLarge * kLarge) add(info.options_section + ".rho_scale", o.rho_scale);
     }
   }
   return causes;

@@ -129,6 +129,8 @@ std::optional<LearnedModel> BatchDictionary::Model() const {
   if (use_descriptors_) {
     m.d = d_;
     m.rhos = Rhos();
+    m.rho_auto = options_.rho.is_auto;
+    m.rho_scale = options_.rho_scale;
   }
   m.codes = codes_;
   m.mu = options_.mu;

@@ -75,7 +75,8 @@ Eigen::VectorXd CodeTask(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
 }
 
 double Rho(const DictionaryOptions& options, const Eigen::MatrixXd& gamma) {
-  return options.rho.is_auto ? gamma.diagonal().mean() : options.rho.value;
+  // rho_scale = 1 leaves rho bit for bit (x * 1.0 == x).
+  return options.rho_scale * (options.rho.is_auto ? gamma.diagonal().mean() : options.rho.value);
 }
 
 double ZeroShotMu(const DictionaryOptions& options, const std::map<int, double>& rhos) {
@@ -174,7 +175,11 @@ std::optional<ZeroShotPolicy> LifelongDictionary::ZeroShot(const Eigen::VectorXd
 std::optional<LearnedModel> LifelongDictionary::Model() const {
   LearnedModel m;
   m.l = l_;
-  if (use_descriptors_) m.d = d_;
+  if (use_descriptors_) {
+    m.d = d_;
+    m.rho_auto = options_.rho.is_auto;
+    m.rho_scale = options_.rho_scale;
+  }
   m.codes = codes_;
   m.rhos = rhos_;
   m.mu = options_.mu;

@@ -32,6 +32,11 @@ struct DictionaryOptions {
   double lambda = 1e-3;     // ridge on the bases (Eq. 5)
   double init_scale = 1.0;  // L (and D) start N(0, init_scale^2); zero columns are redrawn so
   config::AutoNumber rho;   // TaDeLL's descriptor weight: auto = mean(diag(Gamma(t)))
+  // A multiplier on rho(t), auto or fixed: rho(t) = rho_scale * (mean(diag(Gamma(t))) or rho).
+  // The descriptor block's weight against the policy block (SPEC section 8);
+  // 1 = the paper's weight. Up to the ridge lambda on D (and D's random
+  // start), the same as scaling phi by sqrt(rho_scale).
+  double rho_scale = 1.0;
   // TaDeLL's mu in the zero-shot LASSO (Alg. 2). auto = mu / mean_t rho(t):
   // the training objective divided by rho is ||phi - D s||^2 + (mu/rho)||s||_1
   // plus the policy term, so this keeps the trade-off the codes were learned
@@ -48,6 +53,8 @@ struct DictionaryOptions {
     v("init_scale", init_scale, "std of the random initial bases", config::Positive());
     if (with_rho) {
       v("rho", rho, "descriptor weight: auto = mean(diag(Gamma(t))), or a number",
+        config::Positive());
+      v("rho_scale", rho_scale, "multiplier on rho(t), auto or fixed: rho(t) = rho_scale * rho",
         config::Positive());
       v("zero_shot_mu", zero_shot_mu,
         "mu of the zero-shot LASSO: auto = mu / mean(rho(t)), or a number", config::NonNegative());
@@ -85,7 +92,8 @@ Eigen::MatrixXd RandomBasis(int rows, int k, double scale, Rng& rng);
 Eigen::VectorXd CodeTask(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
                          const Eigen::VectorXd& alpha, const Eigen::MatrixXd& gamma,
                          const Eigen::VectorXd& phi, double rho, const DictionaryOptions& options);
-// rho(t): auto = mean(diag(Gamma(t))) (the paper's choice), or the fixed value.
+// rho(t) = rho_scale * (auto: mean(diag(Gamma(t))), the paper's choice; or
+// the fixed value).
 double Rho(const DictionaryOptions& options, const Eigen::MatrixXd& gamma);
 // mu of the zero-shot LASSO: auto = mu / mean rho(t) over `rhos`.
 double ZeroShotMu(const DictionaryOptions& options, const std::map<int, double>& rhos);

@@ -59,6 +59,10 @@ struct LearnedModel {
   Eigen::MatrixXd d;                     // dm x k, empty without descriptors
   std::map<int, Eigen::VectorXd> codes;  // s(t) of every seen training task
   std::map<int, double> rhos;            // rho(t) used for D (TaDeLL)
+  // How rho(t) was set (TaDeLL, TaDeMTL): rho(t) = rho_scale * (rho_auto ?
+  // mean(diag(Gamma(t))) : the fixed rho).
+  bool rho_auto = false;
+  double rho_scale = 1.0;
   double mu = 0;
   double zero_shot_mu = 0;        // mu of the zero-shot LASSO (TaDeLL, TaDeMTL)
   std::vector<double> objective;  // batch learners: J after each alternation
