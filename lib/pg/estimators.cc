@@ -72,6 +72,10 @@ Eigen::MatrixXd HessianGamma(const RolloutBatch& batch, double sigma, int action
   if (options.diagonal) gamma = Eigen::MatrixXd(gamma.diagonal().asDiagonal());
   const double mean_diag = gamma.diagonal().mean();
   gamma.diagonal().array() += options.ridge * (mean_diag > 0 ? mean_diag : 1.0);
+  if (options.normalize) {
+    const double scale = gamma.diagonal().mean();
+    if (scale > 0) gamma /= scale;
+  }
   return gamma;
 }
 

@@ -29,13 +29,17 @@ Eigen::VectorXd EnacGradient(const RolloutBatch& batch, EnacInfo* info = nullptr
 Eigen::VectorXd ReinforceGradient(const RolloutBatch& batch);
 
 struct HessianOptions {
-  bool diagonal = false;  // keep only the diagonal (as the authors' code for some domains)
-  double ridge = 1e-6;    // added times mean(diag(Gamma)) to the diagonal
+  bool diagonal = false;   // keep only the diagonal (as the authors' code for some domains)
+  double ridge = 1e-6;     // added times mean(diag(Gamma)) to the diagonal
+  bool normalize = false;  // divide by mean(diag(Gamma)): unit mean diagonal (gamma_weight)
 };
 
 // Gamma = (1/N) sum_j (-sum_h r_h^j) (1/sigma^2) sum_h (I_da kron x_h x_h')
 // (PG-ELLA section 4.2), symmetrised, plus ridge * mean(diag) * I so it is
 // positive definite. Action-major layout: block j of theta is action j.
+// With `normalize`, that matrix divided by its mean diagonal (after the
+// ridge; left as is if the mean diagonal is not positive), so its scale, the
+// task's cost, no longer weights the task (SPEC section 8).
 Eigen::MatrixXd HessianGamma(const RolloutBatch& batch, double sigma, int action_dim,
                              const HessianOptions& options);
 

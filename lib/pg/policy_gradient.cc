@@ -83,7 +83,9 @@ void PolicyGradient::Run(Eigen::VectorXd& theta, int iterations,
 Eigen::MatrixXd PolicyGradient::Hessian(const Eigen::VectorXd& theta, Rng& rng) const {
   RequireFinitePolicy(theta, "where Gamma is estimated");
   RolloutBatch batch;
-  domain_.Rollouts(task_, theta, rollout_, pg_.trajectories, rng, &batch);
+  RolloutOptions hessian_options = rollout_;
+  if (pg_.hessian_horizon > 0) hessian_options.horizon = pg_.hessian_horizon;
+  domain_.Rollouts(task_, theta, hessian_options, pg_.trajectories, rng, &batch);
   Eigen::MatrixXd gamma =
       HessianGamma(batch, pg_.sigma, domain_.spec().action_dim(), pg_.Hessian());
   if (!gamma.allFinite())

@@ -31,6 +31,14 @@ struct PgOptions {
   std::vector<double> theta_init;  // initial policy, empty = zeros (shared by every method)
   std::string hessian = "full";    // full | diagonal
   double hessian_ridge = 1e-6;     // relative ridge on Gamma
+  // How Gamma(t) weights task t in the learners (SPEC section 8): cost = the
+  // PG lower bound's Hessian as is (its scale is the task's cost -sum r, so
+  // the worst policies weigh most); normalized = Gamma(t) / mean(diag(Gamma(t))),
+  // unit mean diagonal, so every task counts equally in L, D and rho(t).
+  std::string gamma_weight = "cost";
+  // Steps of each episode of the Gamma batch; 0 = domain.horizon. The PG-ELLA
+  // authors' code used 5 (with 100 rollouts).
+  int hessian_horizon = 0;
 
   template <class V>
   void Visit(V& v) {
@@ -46,6 +54,12 @@ struct PgOptions {
       config::OneOf{{"full", "diagonal"}});
     v("hessian_ridge", hessian_ridge, "ridge added to Gamma, times mean(diag(Gamma))",
       config::NonNegative());
+    v("gamma_weight", gamma_weight,
+      "task weighting of Gamma: cost = as estimated (scale -sum r); normalized = unit mean "
+      "diagonal per task",
+      config::OneOf{{"cost", "normalized"}});
+    v("hessian_horizon", hessian_horizon,
+      "steps of each episode of the Gamma batch; 0 = domain.horizon", config::AtLeast(0));
   }
 
   // Ceres' IsValid: false, with the reason in *error naming the key, when
@@ -53,7 +67,9 @@ struct PgOptions {
   // say: Positive() admits 1e-100).
   bool IsValid(std::string* error) const;
 
-  HessianOptions Hessian() const { return {hessian == "diagonal", hessian_ridge}; }
+  HessianOptions Hessian() const {
+    return {hessian == "diagonal", hessian_ridge, gamma_weight == "normalized"};
+  }
   Eigen::VectorXd ThetaInit(int d) const;  // zeros when theta_init is empty
 };
 
@@ -79,7 +95,9 @@ class PolicyGradient {
   // `iterations` iterations, the i-th drawing from stream(i).
   void Run(Eigen::VectorXd& theta, int iterations, const IterationStream& stream) const;
 
-  // Gamma from N fresh episodes at theta (SPEC section 3).
+  // Gamma from N fresh episodes at theta (SPEC section 3), each of
+  // pg.hessian_horizon steps (0: the rollout's horizon), weighted as
+  // pg.gamma_weight says.
   Eigen::MatrixXd Hessian(const Eigen::VectorXd& theta, Rng& rng) const;
 
   // Mean per-step reward of `episodes` episodes at theta (no score).

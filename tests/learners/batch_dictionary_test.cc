@@ -87,6 +87,72 @@ TEST(BatchDictionary, ObjectiveNeverIncreasesOnARealStream) {
   }
 }
 
+// TaDeMTL with pg.gamma_weight: normalized against cost (SPEC section 8):
+// when every Gamma(t) has mean diagonal g, the cost objective J with
+// (g mu, g lambda) is g times the normalized one with (mu, lambda) (rho:
+// auto is g rho_scale against rho_scale), so both alternations take the
+// same steps. Also: rho_scale multiplies every task's rho.
+TEST(BatchDictionary, NormalizedGammaEqualsCostWithMuAndLambdaTimesTheMeanDiagonal) {
+  const int d = 3, dm = 2, tasks = 7;
+  const double g = 12.25;
+  Rng rng(31);
+  std::vector<Eigen::VectorXd> alphas, phis;
+  std::vector<Eigen::MatrixXd> gammas;
+  for (int t = 0; t < tasks; ++t) {
+    Eigen::VectorXd alpha(d), phi(dm);
+    Eigen::MatrixXd r(d, d);
+    for (int i = 0; i < d; ++i) {
+      alpha[i] = rng.Normal();
+      for (int j = 0; j < d; ++j) r(i, j) = rng.Normal();
+    }
+    for (int i = 0; i < dm; ++i) phi[i] = rng.Uniform();
+    Eigen::MatrixXd gamma = r * r.transpose() + Eigen::MatrixXd::Identity(d, d);
+    gamma *= g / gamma.diagonal().mean();
+    alphas.push_back(alpha);
+    phis.push_back(phi);
+    gammas.push_back(gamma);
+  }
+  TadeMtlOptions normalized;
+  normalized.k = 2;
+  normalized.mu = 0.3;
+  normalized.lambda = 0.05;
+  normalized.rho_scale = 4.0;
+  normalized.tolerance = 1e-300;  // the cap decides, on both sides
+  normalized.max_iterations = 25;
+  TadeMtlOptions cost = normalized;
+  cost.mu = g * normalized.mu;
+  cost.lambda = g * normalized.lambda;
+  BatchDictionary a(Context(d, dm, 3), normalized, true), b(Context(d, dm, 3), cost, true);
+  for (int t = 0; t < tasks; ++t) {
+    const Eigen::MatrixXd unit = gammas[t] / gammas[t].diagonal().mean();
+    a.Observe({t, alphas[t], unit, phis[t]});
+    b.Observe({t, alphas[t], gammas[t], phis[t]});
+  }
+  a.Finish();
+  b.Finish();
+  const LearnedModel ma = *a.Model(), mb = *b.Model();
+  ASSERT_EQ(ma.objective.size(), mb.objective.size());
+  for (std::size_t i = 0; i < ma.objective.size(); ++i)
+    EXPECT_NEAR(g * ma.objective[i], mb.objective[i], 1e-9 * mb.objective[i]) << i;
+  EXPECT_LT((ma.l - mb.l).norm(), 1e-9 * mb.l.norm());
+  EXPECT_LT((ma.d - mb.d).norm(), 1e-9 * mb.d.norm());
+  double code_norm = 0;
+  for (const auto& [t, code] : mb.codes) {
+    code_norm += code.norm();
+    EXPECT_LT((ma.codes.at(t) - code).norm(), 1e-9 * (1 + code.norm())) << t;
+  }
+  ASSERT_GT(code_norm, 0.0) << "all-zero codes would make the identity trivial";
+  for (int t = 0; t < tasks; ++t) {
+    EXPECT_NEAR(ma.rhos.at(t), 4.0, 1e-12);
+    EXPECT_DOUBLE_EQ(mb.rhos.at(t), 4.0 * gammas[t].diagonal().mean());
+  }
+  EXPECT_TRUE(mb.rho_auto);
+  EXPECT_EQ(mb.rho_scale, 4.0);
+  const Eigen::Vector2d phi(0.2, 0.9);
+  EXPECT_LT((a.ZeroShot(phi)->theta - b.ZeroShot(phi)->theta).norm(),
+            1e-9 * (1 + b.ZeroShot(phi)->theta.norm()));
+}
+
 TEST(BatchDictionary, ConvergesToTheClosedFormOfItsCodes) {
   // The alternation stops on its tolerance, well before the cap, and the
   // final L is the closed-form basis of the final codes.

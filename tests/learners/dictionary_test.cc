@@ -134,6 +134,87 @@ TEST(Tadell, ZeroShotPredictsPoliciesOfUnseenTasks) {
   EXPECT_LT(err, 0.1 * base);
 }
 
+// tadell.rho_scale multiplies rho(t), auto or fixed, and the model says so.
+TEST(Tadell, RhoScaleMultipliesTheRhoTheLearnerUses) {
+  const int d = 4, dm = 2;
+  const TaskStream s = MakeStream(d, dm, 6, 15, 7);
+  TadellOptions o;
+  o.rho_scale = 7.0;
+  LifelongDictionary scaled(Context(d, dm), o, true);
+  Feed(scaled, s);
+  const LearnedModel m = *scaled.Model();
+  std::map<int, double> expected;  // the latest presentation wins
+  for (std::size_t p = 0; p < s.tasks.size(); ++p)
+    expected[s.tasks[p]] = 7.0 * s.gammas[p].diagonal().mean();
+  ASSERT_EQ(m.rhos.size(), expected.size());
+  for (const auto& [t, rho] : expected) EXPECT_DOUBLE_EQ(m.rhos.at(t), rho) << t;
+  EXPECT_TRUE(m.rho_auto);
+  EXPECT_EQ(m.rho_scale, 7.0);
+  // A fixed rho is scaled too.
+  o.rho = {false, 2.0};
+  o.rho_scale = 3.0;
+  LifelongDictionary fixed(Context(d, dm), o, true);
+  Feed(fixed, s);
+  const LearnedModel fixed_model = *fixed.Model();
+  for (const auto& [t, rho] : fixed_model.rhos) EXPECT_EQ(rho, 6.0) << t;
+  EXPECT_FALSE(fixed_model.rho_auto);
+}
+
+// The stream of MakeStream with every Gamma(t) rescaled to mean diagonal g
+// (cost form) or divided by its mean diagonal (pg.gamma_weight: normalized,
+// as HessianGamma does it).
+TaskStream WithGammaMeanDiagonal(TaskStream s, double g, bool normalized) {
+  for (Eigen::MatrixXd& gamma : s.gammas) {
+    gamma *= g / gamma.diagonal().mean();
+    if (normalized) gamma /= gamma.diagonal().mean();
+  }
+  return s;
+}
+
+// pg.gamma_weight: normalized against cost (SPEC section 8). When every
+// Gamma(t) has the same mean diagonal g, normalising divides every term of
+// the codes' LASSO (Eq. 2 with rho: auto = rho_scale * g, or rho_scale after
+// normalising) by g, which is the cost form with mu' = g mu; and the basis
+// update (A/(g T) + lambda I)^-1 b/(g T) is the cost form's with
+// lambda' = g lambda. So normalized (mu, lambda) = cost (g mu, g lambda):
+// the same codes, L, D and zero-shot policies (auto zero-shot mu:
+// mu / rho_scale on both sides).
+TEST(Tadell, NormalizedGammaEqualsCostWithMuAndLambdaTimesTheMeanDiagonal) {
+  const int d = 4, dm = 2;
+  const double g = 37.5;
+  const TaskStream base = MakeStream(d, dm, 8, 25, 8);
+  for (const double rho_scale : {1.0, 900.0}) {
+    SCOPED_TRACE(rho_scale);
+    TadellOptions normalized;
+    normalized.k = 3;
+    normalized.mu = 0.5;
+    normalized.lambda = 1e-2;
+    normalized.rho_scale = rho_scale;
+    TadellOptions cost = normalized;
+    cost.mu = g * normalized.mu;
+    cost.lambda = g * normalized.lambda;
+    LifelongDictionary a(Context(d, dm), normalized, true), b(Context(d, dm), cost, true);
+    Feed(a, WithGammaMeanDiagonal(base, g, /*normalized=*/true));
+    Feed(b, WithGammaMeanDiagonal(base, g, /*normalized=*/false));
+    const LearnedModel ma = *a.Model(), mb = *b.Model();
+    double code_norm = 0;
+    for (const auto& [t, code] : mb.codes) code_norm += code.norm();
+    ASSERT_GT(code_norm, 0.0) << "all-zero codes would make the identity trivial";
+    EXPECT_LT((ma.l - mb.l).norm(), 1e-9 * mb.l.norm());
+    EXPECT_LT((ma.d - mb.d).norm(), 1e-9 * mb.d.norm());
+    for (const auto& [t, code] : mb.codes)
+      EXPECT_LT((ma.codes.at(t) - code).norm(), 1e-9 * (1 + code.norm())) << t;
+    for (const auto& [t, rho] : mb.rhos) {
+      EXPECT_NEAR(ma.rhos.at(t), rho_scale, 1e-12 * rho_scale);
+      EXPECT_NEAR(rho, g * rho_scale, 1e-12 * g * rho_scale);
+    }
+    EXPECT_NEAR(ma.zero_shot_mu, mb.zero_shot_mu, 1e-12 * mb.zero_shot_mu);
+    const Eigen::Vector2d phi(0.4, 0.6);
+    const Eigen::VectorXd za = a.ZeroShot(phi)->theta, zb = b.ZeroShot(phi)->theta;
+    EXPECT_LT((za - zb).norm(), 1e-9 * (1 + zb.norm()));
+  }
+}
+
 TEST(PgElla, HasNoDescriptorBasisAndNoZeroShot) {
   const int d = 4;
   const TaskStream s = MakeStream(d, 2, 6, 20, 4);

@@ -374,6 +374,28 @@ TEST(HessianGammaTest, DiagonalOptionKeepsOnlyTheDiagonal) {
     }
 }
 
+// pg.gamma_weight: normalized (SPEC section 8): the cost form divided by
+// its mean diagonal, after the ridge, so its mean diagonal is 1 whatever the
+// task's cost; a batch with 100 times the cost gives the same matrix.
+TEST(HessianGammaTest, NormalizedHasUnitMeanDiagonalAndForgetsTheCost) {
+  const RolloutBatch b = TwoActionBatch();
+  for (const bool diagonal : {false, true}) {
+    SCOPED_TRACE(diagonal);
+    const HessianOptions cost{.diagonal = diagonal, .ridge = 1e-4};
+    const HessianOptions normalized{.diagonal = diagonal, .ridge = 1e-4, .normalize = true};
+    const Eigen::MatrixXd g_cost = HessianGamma(b, 0.5, 2, cost);
+    const Eigen::MatrixXd g_norm = HessianGamma(b, 0.5, 2, normalized);
+    ASSERT_GT(std::abs(g_cost.diagonal().mean() - 1.0), 0.1);  // a case that tests something
+    EXPECT_NEAR(g_norm.diagonal().mean(), 1.0, 1e-12);
+    EXPECT_EQ(g_norm, Eigen::MatrixXd(g_cost / g_cost.diagonal().mean()));
+    RolloutBatch costly = b;
+    costly.weighted_xx *= 100.0;  // every episode's -sum r 100 times larger
+    const Eigen::MatrixXd g_costly = HessianGamma(costly, 0.5, 2, normalized);
+    EXPECT_LT((g_costly - g_norm).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_GT((HessianGamma(costly, 0.5, 2, cost) - g_cost).cwiseAbs().maxCoeff(), 1.0);
+  }
+}
+
 // Replays a Rollouts batch step by step with Domain::SimulatePolicy. Episode
 // e of a batch draws from its own stream Rng::ForStream(key, {e}), key the
 // batch stream's next NextU64() (domain.h): one normal per state coordinate

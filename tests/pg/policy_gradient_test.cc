@@ -154,6 +154,53 @@ TEST(PolicyGradientTest, HessianIsGammaOfAFreshBatch) {
   EXPECT_EQ(gamma(1, 0), 0.0);
 }
 
+// pg.hessian_horizon: 0 (the default) and the rollout's own horizon give the
+// same Gamma bit for bit; 5 gives the Gamma of a batch of 5-step episodes
+// (the PG-ELLA authors' setting) from the same stream.
+TEST(PolicyGradientTest, HessianHorizonSetsTheEpisodeLengthOfTheGammaBatch) {
+  const Domain& sm = GetDomain("sm");
+  const Task task = SmTask(4);
+  const Eigen::VectorXd theta = Eigen::Vector2d(-0.5, -0.3);
+  const auto gamma_with = [&](int hessian_horizon, int horizon) {
+    PgOptions pg = SmOptions("enac");
+    pg.hessian_horizon = hessian_horizon;
+    RolloutOptions o;
+    o.horizon = horizon;
+    Rng rng(12);
+    return PolicyGradient(sm, task, pg, o).Hessian(theta, rng);
+  };
+  const Eigen::MatrixXd by_default = gamma_with(0, 100);
+  const Eigen::MatrixXd explicit_h = gamma_with(100, 100);
+  ASSERT_EQ(by_default.size(), explicit_h.size());
+  EXPECT_EQ(std::memcmp(by_default.data(), explicit_h.data(), sizeof(double) * by_default.size()),
+            0);
+  const Eigen::MatrixXd short_batch = gamma_with(5, 100);
+  EXPECT_EQ(short_batch, gamma_with(0, 5));
+  EXPECT_GT((short_batch - by_default).cwiseAbs().maxCoeff(), 1e-3 * by_default.norm());
+  // Only the Gamma batch is shortened: PG iterations keep the horizon.
+  PgOptions pg = SmOptions("enac");
+  pg.hessian_horizon = 5;
+  Eigen::VectorXd a = theta, b = theta;
+  PolicyGradient(sm, task, pg, Horizon100()).Run(a, 2, StreamFor(3, 4));
+  PolicyGradient(sm, task, SmOptions("enac"), Horizon100()).Run(b, 2, StreamFor(3, 4));
+  EXPECT_EQ(a, b);
+}
+
+// pg.gamma_weight: normalized gives the cost form over its mean diagonal.
+TEST(PolicyGradientTest, NormalizedGammaIsTheCostFormOverItsMeanDiagonal) {
+  const Domain& sm = GetDomain("sm");
+  const Task task = SmTask(5);
+  const Eigen::VectorXd theta = Eigen::Vector2d(-1.0, 0.2);
+  PgOptions cost = SmOptions("enac"), normalized = SmOptions("enac");
+  normalized.gamma_weight = "normalized";
+  Rng rng_a(4), rng_b(4);
+  const Eigen::MatrixXd g_cost = PolicyGradient(sm, task, cost, Horizon100()).Hessian(theta, rng_a);
+  const Eigen::MatrixXd g_norm =
+      PolicyGradient(sm, task, normalized, Horizon100()).Hessian(theta, rng_b);
+  EXPECT_EQ(g_norm, Eigen::MatrixXd(g_cost / g_cost.diagonal().mean()));
+  EXPECT_NEAR(g_norm.diagonal().mean(), 1.0, 1e-12);
+}
+
 TEST(PolicyGradientTest, UnknownLearnerIsAnInputError) {
   const Domain& sm = GetDomain("sm");
   const Task task = SmTask(0);
