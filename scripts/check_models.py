@@ -11,7 +11,11 @@ own linear algebra (pure Python, no numpy needed):
   * every training task's theta equals L s;
   * every zero-shot code satisfies the LASSO optimality conditions of
     min ||phi - D s||^2 + mu0 ||s||_1 on the final D (mu0 = zero_shot_mu),
-    and its theta equals L s.
+    and its theta equals L s;
+  * the inputs are what the model's recorded settings say (SPEC section 8):
+    with gamma_weight "normalized" every Gamma has mean diagonal 1; with
+    rho_auto every rho = rho_scale * mean(diag(Gamma)); with a non-zero
+    descriptor_constant c every phi (training and test) ends in c.
 Exits non-zero on any mismatch.
 
 usage: check_models.py RESULTS_DIR [--tol 1e-9]
@@ -103,6 +107,34 @@ def vec_diff(a, b):
     return max((abs(x - y) / (1.0 + abs(y)) for x, y in zip(a, b)), default=0.0)
 
 
+def mean_diag(g):
+    return sum(g[i][i] for i in range(len(g))) / len(g)
+
+
+def settings_problems(m, tol):
+    """The saved Gamma, rho and phi against the settings the model records
+    (files written before those fields existed are not checked)."""
+    problems = []
+    for t in m["train"]:
+        g = mean_diag(t["gamma"])
+        if m.get("gamma_weight") == "normalized" and abs(g - 1.0) > 1e-12:
+            problems.append("train task %d: gamma_weight normalized but mean diag Gamma = %r"
+                            % (t["task"], g))
+        if m.get("rho_auto") and "rho" in t:
+            want = m["rho_scale"] * g
+            if abs(t["rho"] - want) > tol * abs(want):
+                problems.append("train task %d: rho %r != rho_scale * mean diag Gamma = %r"
+                                % (t["task"], t["rho"], want))
+    c = m.get("descriptor_constant", 0.0)
+    if c != 0.0:
+        for split in ("train", "test"):
+            for t in m.get(split, []):
+                if not t["phi"] or t["phi"][-1] != c:
+                    problems.append("%s task %d: phi does not end in descriptor_constant %r"
+                                    % (split, t["task"], c))
+    return problems
+
+
 def check(path, tol):
     m = json.load(open(path))
     problems = []
@@ -117,6 +149,7 @@ def check(path, tol):
         e = vec_diff(t["theta"], matvec(l, t["s"]))
         if e > tol:
             problems.append("train task %d: theta != L s (%.3g)" % (t["task"], e))
+    problems += settings_problems(m, tol)
     if "D" in m:
         dmat = m["D"]
         dm = len(dmat)

@@ -133,6 +133,17 @@ set_tests_properties(fuzz_cli PROPERTIES LABELS "e2e;fuzz" TIMEOUT 600)
 add_test(NAME check_models_smoke
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_models.py ${TADELL_SMOKE_DIR})
 set_tests_properties(check_models_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python" TIMEOUT 120)
+# ... and on a smoke run with the options of issue 13 (descriptor constant,
+# rho_scale, normalized Gamma, a 5-step Gamma batch): the closed form still
+# holds from the file alone, and its Gamma, rho and phi are what its recorded
+# settings say.
+add_test(NAME check_models_options
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+    '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' name=smoke_options \
+      descriptor.constant=30 tadell.rho_scale=900 tademtl.rho_scale=900 pg.gamma_weight=normalized \
+      pg.hessian_horizon=5 'experiments=[learning,zero_shot]' --out $d/run --threads 2 2>/dev/null; \
+    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run")
+set_tests_properties(check_models_options PROPERTIES LABELS "e2e;python" TIMEOUT 120)
 
 # summary.json re-computed independently (scripts/check_summary.py, pure
 # Python): means, s.e., bootstrap intervals (same streams), per-trial values

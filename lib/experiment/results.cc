@@ -316,7 +316,7 @@ nlohmann::json MatrixJson(const Eigen::MatrixXd& m) {  // a list of rows
 }  // namespace
 
 nlohmann::json ModelJson(const std::string& method, int trial, const LearnedModel& model,
-                         const std::vector<Presentation>& stream,
+                         const ExperimentConfig& config, const std::vector<Presentation>& stream,
                          const std::vector<Eigen::VectorXd>& train_phi,
                          const std::vector<Eigen::VectorXd>& test_phi,
                          const std::vector<ZeroShotPolicy>* zero_shot) {
@@ -343,8 +343,16 @@ nlohmann::json ModelJson(const std::string& method, int trial, const LearnedMode
                       {"zero_shot_mu", model.zero_shot_mu},
                       {"lambda", model.lambda},
                       {"L", MatrixJson(model.l)},
-                      {"train", train}};
-  if (model.d.size() > 0) j["D"] = MatrixJson(model.d);
+                      {"train", train},
+                      {"gamma_weight", config.pg.gamma_weight},
+                      {"hessian_horizon", config.pg.hessian_horizon > 0 ? config.pg.hessian_horizon
+                                                                        : config.domain.horizon}};
+  if (model.d.size() > 0) {
+    j["D"] = MatrixJson(model.d);
+    j["descriptor_constant"] = config.descriptor.constant;
+    j["rho_auto"] = model.rho_auto;
+    j["rho_scale"] = model.rho_scale;
+  }
   if (!model.objective.empty()) j["objective"] = model.objective;
   if (zero_shot) {
     nlohmann::json test = nlohmann::json::array();

@@ -74,9 +74,13 @@ nlohmann::json Coherence(const LearnedModel& model, int trial);
 
 // A saved model (models/<method>_trial<r>.json): L (and D), and for every
 // training task its latest alpha, Gamma, phi, s, rho and theta = L s; for
-// every test task its phi, zero-shot code s and theta.
+// every test task its phi, zero-shot code s and theta. Beside them the
+// settings that made those inputs, from `config`: pg.gamma_weight and the
+// Gamma batch's episode length, and for descriptor methods
+// descriptor.constant and how rho(t) was set (rho_auto, rho_scale), so the
+// file alone re-computes L and D and says what its Gamma, rho and phi are.
 nlohmann::json ModelJson(const std::string& method, int trial, const LearnedModel& model,
-                         const std::vector<Presentation>& stream,
+                         const ExperimentConfig& config, const std::vector<Presentation>& stream,
                          const std::vector<Eigen::VectorXd>& train_phi,
                          const std::vector<Eigen::VectorXd>& test_phi,
                          const std::vector<ZeroShotPolicy>* zero_shot);

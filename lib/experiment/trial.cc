@@ -388,7 +388,7 @@ TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, con
     const std::string file = method + "_trial" + std::to_string(r) + ".json";
     const std::vector<ZeroShotPolicy>& zs = ctx.zero_shot[m];
     if (const auto model = ctx.learners[m]->Model()) {
-      out.models.emplace_back(file, ModelJson(method, r, *model, ctx.stream, ctx.train_phi,
+      out.models.emplace_back(file, ModelJson(method, r, *model, config, ctx.stream, ctx.train_phi,
                                               ctx.test_phi, zs.empty() ? nullptr : &zs));
     } else if (nlohmann::json report = ctx.learners[m]->Report(); !report.is_null()) {
       report["method"] = method;

@@ -104,6 +104,42 @@ TEST_F(PredictTest, ReproducesTheSavedZeroShotPolicyOfEveryTestTaskBitForBit) {
   }
 }
 
+// With descriptor.constant (and a descriptor weight), predict rebuilds phi
+// with the constant from the run's config.yaml, exactly as training did:
+// still the saved zero-shot policy to the last bit.
+TEST_F(PredictTest, ReproducesTheSavedZeroShotPolicyWithADescriptorConstant) {
+  const fs::path dir = dir_->string() + "_constant";
+  fs::remove_all(dir);
+  const ExperimentConfig config = LoadExperimentConfig(
+      std::string(TADELL_SOURCE_DIR) + "/configs/smoke.yaml",
+      {"trials=1", "experiments=[zero_shot]", "descriptor.constant=30", "tadell.rho_scale=900",
+       "tademtl.rho_scale=900", "pg.gamma_weight=normalized", "name=smoke_constant"});
+  RunOptions options;
+  options.out_dir = dir.string();
+  options.threads = 2;
+  options.progress = false;
+  RunExperiment(config, options);
+  const TrialTasks tasks = SampleTrialTasks(EffectiveConfig(config), 0);
+  for (const std::string method : {"tadell", "tademtl"}) {
+    const std::string file = (dir / "models" / (method + "_trial0.json")).string();
+    const json model = json::parse(ReadFile(file));
+    ASSERT_EQ(model["test"].size(), tasks.test.size()) << method;
+    for (std::size_t t = 0; t < tasks.test.size(); ++t) {
+      PredictRequest r;
+      r.model = file;
+      r.task = TaskText(tasks.test[t]);
+      const json p = Predict(r);
+      const json& saved = model["test"][t];
+      ASSERT_EQ(p["phi"].size(), 4u) << method;
+      EXPECT_EQ(p["phi"][3], 30.0) << method;
+      EXPECT_EQ(p["phi"], saved["phi"]) << method << " " << t;
+      EXPECT_EQ(p["code"], saved["s"]) << method << " " << t;
+      EXPECT_EQ(p["theta"], saved["theta"]) << method << " " << t;
+    }
+  }
+  fs::remove_all(dir);
+}
+
 TEST_F(PredictTest, SimulateReportsTheAverageRewardOfTheRollout) {
   const TrialTasks tasks = SampleTrialTasks(EffectiveConfig(*config_), 0);
   PredictRequest r;
