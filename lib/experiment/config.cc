@@ -119,6 +119,23 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
           !e.empty())
         ctx.Error(key, e);
     }
+    // The feature-subset study's own k (studies.subset_k: auto): at most the
+    // number of features + 1, for the subset of every feature. (The limit
+    // is in the policy dimension d, so the constant feature, a descriptor
+    // dimension, does not enter it.)
+    if (Selected(c, "feature_subsets") && c.studies.subset_k == "auto") {
+      const int features = c.descriptor.features.empty()
+                               ? static_cast<int>(spec.params.size())
+                               : static_cast<int>(c.descriptor.features.size());
+      if (features + 1 > kMaxBasisPerPolicyDim * d)
+        ctx.Error("studies.subset_k",
+                  "'studies.subset_k: auto' gives the subset of all " + std::to_string(features) +
+                      " descriptor features k = " + std::to_string(features + 1) +
+                      ", above the limit " + std::to_string(kMaxBasisPerPolicyDim) +
+                      " d = " + std::to_string(kMaxBasisPerPolicyDim * d) +
+                      " for the policy dimension d = " + std::to_string(d) + " of domain " +
+                      spec.name + "; use 'keep' (each method's k) or fewer descriptor.features");
+    }
     const double limit = static_cast<double>(kMaxBasisPerPolicyDim) * d;
     for (double k : c.tune.k)
       if (k > limit)

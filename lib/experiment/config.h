@@ -89,6 +89,10 @@ struct RuntimeOptions {
 struct StudyOptions {
   std::vector<std::string> methods = {"tadell", "tademtl"};  // learners studied
   std::vector<double> train_tasks = {10, 20, 30, 40};        // n of the train_tasks study
+  // The basis size of each feature subset's learner: auto = |subset| + 1 (as
+  // many codes as descriptor dimensions plus one, so that D s ~ phi
+  // determines s; SPEC section 8), keep = each method's own k.
+  std::string subset_k = "auto";
 
   template <class V>
   void Visit(V& v) {
@@ -97,6 +101,15 @@ struct StudyOptions {
     v("train_tasks", train_tasks,
       "numbers of training tasks of the train_tasks study (whole numbers <= tasks.train)",
       config::AtLeast(1));
+    v("subset_k", subset_k,
+      "basis size k of each feature_subsets learner: auto = |subset| + 1, keep = the method's k",
+      config::OneOf{{"auto", "keep"}});
+  }
+
+  // The k of the feature-subset learner of a subset of `features` task
+  // parameters: |subset| + 1 (auto), or `method_k` (keep).
+  int SubsetK(int features, int method_k) const {
+    return subset_k == "auto" ? features + 1 : method_k;
   }
 };
 

@@ -14,20 +14,23 @@
 #include "experiment/results.h"
 #include "experiment/statistics.h"
 #include "experiment/trial.h"
+#include "learners/dictionary.h"
 #include "learners/learner.h"
+#include "learners/method_options.h"
 
 namespace tadell {
 
 namespace {
 
 // Trains `method` on `stream` (tasks < n_train only) with descriptor
-// `options` fitted on the first n_train tasks; returns its zero-shot
-// policies of the test tasks.
+// `options` fitted on the first n_train tasks and the method options
+// `method_options`; returns its zero-shot policies of the test tasks.
 std::vector<Eigen::VectorXd> ZeroShotPolicies(const ExperimentConfig& config, int trial,
                                               const TrialTasks& tasks,
                                               const std::vector<Presentation>& stream,
                                               const std::string& method,
-                                              const DescriptorOptions& options, int n_train) {
+                                              const DescriptorOptions& options,
+                                              const MethodOptions& method_options, int n_train) {
   const DomainSpec& spec = GetDomain(config.domain.name).spec();
   const std::vector<Task> train(tasks.train.begin(), tasks.train.begin() + n_train);
   const DescriptorMap descriptors(spec, options, train);
@@ -47,7 +50,7 @@ std::vector<Eigen::VectorXd> ZeroShotPolicies(const ExperimentConfig& config, in
   std::vector<Eigen::VectorXd> phi;
   for (const Task& t : train) phi.push_back(descriptors.Phi(t));
   const auto learner =
-      std::move(MakeLearners({method}, setup, config.method_options, stream, phi).front());
+      std::move(MakeLearners({method}, setup, method_options, stream, phi).front());
   std::vector<Eigen::VectorXd> out;
   for (const Task& t : tasks.test) {
     const auto z = learner->ZeroShot(descriptors.Phi(t));
@@ -59,6 +62,7 @@ std::vector<Eigen::VectorXd> ZeroShotPolicies(const ExperimentConfig& config, in
 struct Variant {
   std::string study, variant, method;
   DescriptorOptions descriptor;
+  MethodOptions method_options;  // the config's, with the study's k (feature_subsets)
   int n_train = 0;
 };
 
@@ -72,7 +76,8 @@ std::vector<StudyRow> RunVariants(const ExperimentConfig& config, int trial,
   std::vector<std::vector<Eigen::VectorXd>> policies(variants.size());
   ParallelFor(variants.size(), threads, [&](std::size_t v) {
     const Variant& x = variants[v];
-    policies[v] = ZeroShotPolicies(config, trial, tasks, stream, x.method, x.descriptor, x.n_train);
+    policies[v] = ZeroShotPolicies(config, trial, tasks, stream, x.method, x.descriptor,
+                                   x.method_options, x.n_train);
   });
   std::vector<double> reward(variants.size() * n_test);
   ParallelFor(reward.size(), threads, [&](std::size_t i) {
@@ -118,7 +123,14 @@ std::vector<StudyRow> FeatureSubsetStudy(const ExperimentConfig& config, int tri
     for (const auto& method : config.studies.methods) {
       DescriptorOptions d = config.descriptor;
       d.features = subset;
-      variants.push_back({"feature_subsets", name, method, d, config.tasks.train});
+      // studies.subset_k: k = |subset| + 1 by default (the constant feature,
+      // if any, is the same for every subset and does not count).
+      MethodOptions o = config.method_options;
+      if (const MethodInfo& info = Methods().Get(method); info.tunable()) {
+        DictionaryOptions& dict = *info.tuned_options(o);
+        dict.k = config.studies.SubsetK(static_cast<int>(subset.size()), dict.k);
+      }
+      variants.push_back({"feature_subsets", name, method, d, o, config.tasks.train});
     }
   }
   return RunVariants(config, trial, tasks, stream, baseline, variants, threads);
@@ -132,7 +144,8 @@ std::vector<StudyRow> TrainTasksStudy(const ExperimentConfig& config, int trial,
   for (double nd : config.studies.train_tasks) {
     const int n = static_cast<int>(nd);
     for (const auto& method : config.studies.methods)
-      variants.push_back({"train_tasks", std::to_string(n), method, config.descriptor, n});
+      variants.push_back(
+          {"train_tasks", std::to_string(n), method, config.descriptor, config.method_options, n});
   }
   return RunVariants(config, trial, tasks, stream, baseline, variants, threads);
 }

@@ -33,7 +33,9 @@ std::vector<std::vector<std::string>> FeatureSubsets(const ExperimentConfig& con
 
 // Figure 5: for every subset and every studies.methods method, the zero-shot
 // reward on the trial's test tasks; `baseline[t]` is theta_init's reward on
-// test task t (for the jumpstart).
+// test task t (for the jumpstart). Each subset's learner has k = |subset| + 1
+// (studies.subset_k: auto) or the method's k (keep); the descriptor's
+// transform and constant are the config's.
 std::vector<StudyRow> FeatureSubsetStudy(const ExperimentConfig& config, int trial,
                                          const TrialTasks& tasks,
                                          const std::vector<Presentation>& stream,

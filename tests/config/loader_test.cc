@@ -702,6 +702,78 @@ TEST_F(LoaderTest, RuntimeTasksAreBoundedByTheTuningHalf) {
   EXPECT_TRUE(ExperimentErrors(file, {"runtime.tasks=[2, 3]"}).empty());
 }
 
+// The options of issue 13 (SPEC section 8): read, defaulted, and each bad
+// value an error naming file, line, column and key.
+TEST_F(LoaderTest, DescriptorAndGammaWeightingOptions) {
+  const ExperimentConfig defaults;
+  EXPECT_EQ(defaults.descriptor.constant, 0.0);
+  EXPECT_EQ(defaults.method_options.tadell.rho_scale, 1.0);
+  EXPECT_EQ(defaults.method_options.tademtl.rho_scale, 1.0);
+  EXPECT_EQ(defaults.pg.gamma_weight, "cost");
+  EXPECT_EQ(defaults.pg.hessian_horizon, 0);
+  EXPECT_EQ(defaults.studies.subset_k, "auto");
+
+  const std::string file = Write("faithful.yaml",
+                                 "descriptor: {constant: 30}\n"
+                                 "tadell: {rho_scale: 900}\n"
+                                 "tademtl: {rho_scale: 0.5}\n"
+                                 "pg: {gamma_weight: normalized, hessian_horizon: 5}\n"
+                                 "studies: {subset_k: keep}\n");
+  const ExperimentConfig c = LoadExperimentConfig(file, {});
+  EXPECT_EQ(c.descriptor.constant, 30.0);
+  EXPECT_EQ(c.method_options.tadell.rho_scale, 900.0);
+  EXPECT_EQ(c.method_options.tademtl.rho_scale, 0.5);
+  EXPECT_EQ(c.pg.gamma_weight, "normalized");
+  EXPECT_EQ(c.pg.hessian_horizon, 5);
+  EXPECT_EQ(c.studies.subset_k, "keep");
+  EXPECT_EQ(c.studies.SubsetK(2, 4), 4);
+  EXPECT_EQ(defaults.studies.SubsetK(2, 4), 3);
+
+  const std::string bad = Write("bad.yaml",
+                                "descriptor: {constant: many}\n"
+                                "tadell: {rho_scale: 0}\n"
+                                "tademtl: {rho_scale: -1}\n"
+                                "pg: {gamma_weight: equal, hessian_horizon: -1}\n"
+                                "studies: {subset_k: 3}\n"
+                                "pg_ella: {rho_scale: 2}\n");
+  const auto errors = ExperimentErrors(bad);
+  const auto has = [&errors](const std::string& part) {
+    return std::any_of(errors.begin(), errors.end(),
+                       [&](const std::string& e) { return e.find(part) != std::string::npos; });
+  };
+  std::string all;
+  for (const auto& e : errors) all += e + "\n";
+  SCOPED_TRACE(all);
+  EXPECT_EQ(errors.size(), 7u);
+  EXPECT_TRUE(has(bad + ":1:14: 'descriptor.constant' must be a number, got 'many'"));
+  EXPECT_TRUE(has(bad + ":2:10: 'tadell.rho_scale' must be > 0, got 0"));
+  EXPECT_TRUE(has(bad + ":3:11: 'tademtl.rho_scale' must be > 0, got -1"));
+  EXPECT_TRUE(has(bad + ":4:6: 'pg.gamma_weight' is 'equal'; allowed: cost, normalized"));
+  EXPECT_TRUE(has(bad + ":4:27: 'pg.hessian_horizon' must be >= 0, got -1"));
+  EXPECT_TRUE(has(bad + ":5:11: 'studies.subset_k' is '3'; allowed: auto, keep"));
+  // PG-ELLA has no descriptor, hence no rho_scale.
+  EXPECT_TRUE(has(bad + ":6:11: unknown key 'pg_ella.rho_scale'"));
+}
+
+// studies.subset_k: auto gives the subset of every feature k = features + 1,
+// which must be within the basis limit 4 d when feature_subsets runs
+// (repeated features are the one way to exceed it on sm, d = 2).
+TEST_F(LoaderTest, SubsetKAutoIsWithinTheBasisLimit) {
+  const std::string file = Write("subsets.yaml",
+                                 "methods: [tadell]\n"
+                                 "descriptor: {features: [m, m, m, m, m, m, m, m]}\n"
+                                 "experiments: [learning]\n");
+  EXPECT_TRUE(ExperimentErrors(file).empty());
+  const auto errors = ExperimentErrors(file, {"experiments=[learning, feature_subsets]"});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(Contains(errors[0],
+                       "'studies.subset_k: auto' gives the subset of all 8 descriptor "
+                       "features k = 9, above the limit 4 d = 8"));
+  EXPECT_TRUE(
+      ExperimentErrors(file, {"experiments=[learning, feature_subsets]", "studies.subset_k=keep"})
+          .empty());
+}
+
 // ToYaml of a loaded config, read back, gives the same config: the
 // config.yaml written beside the results reproduces the run.
 TEST_F(LoaderTest, RoundTripOfSmokeConfig) {
