@@ -112,6 +112,14 @@ json Predict(const PredictRequest& request) {
   if (descriptors.dim() != d.rows())
     throw InputError(file + ": D has " + std::to_string(d.rows()) +
                      " rows, the run's descriptor " + std::to_string(descriptors.dim()));
+  // The constant feature the model was trained with (models record it since
+  // issue 13): a config.yaml edited since would give another phi.
+  if (model.contains("descriptor_constant") &&
+      (!model["descriptor_constant"].is_number() ||
+       model["descriptor_constant"].get<double>() != config.descriptor.constant))
+    throw InputError(file + ": the model was trained with descriptor_constant " +
+                     model["descriptor_constant"].dump() + ", the run's " + config_path.string() +
+                     " has descriptor.constant " + PredictNumber(config.descriptor.constant));
 
   // The task: every parameter of the domain, each once, finite and (with a
   // warning-free contract) inside its sampling range.

@@ -2,12 +2,11 @@
 // prediction for each of its test tasks, from the task's parameters alone,
 // is the model's saved zero-shot policy to the last bit; bad requests are
 // errors naming what is wrong.
-#include "experiment/predict.h"
-
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +17,7 @@
 #include "core/files.h"
 #include "domains/domain.h"
 #include "experiment/config.h"
+#include "experiment/predict.h"
 #include "experiment/protocol.h"
 #include "experiment/runner.h"
 
@@ -137,6 +137,17 @@ TEST_F(PredictTest, ReproducesTheSavedZeroShotPolicyWithADescriptorConstant) {
       EXPECT_EQ(p["theta"], saved["theta"]) << method << " " << t;
     }
   }
+  // A config.yaml whose constant no longer matches the model's is refused.
+  std::string yaml = ReadFile(dir / "config.yaml");
+  const auto at = yaml.find("constant: 30");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 12, "constant: 20");
+  std::ofstream(dir / "config.yaml") << yaml;
+  PredictRequest r;
+  r.model = (dir / "models" / "tadell_trial0.json").string();
+  r.task = TaskText(tasks.test[0]);
+  EXPECT_NE(ErrorOf(r).find("trained with descriptor_constant 30.0, the run's"), std::string::npos)
+      << ErrorOf(r);
   fs::remove_all(dir);
 }
 
