@@ -153,6 +153,7 @@ std::vector<std::string> LikelyDivergenceCauses(const ExperimentConfig& config,
       if (o.lambda < 1e-9) add(info.options_section + ".lambda", o.lambda);
       if (!o.rho.is_auto && o.rho.value > kLarge * kLarge)
         add(info.options_section + ".rho", o.rho.value);
+      if (o.rho_scale > kLarge * kLarge) add(info.options_section + ".rho_scale", o.rho_scale);
     }
   }
   return causes;
@@ -169,6 +170,7 @@ std::vector<std::unique_ptr<Learner>> MakeLearners(const std::vector<std::string
     LearnerContext ctx;
     ctx.policy_dim = setup.policy_dim;
     ctx.descriptor_dim = setup.descriptor_dim;
+    ctx.descriptor_constant_features = setup.descriptor_constant_features;
     ctx.train_tasks = setup.train_tasks;
     ctx.theta_init = setup.theta_init;
     ctx.seed = setup.seed(method);
@@ -326,6 +328,7 @@ TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, con
   LearnerSetup setup;
   setup.policy_dim = ctx.domain.spec().policy_dim();
   setup.descriptor_dim = ctx.descriptors.dim();
+  setup.descriptor_constant_features = ctx.descriptors.constant_features();
   setup.train_tasks = config.tasks.train;
   setup.theta_init = ctx.theta_init;
   setup.threads = threads;
@@ -385,7 +388,7 @@ TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, con
     const std::string file = method + "_trial" + std::to_string(r) + ".json";
     const std::vector<ZeroShotPolicy>& zs = ctx.zero_shot[m];
     if (const auto model = ctx.learners[m]->Model()) {
-      out.models.emplace_back(file, ModelJson(method, r, *model, ctx.stream, ctx.train_phi,
+      out.models.emplace_back(file, ModelJson(method, r, *model, config, ctx.stream, ctx.train_phi,
                                               ctx.test_phi, zs.empty() ? nullptr : &zs));
     } else if (nlohmann::json report = ctx.learners[m]->Report(); !report.is_null()) {
       report["method"] = method;

@@ -32,7 +32,10 @@ struct Observation {
 struct LearnerContext {
   int policy_dim = 0;      // d = ds * da
   int descriptor_dim = 0;  // dm
-  int train_tasks = 0;     // number of training tasks
+  // The trailing entries of phi that are the constant feature
+  // (descriptor.constant), not task parameters: 0 or 1, included in dm.
+  int descriptor_constant_features = 0;
+  int train_tasks = 0;  // number of training tasks
   Eigen::VectorXd theta_init;
   std::uint64_t seed = 0;  // the learner's own stream root (trial, method)
   int threads = 1;         // for learners with parallel inner work (Sinapov)
@@ -56,6 +59,10 @@ struct LearnedModel {
   Eigen::MatrixXd d;                     // dm x k, empty without descriptors
   std::map<int, Eigen::VectorXd> codes;  // s(t) of every seen training task
   std::map<int, double> rhos;            // rho(t) used for D (TaDeLL)
+  // How rho(t) was set (TaDeLL, TaDeMTL): rho(t) = rho_scale * (rho_auto ?
+  // mean(diag(Gamma(t))) : the fixed rho).
+  bool rho_auto = false;
+  double rho_scale = 1.0;
   double mu = 0;
   double zero_shot_mu = 0;        // mu of the zero-shot LASSO (TaDeLL, TaDeMTL)
   std::vector<double> objective;  // batch learners: J after each alternation
