@@ -6,7 +6,8 @@
 #
 #   scripts/reproduce.sh [--out DIR] [--threads N] [--only "sm cartpole ..."]
 #
-# Results go to DIR/<domain>/ and DIR/runtime/ (default results/paper/),
+# Results go to DIR/<domain>/, DIR/runtime/ and DIR/runtime_long/ (the
+# runtime study with 78-iteration probes; default results/paper/),
 # figures to DIR/plots/. Without --resume, a DIR/<domain>/ that holds a
 # tadell run (its meta.json) is removed first (rm -rf): this script
 # regenerates those directories by name, and `tadell run` itself never
@@ -21,7 +22,7 @@ cd "$(dirname "$0")/.."
 
 OUT=results/paper
 THREADS=$(nproc)
-ONLY="sm cartpole bicycle quadrotor runtime"
+ONLY="sm cartpole bicycle quadrotor runtime runtime_long"
 RESUME=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -37,7 +38,7 @@ done
 # Measured on an idle 2-core machine, 2 threads (version 0.2.1): 54 s in all
 # (docs/reproduction.md). The runtime study runs on one thread by design:
 # measurements side by side disturb each other's times.
-declare -A MINUTES=([sm]=0.1 [cartpole]=0.2 [bicycle]=0.1 [quadrotor]=0.35 [runtime]=0.15)
+declare -A MINUTES=([sm]=0.1 [cartpole]=0.2 [bicycle]=0.1 [quadrotor]=0.35 [runtime]=0.15 [runtime_long]=0.25)
 total=0
 for d in $ONLY; do
   [ -n "${MINUTES[$d]:-}" ] || { echo "reproduce.sh: unknown run '$d'" >&2; exit 2; }
@@ -57,7 +58,7 @@ start=$(date +%s)
 for d in $ONLY; do
   dir=$OUT/$d
   threads=$THREADS
-  [ "$d" = runtime ] && threads=1
+  case "$d" in runtime*) threads=1 ;; esac
   echo "reproduce.sh: $d -> $dir"
   t0=$(date +%s)
   if [ "$RESUME" = 1 ] && [ -d "$dir/units" ]; then
