@@ -1,7 +1,9 @@
 #include "experiment/policies.h"
 
 #include <map>
+#include <utility>
 
+#include "control/stability.h"
 #include "experiment/trial.h"
 #include "learners/learner.h"
 
@@ -14,10 +16,19 @@ void RegisterPolicies(ExperimentRegistry& registry) {
   e.files = {PolicyRow::kFile};
   e.run = [](TrialContext& ctx, Tables& out) {
     const ExperimentConfig& config = ctx.config;
+    // Each task's sampled linearisation, for the policies' spectral radii.
+    std::map<std::pair<std::string, int>, DiscreteSystem> linearised;
     auto add = [&](const std::string& split, int t, const std::string& method,
                    const Eigen::VectorXd& th) {
-      out.policies.push_back(
-          {ctx.trial, split, t, method, std::vector<double>(th.data(), th.data() + th.size())});
+      auto it = linearised.find({split, t});
+      if (it == linearised.end()) {
+        const Task& task = split == "train" ? ctx.tasks.train.at(t) : ctx.tasks.test.at(t);
+        it = linearised.emplace(std::make_pair(split, t), SampledLinearization(ctx.domain, task))
+                 .first;
+      }
+      out.policies.push_back({ctx.trial, split, t, method,
+                              std::vector<double>(th.data(), th.data() + th.size()),
+                              ClosedLoopSpectralRadius(it->second, th)});
     };
     std::map<int, const Presentation*> latest;
     for (const Presentation& p : ctx.stream) latest[p.task] = &p;

@@ -2,7 +2,8 @@
 // scatter of its first two parameters: on each training task its latest
 // alpha (PG after the sessions) and each learner's theta (pg excluded: it is
 // theta_init), on each test task each zero-shot policy; the LQR policies
-// beside them. Rows: policies.csv.
+// beside them; each with the spectral radius of its closed loop on its task's
+// sampled linearisation (control/stability.h). Rows: policies.csv.
 #pragma once
 
 #include "experiment/experiment.h"

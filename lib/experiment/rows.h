@@ -99,8 +99,9 @@ struct CurveRow {
   }
 };
 
-// zero_shot.csv: the reward of a method's zero-shot policy on a test task
-// and its jumpstart over theta_init (step 5).
+// zero_shot.csv: the reward of a method's zero-shot policy on a test task,
+// its jumpstart over theta_init (step 5) and the spectral radius of its
+// closed loop on the task's sampled linearisation (control/stability.h).
 struct ZeroShotRow {
   static constexpr const char* kFile = "zero_shot.csv";
   int trial = 0;
@@ -108,6 +109,7 @@ struct ZeroShotRow {
   std::string method;
   double reward = 0;
   double jumpstart = 0;
+  double spectral_radius = 0;  // last, so the older columns keep their positions
 
   static std::vector<std::string> GroupBy() { return {"method"}; }
   template <class Row, class V>
@@ -117,6 +119,7 @@ struct ZeroShotRow {
     v("method", r.method);
     v("reward", r.reward);
     v("jumpstart", r.jumpstart);
+    v("spectral_radius", r.spectral_radius);
   }
 };
 
@@ -165,14 +168,16 @@ struct StudyRow {
   }
 };
 
-// policies.csv (Figure 7): one learned policy.
+// policies.csv (Figure 7): one learned policy, with the spectral radius of
+// its closed loop on its task's sampled linearisation (control/stability.h).
 struct PolicyRow {
   static constexpr const char* kFile = "policies.csv";
   int trial = 0;
   std::string split;  // train | test
   int task = 0;
-  std::string method;         // alpha (PG after the sessions), a learner, or lqr
-  std::vector<double> theta;  // columns theta_<action>_<state> (action-major, theta's layout)
+  std::string method;          // alpha (PG after the sessions), a learner, or lqr
+  std::vector<double> theta;   // columns theta_<action>_<state> (action-major, theta's layout)
+  double spectral_radius = 0;  // last, so the older columns keep their positions
 
   static std::vector<std::string> GroupBy() { return {"split", "method"}; }
   template <class Row, class V>
@@ -182,6 +187,7 @@ struct PolicyRow {
     v("task", r.task);
     v("method", r.method);
     v("theta", r.theta);
+    v("spectral_radius", r.spectral_radius);
   }
 };
 

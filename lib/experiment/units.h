@@ -31,8 +31,9 @@ namespace tadell {
 
 // The unit file format version; a unit of another format is never reused.
 // The file's `format` field is "tadell-unit-<kUnitFormat>". Format 3 added
-// that name and `tadell_version`.
-inline constexpr int kUnitFormat = 3;
+// that name and `tadell_version`; format 4 the spectral_radius column of
+// zero_shot.csv and policies.csv.
+inline constexpr int kUnitFormat = 4;
 
 // FNV-1a (64-bit, hex) of the resolved config YAML: equal hashes, same run.
 std::string ConfigHash(const ExperimentConfig& config);

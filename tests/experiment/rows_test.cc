@@ -30,13 +30,15 @@ TEST(Rows, CsvIsTheHandWrittenText) {
             "trial,split,task,m,k,x0_p,x0_v\n"
             "0,train,1,1.5,0.30000000000000004,-0,1e-300\n");
   const std::vector<ZeroShotRow> zs = {
-      {2, 0, "tadell", -0.5, std::numeric_limits<double>::quiet_NaN()},
-      {2, 1, "pg", -std::numeric_limits<double>::infinity(), 0}};
+      {2, 0, "tadell", -0.5, std::numeric_limits<double>::quiet_NaN(), 0.75},
+      {2, 1, "pg", -std::numeric_limits<double>::infinity(), 0, 1}};
   EXPECT_EQ(WriteCsv(zs, spec),
-            "trial,task,method,reward,jumpstart\n2,0,tadell,-0.5,nan\n2,1,pg,-inf,0\n");
-  const std::vector<PolicyRow> policies = {{1, "test", 0, "lqr", {-1, 0.25}}};
+            "trial,task,method,reward,jumpstart,spectral_radius\n2,0,tadell,-0.5,nan,0.75\n"
+            "2,1,pg,-inf,0,1\n");
+  const std::vector<PolicyRow> policies = {{1, "test", 0, "lqr", {-1, 0.25}, 0.5}};
   EXPECT_EQ(WriteCsv(policies, spec),
-            "trial,split,task,method,theta_F_p,theta_F_v\n1,test,0,lqr,-1,0.25\n");
+            "trial,split,task,method,theta_F_p,theta_F_v,spectral_radius\n"
+            "1,test,0,lqr,-1,0.25,0.5\n");
   EXPECT_EQ(WriteCsv(std::vector<CurveRow>{}, spec), "phase,method,trial,task,iteration,reward\n");
 }
 

@@ -29,12 +29,13 @@ TrialResult Example() {
                     {3, "test", 0, {std::nextafter(1.0, 2.0), 5.0}, {0.1, 2.0 / 3.0}}};
   r.tables.sessions = {{3, 0, 0, 0, -1.5, -0.25}};
   r.tables.curves = {{"learning", "pg", 3, 0, 0, -1.0 / 7.0}, {"learning", "pg", 3, 0, 1, -0.0}};
-  r.tables.zero_shot = {{3, 0, "tadell", -0.5, std::numeric_limits<double>::quiet_NaN()}};
+  r.tables.zero_shot = {
+      {3, 0, "tadell", -0.5, std::numeric_limits<double>::quiet_NaN(), 1.0 + 1e-16 * 3}};
   r.tables.runtime = {{"tadell", 5, 3, 0.0123, 4.9e-324}};
   r.tables.studies = {
       {"train_tasks", "10", "tademtl", 3, 0, -0.7, std::numeric_limits<double>::infinity()}};
   r.tables.policies = {
-      {3, "test", 0, "lqr", {-1.0, 2.0 / 9.0, -std::numeric_limits<double>::infinity()}}};
+      {3, "test", 0, "lqr", {-1.0, 2.0 / 9.0, -std::numeric_limits<double>::infinity()}, 0.1}};
   r.coherence["tadell"] = {{"trial", 3}, {"L", 0.5}};
   r.models.emplace_back("tadell_trial3.json", nlohmann::json{{"mu", 0.1}, {"k", 2}});
   r.timings["sessions_seconds"] = 1.5;
@@ -61,10 +62,12 @@ TEST(Units, RoundTripIsExact) {
   EXPECT_EQ(b.tables.curves[1].iteration, 1);
   EXPECT_TRUE(std::isnan(b.tables.zero_shot[0].jumpstart));
   EXPECT_EQ(b.tables.zero_shot[0].trial, 3);
+  EXPECT_EQ(b.tables.zero_shot[0].spectral_radius, a.tables.zero_shot[0].spectral_radius);
   EXPECT_EQ(b.tables.studies[0].jumpstart, std::numeric_limits<double>::infinity());
   ASSERT_EQ(b.tables.policies[0].theta.size(), 3u);
   for (int i = 0; i < 3; ++i)
     EXPECT_TRUE(SameDouble(b.tables.policies[0].theta[i], a.tables.policies[0].theta[i]));
+  EXPECT_EQ(b.tables.policies[0].spectral_radius, 0.1);
   EXPECT_EQ(b.tables.runtime[0].seconds_per_task, 4.9e-324);
   EXPECT_EQ(b.coherence, a.coherence);
   EXPECT_EQ(b.models, a.models);
