@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <utility>
 
+#include "control/stability.h"
 #include "experiment/statistics.h"
 #include "sparse/basis.h"
 
@@ -163,6 +165,97 @@ std::vector<double> Values(const std::map<int, double>& m) {
   return out;
 }
 
+// trial -> task -> the (trial, task)'s score (results.h, "Aggregates").
+using TaskScores = std::map<int, std::map<int, double>>;
+
+// Per trial with tasks, each task's mean reward over iterations 0..length-1,
+// summed in iteration order (the per-task area under the curve / (N + 1)).
+TaskScores CurveTaskScores(const CurveSet& c, std::size_t length) {
+  TaskScores out;
+  for (std::size_t r = 0; r < c.values.size(); ++r)
+    for (std::size_t t = 0; t < c.values[r].size(); ++t) {
+      double sum = 0;
+      for (std::size_t i = 0; i < length; ++i) sum += c.values[r][t].at(i);
+      out[static_cast<int>(r)][static_cast<int>(t)] = sum / static_cast<double>(length);
+    }
+  return out;
+}
+
+// method -> the zero-shot reward of each (trial, task).
+std::map<std::string, TaskScores> ZeroShotTaskScores(const std::vector<ZeroShotRow>& rows) {
+  std::map<std::string, TaskScores> out;
+  for (const auto& row : rows) out[row.method][row.trial][row.task] = row.reward;
+  return out;
+}
+
+// Adds to a cell the aggregates of `scores` (results.h): iqm, its trial
+// bootstrap interval iqm_ci from `rng`, median and n_scores.
+void AddAggregates(nlohmann::json& cell, const TaskScores& scores, Rng rng) {
+  std::vector<std::vector<double>> clusters;
+  std::vector<double> all;
+  for (const auto& [trial, tasks] : scores) {
+    clusters.emplace_back();
+    for (const auto& [task, x] : tasks) clusters.back().push_back(x);
+    all.insert(all.end(), clusters.back().begin(), clusters.back().end());
+  }
+  const ConfidenceInterval ci =
+      BootstrapIqmInterval(clusters, rng, kSummaryBootstrapResamples, kSummaryBootstrapLevel);
+  cell["iqm"] = Number(InterquartileMean(all));
+  cell["iqm_ci"] = {Number(ci.lo), Number(ci.hi)};
+  cell["median"] = Number(Median(all));
+  cell["n_scores"] = all.size();
+}
+
+Rng IqmStream(std::uint64_t seed, const std::string& phase, const std::string& method) {
+  return Rng::ForStream(seed, {StreamLabel("iqm"), StreamLabel(phase), StreamLabel(method)});
+}
+
+// The probability_of_improvement entries of a phase: P(a > b) for every
+// ordered pair of `methods` (a in order, then b in order, b != a) that
+// `comparable` admits, on the (trial, task) pairs both have; the pair's draws
+// from its stream in method order (results.h), so (a, b) and (b, a) mirror.
+void AppendImprovements(const std::string& phase, const std::string& score,
+                        const std::vector<std::string>& methods,
+                        const std::map<std::string, TaskScores>& scores,
+                        const std::function<bool(std::size_t, std::size_t)>& comparable,
+                        std::uint64_t seed, nlohmann::json& out) {
+  for (std::size_t i = 0; i < methods.size(); ++i)
+    for (std::size_t j = 0; j < methods.size(); ++j) {
+      if (i == j || !comparable(i, j)) continue;
+      const TaskScores& a = scores.at(methods[i]);
+      const TaskScores& b = scores.at(methods[j]);
+      std::vector<std::vector<double>> x, y;
+      for (const auto& [trial, tasks] : a) {
+        const auto other = b.find(trial);
+        if (other == b.end()) continue;
+        x.emplace_back();
+        y.emplace_back();
+        for (const auto& [task, score_a] : tasks)
+          if (const auto it = other->second.find(task); it != other->second.end()) {
+            x.back().push_back(score_a);
+            y.back().push_back(it->second);
+          }
+      }
+      const std::string& first = methods[std::min(i, j)];
+      const std::string& second = methods[std::max(i, j)];
+      Rng rng = Rng::ForStream(seed, {StreamLabel("improvement"), StreamLabel(phase),
+                                      StreamLabel(first), StreamLabel(second)});
+      const Improvement p =
+          ProbabilityOfImprovement(x, y, rng, kSummaryBootstrapResamples, kSummaryBootstrapLevel);
+      out.push_back({{"phase", phase},
+                     {"score", score},
+                     {"a", methods[i]},
+                     {"b", methods[j]},
+                     {"direction", methods[i] + " > " + methods[j]},
+                     {"p", Number(p.p)},
+                     {"ci", {Number(p.ci.lo), Number(p.ci.hi)}},
+                     {"pairs", p.pairs},
+                     {"wins", p.wins},
+                     {"ties", p.ties},
+                     {"losses", p.losses}});
+    }
+}
+
 nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, int trials,
                            const std::vector<CurveSet>& curves,
                            const std::vector<ZeroShotRow>* zero_shot, std::uint64_t seed) {
@@ -183,6 +276,8 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
       entry["auc"] = CellJson(Values(PerTrial(c, iterations, -1)),
                               Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel(c.phase),
                                                     StreamLabel(c.method), StreamLabel("auc")}));
+      AddAggregates(entry["auc"], CurveTaskScores(c, iterations),
+                    IqmStream(seed, c.phase, c.method));
       nlohmann::json mean = nlohmann::json::array(), se = nlohmann::json::array();
       nlohmann::json ci_lo = nlohmann::json::array(), ci_hi = nlohmann::json::array();
       for (std::size_t i = 0; i < iterations; ++i) {
@@ -221,6 +316,25 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
               seed));
       }
 
+  // rliable's probability of improvement on the auc scores, between the
+  // methods of a phase with curves of one length (as the comparisons).
+  nlohmann::json improvements = nlohmann::json::array();
+  for (const auto& [phase, sets] : order) {
+    std::vector<std::string> methods;
+    std::map<std::string, TaskScores> scores;
+    for (const CurveSet* c : sets) {
+      methods.push_back(c->method);
+      scores[c->method] = CurveTaskScores(*c, CurveLength(*c));
+    }
+    AppendImprovements(
+        phase, "auc", methods, scores,
+        [&sets = sets](std::size_t i, std::size_t j) {
+          const std::size_t length = CurveLength(*sets[i]);
+          return length > 0 && CurveLength(*sets[j]) == length;
+        },
+        seed, improvements);
+  }
+
   nlohmann::json out = {
       {"name", name},
       {"domain", domain},
@@ -245,8 +359,35 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
         comparisons.push_back(PairedComparisonJson("zero_shot", "reward", nullptr, z.order[i],
                                                    z.order[j], z.reward.at(z.order[i]),
                                                    z.reward.at(z.order[j]), seed));
+    AppendImprovements(
+        "zero_shot", "reward", z.order, ZeroShotTaskScores(*zero_shot),
+        [](std::size_t, std::size_t) { return true; }, seed, improvements);
   }
   out["comparisons"] = comparisons;
+  out["probability_of_improvement"] = improvements;
+  out["aggregates"] = {
+      {"scores",
+       "one per (trial, task) of a method: in phases.<phase>, its mean reward over iterations "
+       "0..N (the auc cell's); in zero_shot, its reward"},
+      {"iqm",
+       "interquartile mean, scipy.stats.trim_mean(scores, 0.25): the mean of the sorted scores "
+       "without int(0.25 n) at each end"},
+      {"median", "the middle score, or the mean of the two middle ones"},
+      {"interval",
+       "trial bootstrap: the trials resampled with replacement, each with all its scores, B = "
+       "bootstrap.resamples times; bootstrap.rule's percentile interval; null with fewer than 2 "
+       "trials"},
+      {"probability_of_improvement",
+       "P(a > b): over the (trial, task) pairs both methods have, the mean of 1 if a's score is "
+       "higher, 1/2 if equal, 0 if lower; its interval from the same trial bootstrap"},
+      {"streams",
+       "iqm_ci: Rng::ForStream(seed, {StreamLabel(\"iqm\"), StreamLabel(phase), "
+       "StreamLabel(method)}); probability_of_improvement: Rng::ForStream(seed, "
+       "{StreamLabel(\"improvement\"), StreamLabel(phase), StreamLabel(m1), StreamLabel(m2)}), "
+       "m1 before m2 in the phase's method order"},
+      {"unstable_fraction",
+       "zero_shot.<method>: the share of its zero-shot policies whose closed loop on the task's "
+       "sampled linearisation has spectral radius >= 1 (zero_shot.csv spectral_radius)"}};
   // Each zero-shot policy against PG trained on the test task (the
   // warm-start pg curve's last iteration): the quadrotor claim of SPEC 6.
   if (zero_shot) {
@@ -278,6 +419,14 @@ nlohmann::json Summary(const std::string& name, const std::string& domain, int t
 
 nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows, std::uint64_t seed) {
   const ZeroShotTrialMeans z = ComputeZeroShotTrialMeans(rows);
+  const std::map<std::string, TaskScores> scores = ZeroShotTaskScores(rows);
+  // method -> (policies with spectral radius >= 1, policies).
+  std::map<std::string, std::pair<int, int>> unstable_count;
+  for (const auto& row : rows) {
+    auto& [unstable, policies] = unstable_count[row.method];
+    unstable += row.spectral_radius >= kUnstableSpectralRadius;
+    ++policies;
+  }
   nlohmann::json out = nlohmann::json::object();
   for (const auto& method : z.order) {
     const auto stream = [&](const char* statistic) {
@@ -286,6 +435,10 @@ nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows, std::uint64
     };
     out[method] = {{"reward", CellJson(Values(z.reward.at(method)), stream("reward"))},
                    {"jumpstart", CellJson(Values(z.jumpstart.at(method)), stream("jumpstart"))}};
+    AddAggregates(out[method]["reward"], scores.at(method), IqmStream(seed, "zero_shot", method));
+    const auto [unstable, policies] = unstable_count.at(method);
+    out[method]["unstable_fraction"] =
+        Number(static_cast<double>(unstable) / static_cast<double>(policies));
   }
   return out;
 }

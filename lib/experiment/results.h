@@ -39,6 +39,15 @@ std::vector<CurveSet> CurveSets(const std::vector<CurveRow>& rows, int trials);
 // and the Monte Carlo sign-flip tests (more than kSignFlipExactMaxN trials) from
 //   Rng::ForStream(seed, {StreamLabel("sign_flip"), StreamLabel(phase),
 //                         StreamLabel(statistic), StreamLabel(a), StreamLabel(b)}).
+// The aggregates of rliable (Agarwal et al. 2021; experiment/statistics.h)
+// use the same B and level, over one score per (trial, task) of a method:
+// in a phase of curves its mean reward over iterations 0..N (summed in
+// iteration order), in zero_shot its reward. Their trial-bootstrap draws:
+//   iqm_ci:      Rng::ForStream(seed, {StreamLabel("iqm"), StreamLabel(phase),
+//                                      StreamLabel(method)})   (phase "zero_shot" too)
+//   improvement: Rng::ForStream(seed, {StreamLabel("improvement"), StreamLabel(phase),
+//                                      StreamLabel(m1), StreamLabel(m2)}),
+// m1 before m2 in the phase's method order, for (m1, m2) and (m2, m1) alike.
 inline constexpr int kSummaryBootstrapResamples = 2000;
 inline constexpr double kSummaryBootstrapLevel = 0.95;
 
@@ -60,13 +69,23 @@ nlohmann::json PairedComparisonJson(const std::string& phase, const std::string&
 // zero-shot method's reward against the warm-start pg curve's last iteration
 // (PG trained on the test task). Every cell (first, last, auc, zero-shot
 // reward and jumpstart) also lists its per-trial `values` (trials with rows,
-// in trial order). `seed` is the run's root seed.
+// in trial order). The auc and zero-shot reward cells also hold rliable's
+// aggregates of the per-(trial, task) scores: `iqm` (InterquartileMean),
+// `iqm_ci` (BootstrapIqmInterval), `median` and `n_scores`; the list
+// `probability_of_improvement` holds P(a > b) (ProbabilityOfImprovement) for
+// every ordered pair of a phase's methods with curves of one length (score
+// "auc") and of the zero-shot methods (score "reward"), as {phase, score, a,
+// b, direction "a > b", p, ci, pairs, wins, ties, losses}; `aggregates`
+// describes them in words. `seed` is the run's root seed.
 nlohmann::json Summary(const std::string& name, const std::string& domain, int trials,
                        const std::vector<CurveSet>& curves,
                        const std::vector<ZeroShotRow>& zero_shot, std::uint64_t seed);
 
 // Per method: across-trial mean, s.e. and bootstrap interval (streams above)
-// of the per-trial task-mean reward and jumpstart; `seed` is the run's root seed.
+// of the per-trial task-mean reward and jumpstart, the reward's aggregates
+// over its (trial, task) rewards (iqm, iqm_ci, median, n_scores), and
+// `unstable_fraction`, the share of its rows with spectral_radius >=
+// kUnstableSpectralRadius (control/stability.h); `seed` is the run's root seed.
 nlohmann::json ZeroShotSummary(const std::vector<ZeroShotRow>& rows, std::uint64_t seed);
 
 // {"trial", "L", "D", "K"}: the mutual coherence of L, D and K = [L; D].

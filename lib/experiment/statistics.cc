@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace tadell {
 
@@ -126,6 +127,118 @@ ConfidenceInterval BootstrapMeanInterval(const std::vector<double>& v, Rng& rng,
       std::floor(static_cast<double>(resamples - 1) * (1.0 - level) / 2.0 + 1e-9));
   out.lo = means[k];
   out.hi = means[means.size() - 1 - k];
+  return out;
+}
+
+namespace {
+
+void CheckResamplesAndLevel(const char* what, int resamples, double level) {
+  if (resamples < 1) throw std::invalid_argument(std::string(what) + ": resamples must be >= 1");
+  if (!(level > 0 && level < 1))
+    throw std::invalid_argument(std::string(what) + ": level must lie in (0, 1)");
+}
+
+bool AnyNaN(const std::vector<double>& v) {
+  return std::any_of(v.begin(), v.end(), [](double x) { return std::isnan(x); });
+}
+
+// The interval [m_(k), m_(B-1-k)] of the resample statistics (sorted here),
+// the rule of BootstrapMeanInterval.
+ConfidenceInterval PercentileInterval(std::vector<double> m, double level) {
+  std::sort(m.begin(), m.end());
+  const auto k = static_cast<std::size_t>(
+      std::floor(static_cast<double>(m.size() - 1) * (1.0 - level) / 2.0 + 1e-9));
+  return {m[k], m[m.size() - 1 - k]};
+}
+
+// The IQM of v, sorted in place (InterquartileMean without the copy).
+double SortedInterquartileMean(std::vector<double>& v) {
+  if (v.empty() || AnyNaN(v)) return kNaN;
+  std::sort(v.begin(), v.end());
+  const std::size_t cut = v.size() / 4;  // int(0.25 n): 0.25 n is exact
+  double sum = 0;
+  for (std::size_t i = cut; i < v.size() - cut; ++i) sum += v[i];
+  return sum / static_cast<double>(v.size() - 2 * cut);
+}
+
+}  // namespace
+
+double InterquartileMean(std::vector<double> v) { return SortedInterquartileMean(v); }
+
+double Median(std::vector<double> v) {
+  if (v.empty() || AnyNaN(v)) return kNaN;
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 == 1 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+ConfidenceInterval BootstrapIqmInterval(const std::vector<std::vector<double>>& clusters, Rng& rng,
+                                        int resamples, double level) {
+  CheckResamplesAndLevel("BootstrapIqmInterval", resamples, level);
+  for (const auto& c : clusters)
+    if (c.empty()) throw std::invalid_argument("BootstrapIqmInterval: an empty cluster");
+  ConfidenceInterval out;
+  if (clusters.size() < 2) return out;
+  for (const auto& c : clusters)
+    if (AnyNaN(c)) return out;
+  const std::uint64_t n = clusters.size();
+  std::vector<double> iqms(static_cast<std::size_t>(resamples));
+  std::vector<double> pool;
+  for (auto& m : iqms) {
+    pool.clear();
+    for (std::uint64_t j = 0; j < n; ++j) {
+      const auto& c = clusters[rng.UniformInt(n)];
+      pool.insert(pool.end(), c.begin(), c.end());
+    }
+    m = SortedInterquartileMean(pool);
+  }
+  return PercentileInterval(std::move(iqms), level);
+}
+
+Improvement ProbabilityOfImprovement(const std::vector<std::vector<double>>& x,
+                                     const std::vector<std::vector<double>>& y, Rng& rng,
+                                     int resamples, double level) {
+  CheckResamplesAndLevel("ProbabilityOfImprovement", resamples, level);
+  if (x.size() != y.size())
+    throw std::invalid_argument("ProbabilityOfImprovement: x and y differ in their trials");
+  Improvement out;
+  // Per trial with pairs: s_r = 2 wins + ties, n_r = pairs.
+  std::vector<std::int64_t> s, n;
+  bool nan = false;
+  for (std::size_t r = 0; r < x.size(); ++r) {
+    if (x[r].size() != y[r].size())
+      throw std::invalid_argument("ProbabilityOfImprovement: a trial's x and y differ in size");
+    if (x[r].empty()) continue;
+    std::int64_t wins = 0, ties = 0, losses = 0;
+    for (std::size_t i = 0; i < x[r].size(); ++i) {
+      const double a = x[r][i], b = y[r][i];
+      if (std::isnan(a) || std::isnan(b)) nan = true;
+      wins += a > b;
+      ties += a == b;
+      losses += a < b;
+    }
+    out.wins += static_cast<int>(wins);
+    out.ties += static_cast<int>(ties);
+    out.losses += static_cast<int>(losses);
+    out.pairs += static_cast<int>(x[r].size());
+    s.push_back(2 * wins + ties);
+    n.push_back(static_cast<std::int64_t>(x[r].size()));
+  }
+  if (nan || out.pairs == 0) return out;
+  out.p = static_cast<double>(2 * out.wins + out.ties) / static_cast<double>(2 * out.pairs);
+  if (s.size() < 2) return out;
+  const std::uint64_t trials = s.size();
+  std::vector<double> p(static_cast<std::size_t>(resamples));
+  for (auto& pb : p) {
+    std::int64_t s_sum = 0, n_sum = 0;
+    for (std::uint64_t j = 0; j < trials; ++j) {
+      const std::uint64_t r = rng.UniformInt(trials);
+      s_sum += s[r];
+      n_sum += n[r];
+    }
+    pb = static_cast<double>(s_sum) / static_cast<double>(2 * n_sum);
+  }
+  out.ci = PercentileInterval(std::move(p), level);
   return out;
 }
 

@@ -1,6 +1,8 @@
 // Across-trial statistics (SPEC section 5, "Statistics"): mean and standard
-// error with ddof = 1, a percentile-bootstrap interval of the mean, and a
-// paired comparison of two methods across trials.
+// error with ddof = 1, a percentile-bootstrap interval of the mean, a paired
+// comparison of two methods across trials, and rliable's aggregates over
+// per-(trial, task) scores (interquartile mean, median, probability of
+// improvement) with a bootstrap over trials.
 //
 // Every rule below is stated exactly (order of summation included) because
 // scripts/check_summary.py re-implements it in pure Python and must get the
@@ -59,6 +61,75 @@ struct ConfidenceInterval {
 // 0 < level < 1.
 ConfidenceInterval BootstrapMeanInterval(const std::vector<double>& v, Rng& rng, int resamples,
                                          double level);
+
+// --- Aggregates over per-(trial, task) scores (Agarwal et al. 2021, "Deep RL
+// at the edge of the statistical precipice"; their library rliable). A score
+// is one number per (trial, task) of a method (results.h says which); the
+// trials are the independent units (each draws its own tasks and trains its
+// own learners), so the bootstrap below resamples whole trials.
+
+// The interquartile mean, rliable's IQM: scipy.stats.trim_mean(v, 0.25).
+// Sort v ascending into v_(0) <= ... <= v_(n-1), cut c = int(0.25 n) =
+// floor(n / 4) values from each end and average the n - 2c left:
+// (v_(c) + ... + v_(n-1-c)) / (n - 2c), summed in ascending order from 0.0
+// (numpy's mean sums pairwise, so scipy may differ in the last bits). n = 1,
+// 2, 3: the plain mean; n = 4: the middle 2; n = 5: the middle 3; n = 8: the
+// middle 4. NaN if v is empty or holds a NaN.
+double InterquartileMean(std::vector<double> v);
+
+// The median: v_(n/2) for odd n, 0.5 * (v_(n/2-1) + v_(n/2)) for even n
+// (numpy.median). NaN if v is empty or holds a NaN.
+double Median(std::vector<double> v);
+
+// The trial bootstrap of the IQM: a percentile interval from resampling the
+// trials (clusters) with replacement, each with all its scores. For b =
+// 0..B-1 (B = resamples): draw R = clusters.size() indices j =
+// rng.UniformInt(R), one after the other, pool the scores of clusters j_1,
+// ..., j_R (a cluster drawn twice counts twice) and take m_b =
+// InterquartileMean(pool). The interval is BootstrapMeanInterval's rule on
+// m_0..m_{B-1}: [m_(k), m_(B-1-k)], k = floor((B - 1)(1 - level) / 2 + 1e-9).
+// (rliable's stratified bootstrap resamples runs within each task, its tasks
+// being fixed environments; here a trial's tasks are its own random draws
+// and share its learners, so the trial is the unit resampled.)
+// NaN bounds with fewer than 2 clusters (one trial gives no interval, as
+// BootstrapMeanInterval) or any NaN score (then no draws are made). Throws
+// std::invalid_argument unless resamples >= 1, 0 < level < 1 and every
+// cluster is non-empty.
+ConfidenceInterval BootstrapIqmInterval(const std::vector<std::vector<double>>& clusters, Rng& rng,
+                                        int resamples, double level);
+
+// rliable's probability of improvement P(X > Y), with one score of each
+// method per task: rliable averages over tasks the Mann-Whitney statistic
+// P(X_m > Y_n) + 1/2 P(X_m = Y_n) over the pairs of runs (m, n) of a task;
+// here a task is a (trial, task) and each method has one run on it, so the
+// statistic of task i is S(x_i, y_i) = 1 if x_i > y_i, 1/2 if equal, 0 if
+// x_i < y_i, and P(X > Y) = (2 wins + ties) / (2 pairs), the share of tasks
+// on which X scores higher, ties counted half. Its complement: P(X > Y) +
+// P(Y > X) = 1 (to rounding); identical scores give 1/2.
+struct Improvement {
+  double p = std::numeric_limits<double>::quiet_NaN();  // NaN with no pairs or a NaN score
+  ConfidenceInterval ci;                                // trial bootstrap, below
+  int pairs = 0;                                        // (trial, task) pairs
+  int wins = 0;                                         // #{x_i > y_i}
+  int ties = 0;                                         // #{x_i = y_i}
+  int losses = 0;                                       // #{x_i < y_i}
+};
+
+// P(X > Y) of paired scores x[r][i], y[r][i] (trial r, task i; x[r] and
+// y[r] of equal size, else std::invalid_argument) and its trial bootstrap
+// interval: per trial with pairs (trials without are left out) the integers
+// s_r = 2 wins_r + ties_r and n_r = pairs_r; for b = 0..B-1 draw R (the
+// number of those trials) indices j = rng.UniformInt(R) and take p_b =
+// (s_{j_1} + ... + s_{j_R}) / (2 (n_{j_1} + ... + n_{j_R})) (integer sums,
+// one division); then BootstrapMeanInterval's percentile rule. p and the
+// bounds are NaN with a NaN score (no draws are made); the bounds also with
+// fewer than 2 trials with pairs. The
+// same stream for (X, Y) and (Y, X) gives the same draws, so their intervals
+// mirror: [1 - hi, 1 - lo] (to rounding). Throws std::invalid_argument as
+// BootstrapIqmInterval for resamples and level.
+Improvement ProbabilityOfImprovement(const std::vector<std::vector<double>>& x,
+                                     const std::vector<std::vector<double>>& y, Rng& rng,
+                                     int resamples, double level);
 
 // Up to this many pairs the sign-flip p-value enumerates all 2^n patterns.
 inline constexpr int kSignFlipExactMaxN = 20;

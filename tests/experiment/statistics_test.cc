@@ -159,6 +159,203 @@ TEST(BootstrapTest, ReproducibleFromItsStream) {
   EXPECT_TRUE(a.lo != c.lo || a.hi != c.hi);
 }
 
+// ---- rliable's aggregates ----
+
+// scipy.stats.trim_mean(v, 0.25) cuts int(0.25 n) values from each end: 0 for
+// n < 4 (the plain mean), 1 for n = 4..7, 2 for n = 8..11.
+TEST(InterquartileMeanTest, HandComputedLikeTrimMean) {
+  EXPECT_EQ(InterquartileMean({5}), 5.0);
+  EXPECT_EQ(InterquartileMean({1, 3}), 2.0);
+  EXPECT_EQ(InterquartileMean({3, 1, 8}), 4.0);                         // n = 3: no cut
+  EXPECT_EQ(InterquartileMean({4, 1, 3, 2}), 2.5);                      // (2 + 3) / 2
+  EXPECT_EQ(InterquartileMean({5, 1, 4, 2, 3}), 3.0);                   // (2 + 3 + 4) / 3
+  EXPECT_EQ(InterquartileMean({6, 1, 5, 2, 4, 3}), 3.5);                // (2 + 3 + 4 + 5) / 4
+  EXPECT_EQ(InterquartileMean({100, 1, 2, 3, 4, 5, 6}), 4.0);           // (2 + ... + 6) / 5
+  EXPECT_EQ(InterquartileMean({1000, 1, 2, 3, 4, 5, 6, 7}), 4.5);       // (3 + 4 + 5 + 6) / 4
+  EXPECT_EQ(InterquartileMean({9, -50, 1, 2, 3, 4, 5, 6, 7}), 4.0);     // n = 9: (2 + ... + 6) / 5
+  EXPECT_EQ(InterquartileMean({1, 2, 3, 4, 5, 6, 7, 8, 9, 1e6}), 5.5);  // n = 10: (3 + ... + 8) / 6
+  // n = 11, cut 2: the sorted middle 7 of these, summed in ascending order.
+  const std::vector<double> v = {0.1, 0.2, 0.7, -3.0, 2.5, 1.25, 0.5, 0.3, -0.4, 9.0, 0.05};
+  EXPECT_EQ(InterquartileMean(v),
+            (((((((0.0 + 0.05) + 0.1) + 0.2) + 0.3) + 0.5) + 0.7) + 1.25) / 7);
+  EXPECT_TRUE(std::isnan(InterquartileMean({})));
+  EXPECT_TRUE(std::isnan(InterquartileMean({1.0, std::nan(""), 2.0})));
+}
+
+TEST(MedianTest, HandComputed) {
+  EXPECT_EQ(Median({3}), 3.0);
+  EXPECT_EQ(Median({3, 1}), 2.0);
+  EXPECT_EQ(Median({9, 1, 5}), 5.0);
+  EXPECT_EQ(Median({9, 1, 5, 2}), 3.5);
+  EXPECT_TRUE(std::isnan(Median({})));
+  EXPECT_TRUE(std::isnan(Median({std::nan("")})));
+}
+
+// Trials of `tasks` random scores each.
+std::vector<std::vector<double>> RandomClusters(std::uint64_t k, int trials, int tasks) {
+  std::vector<std::vector<double>> out;
+  for (int r = 0; r < trials; ++r) out.push_back(RandomData(100 * k + r, tasks));
+  return out;
+}
+
+std::vector<double> Pooled(const std::vector<std::vector<double>>& clusters) {
+  std::vector<double> all;
+  for (const auto& c : clusters) all.insert(all.end(), c.begin(), c.end());
+  return all;
+}
+
+ConfidenceInterval IqmBootstrap(const std::vector<std::vector<double>>& clusters, std::uint64_t k,
+                                int resamples = 2000) {
+  Rng rng = Stream(k);
+  return BootstrapIqmInterval(clusters, rng, resamples, 0.95);
+}
+
+TEST(BootstrapIqmTest, ContainsTheIqm) {
+  for (std::uint64_t k = 0; k < 20; ++k) {
+    const auto clusters =
+        RandomClusters(k, 2 + static_cast<int>(k % 7), 1 + static_cast<int>(k % 5));
+    const ConfidenceInterval ci = IqmBootstrap(clusters, 50 + k);
+    const double iqm = InterquartileMean(Pooled(clusters));
+    EXPECT_LE(ci.lo, iqm) << k;
+    EXPECT_GE(ci.hi, iqm) << k;
+    EXPECT_LT(ci.lo, ci.hi) << k;
+  }
+}
+
+// The documented rule, re-done by hand from a copy of the same stream.
+TEST(BootstrapIqmTest, FollowsTheDocumentedRuleAndIsReproducible) {
+  const auto clusters = RandomClusters(3, 5, 4);
+  Rng rng = Stream(60);
+  std::vector<double> iqms;
+  for (int b = 0; b < 2000; ++b) {
+    std::vector<double> pool;
+    for (std::size_t j = 0; j < clusters.size(); ++j) {
+      const auto& c = clusters[rng.UniformInt(clusters.size())];
+      pool.insert(pool.end(), c.begin(), c.end());
+    }
+    iqms.push_back(InterquartileMean(pool));
+  }
+  std::sort(iqms.begin(), iqms.end());
+  const ConfidenceInterval a = IqmBootstrap(clusters, 60), b = IqmBootstrap(clusters, 60),
+                           c = IqmBootstrap(clusters, 61);
+  EXPECT_EQ(a.lo, iqms[49]);
+  EXPECT_EQ(a.hi, iqms[1950]);
+  EXPECT_EQ(a.lo, b.lo);  // deterministic for a stream
+  EXPECT_EQ(a.hi, b.hi);
+  EXPECT_TRUE(a.lo != c.lo || a.hi != c.hi);
+}
+
+// One trial: no interval (null in summary.json), as BootstrapMeanInterval;
+// equal scores: a zero-width interval at the IQM; more trials: narrower.
+TEST(BootstrapIqmTest, DegeneratesAndShrinksSensibly) {
+  const ConfidenceInterval one = IqmBootstrap({{1.0, 2.0, 3.0}}, 62);
+  EXPECT_TRUE(std::isnan(one.lo) && std::isnan(one.hi));
+  const ConfidenceInterval equal =
+      IqmBootstrap({{0.375, 0.375}, {0.375}, {0.375, 0.375, 0.375}}, 63);
+  EXPECT_EQ(equal.lo, 0.375);  // dyadic: every pooled mean is exact
+  EXPECT_EQ(equal.hi, 0.375);
+  const ConfidenceInterval nan = IqmBootstrap({{1.0}, {std::nan("")}}, 64);
+  EXPECT_TRUE(std::isnan(nan.lo) && std::isnan(nan.hi));
+  double few = 0, many = 0;
+  for (std::uint64_t k = 0; k < 5; ++k) {
+    const ConfidenceInterval a = IqmBootstrap(RandomClusters(10 + k, 4, 5), 65 + k);
+    const ConfidenceInterval b = IqmBootstrap(RandomClusters(20 + k, 64, 5), 70 + k);
+    few += a.hi - a.lo;
+    many += b.hi - b.lo;
+  }
+  EXPECT_LT(many, 0.5 * few);  // width ~ 1 / sqrt(trials): about 1/4
+}
+
+TEST(BootstrapIqmTest, RejectsInvalidArguments) {
+  Rng rng = Stream(66);
+  EXPECT_THROW(BootstrapIqmInterval({{1}, {2}}, rng, 0, 0.95), std::invalid_argument);
+  EXPECT_THROW(BootstrapIqmInterval({{1}, {2}}, rng, 10, 1.0), std::invalid_argument);
+  EXPECT_THROW(BootstrapIqmInterval({{1}, {}}, rng, 10, 0.95), std::invalid_argument);
+}
+
+Improvement Poi(const std::vector<std::vector<double>>& x,
+                const std::vector<std::vector<double>>& y, std::uint64_t k = 80) {
+  Rng rng = Stream(k);
+  return ProbabilityOfImprovement(x, y, rng, 2000, 0.95);
+}
+
+TEST(ProbabilityOfImprovementTest, HandComputed) {
+  // Trial 0: 1 > 0, 2 = 2, 3 < 4; trial 1: 4 = 4, 5 < 6.
+  const Improvement p = Poi({{1, 2, 3}, {4, 5}}, {{0, 2, 4}, {4, 6}});
+  EXPECT_EQ(p.pairs, 5);
+  EXPECT_EQ(p.wins, 1);
+  EXPECT_EQ(p.ties, 2);
+  EXPECT_EQ(p.losses, 2);
+  EXPECT_EQ(p.p, 0.4);  // (2 * 1 + 2) / (2 * 5)
+  // The bootstrap by hand: s = (2 + 1, 1), n = (3, 2).
+  Rng rng = Stream(80);
+  std::vector<double> ps;
+  for (int b = 0; b < 2000; ++b) {
+    std::int64_t s = 0, n = 0;
+    for (int j = 0; j < 2; ++j) {
+      const std::uint64_t r = rng.UniformInt(2);
+      s += r == 0 ? 3 : 1;
+      n += r == 0 ? 3 : 2;
+    }
+    ps.push_back(static_cast<double>(s) / static_cast<double>(2 * n));
+  }
+  std::sort(ps.begin(), ps.end());
+  EXPECT_EQ(p.ci.lo, ps[49]);
+  EXPECT_EQ(p.ci.hi, ps[1950]);
+}
+
+TEST(ProbabilityOfImprovementTest, AllGreaterIsOneAndIdenticalIsOneHalf) {
+  const auto x = RandomClusters(30, 4, 3);
+  auto higher = x;
+  for (auto& c : higher)
+    for (auto& v : c) v += 0.01;
+  const Improvement up = Poi(higher, x), down = Poi(x, higher), same = Poi(x, x);
+  EXPECT_EQ(up.p, 1.0);
+  EXPECT_EQ(up.ci.lo, 1.0);
+  EXPECT_EQ(up.ci.hi, 1.0);
+  EXPECT_EQ(up.wins, 12);
+  EXPECT_EQ(down.p, 0.0);
+  EXPECT_EQ(down.losses, 12);
+  EXPECT_EQ(same.p, 0.5);
+  EXPECT_EQ(same.ties, 12);
+  EXPECT_EQ(same.ci.lo, 0.5);
+  EXPECT_EQ(same.ci.hi, 0.5);
+}
+
+// P(X > Y) + P(Y > X) = 1, and with the same stream the intervals mirror.
+TEST(ProbabilityOfImprovementTest, SwappingTheMethodsGivesTheComplement) {
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    auto x = RandomClusters(40 + k, 3 + static_cast<int>(k % 4), 4);
+    const auto y = RandomClusters(60 + k, 3 + static_cast<int>(k % 4), 4);
+    x[0][0] = y[0][0];  // a tie
+    const Improvement a = Poi(x, y, 90 + k), b = Poi(y, x, 90 + k);
+    EXPECT_DOUBLE_EQ(a.p + b.p, 1.0) << k;
+    EXPECT_DOUBLE_EQ(a.ci.lo, 1.0 - b.ci.hi) << k;
+    EXPECT_DOUBLE_EQ(a.ci.hi, 1.0 - b.ci.lo) << k;
+    EXPECT_EQ(a.wins, b.losses);
+    EXPECT_EQ(a.ties, b.ties);
+    EXPECT_GE(a.ties, 1);
+  }
+}
+
+TEST(ProbabilityOfImprovementTest, DegenerateAndInvalidInputs) {
+  const Improvement one = Poi({{1, 2}}, {{0, 3}});  // one trial: p, no interval
+  EXPECT_EQ(one.p, 0.5);
+  EXPECT_TRUE(std::isnan(one.ci.lo) && std::isnan(one.ci.hi));
+  // A trial without pairs is left out: the same as without it.
+  const Improvement with_empty = Poi({{1, 2}, {}, {3}}, {{0, 3}, {}, {1}}, 81);
+  const Improvement without = Poi({{1, 2}, {3}}, {{0, 3}, {1}}, 81);
+  EXPECT_EQ(with_empty.p, without.p);
+  EXPECT_EQ(with_empty.ci.lo, without.ci.lo);
+  EXPECT_EQ(with_empty.ci.hi, without.ci.hi);
+  EXPECT_TRUE(std::isnan(Poi({}, {}).p));
+  EXPECT_TRUE(std::isnan(Poi({{1.0}, {std::nan("")}}, {{0.0}, {0.0}}).p));
+  Rng rng = Stream(82);
+  EXPECT_THROW(ProbabilityOfImprovement({{1}}, {{1}, {2}}, rng, 10, 0.95), std::invalid_argument);
+  EXPECT_THROW(ProbabilityOfImprovement({{1, 2}}, {{1}}, rng, 10, 0.95), std::invalid_argument);
+  EXPECT_THROW(ProbabilityOfImprovement({{1}}, {{1}}, rng, 0, 0.95), std::invalid_argument);
+}
+
 TEST(PairedCompareTest, ThreePositiveDifferences) {
   const PairedTest p = PairedCompare({2, 3, 4}, {1, 1, 1});  // d = 1, 2, 3
   EXPECT_EQ(p.n, 3);
@@ -325,10 +522,10 @@ class SummaryTest : public ::testing::Test {
   std::vector<CurveSet> curves_ = {Curves("learning", "pg", 0), Curves("learning", "tadell", 1),
                                    Curves("learning", "go_mtl", 0.5), Curves("warm_start", "pg", 0),
                                    Curves("warm_start", "tadell", 2)};
-  std::vector<ZeroShotRow> rows_ = {{0, 0, "tadell", -1.0, 0.5},
-                                    {0, 0, "pg", -1.5, 0},
-                                    {1, 0, "tadell", -0.8, 0.6},
-                                    {1, 0, "pg", -1.4, 0}};
+  std::vector<ZeroShotRow> rows_ = {{0, 0, "tadell", -1.0, 0.5, 0.9},
+                                    {0, 0, "pg", -1.5, 0, 1.0},
+                                    {1, 0, "tadell", -0.8, 0.6, 1.2},
+                                    {1, 0, "pg", -1.4, 0, 1.0}};
 };
 
 TEST_F(SummaryTest, IntervalsBesideEveryMeanAndSe) {
@@ -385,6 +582,61 @@ TEST_F(SummaryTest, ComparisonsCoverEveryPairInOrder) {
   EXPECT_EQ(c[12]["b"], "pg");
   EXPECT_NEAR(c[12]["mean"].get<double>(), 0.55, 1e-12);
   EXPECT_EQ(c[12]["wins"], 2);
+}
+
+// The auc cell's aggregates are over the 8 (trial, task) scores
+// base + r + 0.1 t + 0.01 (the mean over iterations 0, 1, 2 of 0.01 i).
+TEST_F(SummaryTest, AucAndZeroShotCellsHoldTheAggregatesOfTheirTaskScores) {
+  const nlohmann::json s = Summary("x", "sm", 4, curves_, rows_, 7);
+  const nlohmann::json& auc = s["phases"]["learning"]["tadell"]["auc"];
+  EXPECT_EQ(auc["n_scores"], 8);
+  // Sorted 1.01, 1.11, 2.01, 2.11, 3.01, 3.11, 4.01, 4.11; int(0.25 * 8) = 2 cut each end.
+  EXPECT_NEAR(auc["iqm"].get<double>(), 2.56, 1e-12);
+  EXPECT_NEAR(auc["median"].get<double>(), 2.56, 1e-12);
+  EXPECT_LE(auc["iqm_ci"][0].get<double>(), auc["iqm"].get<double>());
+  EXPECT_GE(auc["iqm_ci"][1].get<double>(), auc["iqm"].get<double>());
+  EXPECT_FALSE(s["phases"]["learning"]["tadell"]["last"].contains("iqm"));  // auc only
+  const nlohmann::json& zs = s["zero_shot"]["tadell"];
+  EXPECT_EQ(zs["reward"]["n_scores"], 2);
+  EXPECT_NEAR(zs["reward"]["iqm"].get<double>(), -0.9, 1e-12);  // n = 2: the mean
+  EXPECT_NEAR(zs["reward"]["median"].get<double>(), -0.9, 1e-12);
+  EXPECT_FALSE(zs["jumpstart"].contains("iqm"));
+  EXPECT_EQ(zs["unstable_fraction"], 0.5);                    // radii 0.9 and 1.2
+  EXPECT_EQ(s["zero_shot"]["pg"]["unstable_fraction"], 1.0);  // radius exactly 1 counts
+  // Another seed: other draws, the same points.
+  const nlohmann::json other = Summary("x", "sm", 4, curves_, rows_, 8);
+  EXPECT_EQ(other["phases"]["learning"]["tadell"]["auc"]["iqm"], auc["iqm"]);
+  EXPECT_EQ(Summary("x", "sm", 4, curves_, rows_, 7), s);  // deterministic
+}
+
+TEST_F(SummaryTest, ProbabilityOfImprovementForEveryOrderedPair) {
+  const nlohmann::json s = Summary("x", "sm", 4, curves_, rows_, 7);
+  const nlohmann::json& p = s["probability_of_improvement"];
+  // learning: 3 methods, 6 ordered pairs; warm_start: 2; zero-shot: 2.
+  ASSERT_EQ(p.size(), 10u);
+  const std::vector<std::pair<std::string, std::string>> learning = {
+      {"pg", "tadell"},     {"pg", "go_mtl"}, {"tadell", "pg"},
+      {"tadell", "go_mtl"}, {"go_mtl", "pg"}, {"go_mtl", "tadell"}};
+  for (std::size_t k = 0; k < learning.size(); ++k) {
+    EXPECT_EQ(p[k]["phase"], "learning");
+    EXPECT_EQ(p[k]["score"], "auc");
+    EXPECT_EQ(p[k]["a"], learning[k].first);
+    EXPECT_EQ(p[k]["b"], learning[k].second);
+    EXPECT_EQ(p[k]["direction"], learning[k].first + " > " + learning[k].second);
+    EXPECT_EQ(p[k]["pairs"], 8);
+  }
+  // tadell's scores are pg's + 1 on every (trial, task).
+  EXPECT_EQ(p[0]["p"], 0.0);
+  EXPECT_EQ(p[2]["p"], 1.0);
+  EXPECT_EQ(p[2]["ci"], nlohmann::json::array({1.0, 1.0}));
+  EXPECT_EQ(p[6]["phase"], "warm_start");
+  EXPECT_EQ(p[8]["phase"], "zero_shot");
+  EXPECT_EQ(p[8]["score"], "reward");
+  EXPECT_EQ(p[8]["direction"], "tadell > pg");  // first-seen order of the rows
+  EXPECT_EQ(p[8]["p"], 1.0);
+  EXPECT_EQ(p[9]["p"], 0.0);
+  EXPECT_EQ(p[8]["pairs"], 2);
+  EXPECT_TRUE(s["aggregates"].contains("probability_of_improvement"));
 }
 
 }  // namespace
