@@ -1,10 +1,14 @@
 // `tadell report`: a finished run's summary.json read back as tables — per
 // phase and method the first, last and area-under-the-curve rewards, per
 // zero-shot method its reward and jumpstart (each the mean over trials with
-// its 95% bootstrap interval), and the paired comparisons with their
-// direction spelled out ("tadell − pg_ella"). Several runs side by side,
-// labelled by directory. Nothing is recomputed: every number is
-// summary.json's.
+// its 95% bootstrap interval) and the share of its unstable policies, beside
+// the rewards an IQM column (rliable's interquartile mean of the
+// per-(trial, task) scores with its trial-bootstrap interval), per phase a
+// table of the probability of improvement P(row > column), and the paired
+// comparisons with their direction spelled out ("tadell − pg_ella"). Several
+// runs side by side, labelled by directory. Nothing is recomputed: every
+// number is summary.json's; a summary without the newer fields shows none
+// of them.
 #pragma once
 
 #include <string>
