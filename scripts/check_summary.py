@@ -17,6 +17,15 @@ it recomputes:
     jumpstart;
   * per study, variant and method: mean, se, n and `values` of the reward
     and jumpstart (studies hold no interval);
+  * rliable's aggregates (statistics.h, results.h) over the per-(trial,
+    task) scores (a curve's per-task mean reward over its iterations; a
+    zero-shot reward): `iqm`, `median` and `n_scores` of every auc and
+    zero-shot reward cell and the trial-bootstrap `iqm_ci` (the same draws,
+    bit-identical), each zero-shot method's `unstable_fraction` from
+    zero_shot.csv's spectral_radius, and the list `probability_of_improvement`
+    entry by entry and in order (every ordered pair of a phase's methods with
+    curves of one length, then of the zero-shot methods): a, b, direction,
+    pairs, wins, ties, losses and p exactly, its interval bit-identical;
   * the three lists of paired tests, entry by entry and in order, with
     exactly the expected entries: `comparisons` (methods of a phase; zero-shot
     methods), `zero_shot_vs_trained` (each zero-shot method's reward against
@@ -143,6 +152,79 @@ def bootstrap(v, rng, resamples, level):
     means.sort()
     k = math.floor(float(resamples - 1) * (1.0 - level) / 2.0 + 1e-9)
     return means[k], means[resamples - 1 - k]
+
+
+def iqm(v):
+    """scipy.stats.trim_mean(v, 0.25), summed in ascending order from 0.0."""
+    if not v or any(math.isnan(x) for x in v):
+        return math.nan
+    s = sorted(v)
+    cut = len(s) // 4  # int(0.25 n)
+    return fsum_seq(s[cut:len(s) - cut]) / (len(s) - 2 * cut)
+
+
+def median(v):
+    if not v or any(math.isnan(x) for x in v):
+        return math.nan
+    s = sorted(v)
+    h = len(s) // 2
+    return s[h] if len(s) % 2 else 0.5 * (s[h - 1] + s[h])
+
+
+def percentile(stats, level):
+    stats.sort()
+    k = math.floor(float(len(stats) - 1) * (1.0 - level) / 2.0 + 1e-9)
+    return stats[k], stats[len(stats) - 1 - k]
+
+
+def bootstrap_iqm(clusters, rng, resamples, level):
+    """Trials (clusters of scores) resampled with replacement, each with all
+    its scores; the IQM of each pooled resample."""
+    if len(clusters) < 2 or any(math.isnan(x) for c in clusters for x in c):
+        return math.nan, math.nan
+    n = len(clusters)
+    stats = []
+    for _ in range(resamples):
+        pool = []
+        for _ in range(n):
+            pool.extend(clusters[rng.uniform_int(n)])
+        stats.append(iqm(pool))
+    return percentile(stats, level)
+
+
+def improvement(x, y, rng, resamples, level):
+    """P(X > Y) of paired per-trial score lists x[r], y[r] (trials with pairs
+    only): (2 wins + ties) / (2 pairs), and its trial-bootstrap interval from
+    the integers s_r = 2 wins_r + ties_r and n_r."""
+    out = {"pairs": 0, "wins": 0, "ties": 0, "losses": 0, "p": math.nan, "ci": (math.nan, math.nan)}
+    s, n, nan = [], [], False
+    for xr, yr in zip(x, y):
+        if not xr:
+            continue
+        w = sum(1 for a, b in zip(xr, yr) if a > b)
+        t = sum(1 for a, b in zip(xr, yr) if a == b)
+        nan = nan or any(math.isnan(a) or math.isnan(b) for a, b in zip(xr, yr))
+        out["wins"] += w
+        out["ties"] += t
+        out["losses"] += sum(1 for a, b in zip(xr, yr) if a < b)
+        out["pairs"] += len(xr)
+        s.append(2 * w + t)
+        n.append(len(xr))
+    if nan or out["pairs"] == 0:
+        return out
+    out["p"] = (2 * out["wins"] + out["ties"]) / (2 * out["pairs"])
+    if len(s) < 2:
+        return out
+    stats = []
+    for _ in range(resamples):
+        ss = nn = 0
+        for _ in range(len(s)):
+            r = rng.uniform_int(len(s))
+            ss += s[r]
+            nn += n[r]
+        stats.append(ss / (2 * nn))
+    out["ci"] = percentile(stats, level)
+    return out
 
 
 SIGN_FLIP_EXACT_MAX_N = 20
@@ -403,6 +485,69 @@ def check_comparisons(ck, name, got_list, expected, extra_keys=()):
     return sum(1 for want in expected if want["sign_flip"] == "exact")
 
 
+def check_aggregates(ck, where, got, scores, rng, resamples, level):
+    """The aggregates of a cell over `scores` (trial -> task -> score)."""
+    clusters = [[tasks[t] for t in sorted(tasks)] for _, tasks in sorted(scores.items()) if tasks]
+    pool = [x for c in clusters for x in c]
+    for key in ("iqm", "iqm_ci", "median", "n_scores"):
+        if key not in got:
+            ck.fail(f"{where}.{key}", "missing (summary.json written by a tadell that predates rliable's aggregates?)")
+            return
+    ck.equal(where + ".n_scores", got["n_scores"], len(pool))
+    ck.close(where + ".iqm", got["iqm"], iqm(pool))
+    ck.close(where + ".median", got["median"], median(pool))
+    lo, hi = bootstrap_iqm(clusters, rng, resamples, level)
+    ci = got.get("iqm_ci") or [None, None]
+    ck.bound(where + ".iqm_ci[0]", ci[0], lo, identical=True)
+    ck.bound(where + ".iqm_ci[1]", ci[1], hi, identical=True)
+
+
+def curve_task_scores(trials, length):
+    """trial -> task -> the task's mean reward over iterations 0..length-1."""
+    return {r: {t: fsum_seq(task[i] for i in range(length)) / length for t, task in enumerate(tasks)}
+            for r, tasks in trials.items()}
+
+
+def improvement_entries(phase, score, methods, scores, comparable, seed, resamples, level):
+    """The expected probability_of_improvement entries of a phase."""
+    out = []
+    for i, a in enumerate(methods):
+        for j, b in enumerate(methods):
+            if i == j or not comparable(a, b):
+                continue
+            x, y = [], []
+            for r in sorted(scores[a]):
+                if r not in scores[b]:
+                    continue
+                tasks = [t for t in sorted(scores[a][r]) if t in scores[b][r]]
+                x.append([scores[a][r][t] for t in tasks])
+                y.append([scores[b][r][t] for t in tasks])
+            first, second = methods[min(i, j)], methods[max(i, j)]
+            rng = Rng.for_stream(seed, [stream_label("improvement"), stream_label(phase), stream_label(first),
+                                        stream_label(second)])
+            e = improvement(x, y, rng, resamples, level)
+            e.update({"phase": phase, "score": score, "a": a, "b": b, "direction": f"{a} > {b}"})
+            out.append(e)
+    return out
+
+
+def check_improvements(ck, got_list, expected):
+    name = "probability_of_improvement"
+    if got_list is None:
+        ck.fail(name, "missing (summary.json written by a tadell that predates it?)")
+        return
+    if len(got_list) != len(expected):
+        ck.fail(name, f"{len(got_list)} entries, expected {len(expected)}")
+    for k, (got, want) in enumerate(zip(got_list, expected)):
+        where = f"{name}[{k}] ({want['phase']} {want['direction']})"
+        for key in ("phase", "score", "a", "b", "direction", "pairs", "wins", "ties", "losses"):
+            ck.equal(f"{where}.{key}", got.get(key), want[key])
+        ck.equal(f"{where}.p", got.get("p"), None if not math.isfinite(want["p"]) else want["p"])
+        ci = got.get("ci") or [None, None]
+        ck.bound(f"{where}.ci[0]", ci[0], want["ci"][0], identical=True)
+        ck.bound(f"{where}.ci[1]", ci[1], want["ci"][1], identical=True)
+
+
 def read_studies(d):
     """studies.csv[.gz] of D, None when absent: (study, method) in first-seen
     order -> variants in first-seen order, and (study, variant, method) ->
@@ -454,6 +599,7 @@ def main():
     curves = read_curves(os.path.join(d, "curves.csv"))
     phases = summary.get("phases", {})
     cells = 0
+    aggregate_cells = 0
     order = {}  # phase -> methods in order of appearance
     lengths = {}
     for (phase, method), trials in curves.items():
@@ -492,6 +638,10 @@ def main():
         else:
             check_cell(ck, where + ".auc", entry["auc"], [auc[r] for r in sorted(auc)], rng, resamples, level,
                        identical_ci=True)
+            rng = Rng.for_stream(seed, [stream_label("iqm"), stream_label(phase), stream_label(method)])
+            check_aggregates(ck, where + ".auc", entry["auc"], curve_task_scores(trials, length), rng,
+                             resamples, level)
+            aggregate_cells += 1
     for phase, methods in phases.items():
         for method, entry in methods.items():
             if (phase, method) not in curves and entry.get("iterations") != 0:
@@ -512,6 +662,7 @@ def main():
     zs_path = os.path.join(d, "zero_shot.csv")
     zs_cells = 0
     zorder, reward = [], {}
+    zscores, radii = {}, {}  # method -> trial -> task -> reward; method -> spectral radii
     if os.path.exists(zs_path) or os.path.exists(zs_path + ".gz"):
         acc = {}
         with open_text(zs_path) as f:
@@ -520,10 +671,16 @@ def main():
                 if m not in acc:
                     zorder.append(m)
                     acc[m] = {}
+                    zscores[m] = {}
+                    radii[m] = []
                 a = acc[m].setdefault(int(row["trial"]), [0.0, 0.0, 0])
                 a[0] += float(row["reward"])
                 a[1] += float(row["jumpstart"])
                 a[2] += 1
+                zscores[m].setdefault(int(row["trial"]), {})[int(row["task"])] = float(row["reward"])
+                if row.get("spectral_radius") is None:
+                    raise ValueError(f"{zs_path} has no spectral_radius column (written by an older tadell?)")
+                radii[m].append(float(row["spectral_radius"]))
         reward = {m: {r: a[0] / a[2] for r, a in acc[m].items()} for m in zorder}
         jump = {m: {r: a[1] / a[2] for r, a in acc[m].items()} for m in zorder}
         zs = summary.get("zero_shot")
@@ -541,6 +698,16 @@ def main():
                                                 stream_label(m), stream_label(stat)])
                     check_cell(ck, where, got, [per[m][r] for r in sorted(per[m])], rng, resamples, level)
                     zs_cells += 1
+                rng = Rng.for_stream(seed, [stream_label("iqm"), stream_label("zero_shot"), stream_label(m)])
+                check_aggregates(ck, f"zero_shot.{m}.reward", zs.get(m, {}).get("reward", {}), zscores[m], rng,
+                                 resamples, level)
+                aggregate_cells += 1
+                unstable = sum(1 for x in radii[m] if x >= 1.0)
+                if "unstable_fraction" not in zs.get(m, {}):
+                    ck.fail(f"zero_shot.{m}.unstable_fraction", "missing (written by an older tadell?)")
+                else:
+                    ck.equal(f"zero_shot.{m}.unstable_fraction", zs[m]["unstable_fraction"],
+                             unstable / len(radii[m]))
             for m in zs:
                 if m not in acc:
                     ck.fail(f"zero_shot.{m}", "not in zero_shot.csv")
@@ -548,6 +715,20 @@ def main():
             for i, a in enumerate(zorder):
                 for b in zorder[i + 1:]:
                     expected.append(comparison_entry("zero_shot", "reward", None, a, b, reward[a], reward[b], seed))
+
+    # rliable's probability of improvement: the ordered pairs of a phase's
+    # methods with curves of one length, then of the zero-shot methods.
+    improvements = []
+    for phase, methods in order.items():
+        scores = {m: curve_task_scores(curves[(phase, m)], lengths[(phase, m)]) for m in methods
+                  if (phase, m) in lengths}
+        improvements += improvement_entries(
+            phase, "auc", [m for m in methods if m in scores], scores,
+            lambda a, b, phase=phase: lengths[(phase, a)] == lengths[(phase, b)], seed, resamples, level)
+    if zorder:
+        improvements += improvement_entries("zero_shot", "reward", zorder, zscores, lambda a, b: True, seed,
+                                            resamples, level)
+    check_improvements(ck, summary.get("probability_of_improvement"), improvements)
 
     # Paired tests: between methods of a phase and zero-shot methods; each
     # zero-shot method against the warm-start pg curve's last iteration (PG
@@ -606,6 +787,8 @@ def main():
           f" (bootstrap B = {resamples}, level {level}, seed {seed})")
     print(f"  curves: {len(curves)} phase/method cells, {cells} iterations: mean, se and n; first, last and auc")
     print(f"  zero-shot: {zs_cells} method/statistic cells; studies: {study_cells} variant/method/statistic cells")
+    print(f"  rliable: {aggregate_cells} cells' iqm, iqm_ci, median and n_scores; {len(improvements)} "
+          "probability_of_improvement entries; the zero-shot unstable_fraction")
     print(f"  bootstrap bounds: {ck.bounds} checked, {ck.bounds_identical} bit-identical "
           f"({ck.bounds - ck.bounds_identical} null or within 1e-12)")
     print(f"  per-trial values: {ck.values} checked, {ck.values_identical} bit-identical")

@@ -286,7 +286,9 @@ def policies_data(run: RunDir, params: ParamSpec = DEFAULT_PARAMS) -> tuple[Opti
     rows = run.rows("policies")
     if not rows:
         return None, ""
-    cols = [c for c in rows[0] if c not in ("trial", "split", "task", "method")]
+    # The policy entries only: policies.csv also ends with spectral_radius
+    # (and a run's other non-theta columns are no policy parameter).
+    cols = [c for c in rows[0] if c.startswith("theta_")]
     if len(cols) < 2:
         return None, ""
     index, why = resolve_params(cols, params)

@@ -357,6 +357,21 @@ class SyntheticRunTest(unittest.TestCase):
         lines = by_gid(figs["learning"].axes[0].lines)
         self.assertEqual(list(lines["tadell"].get_ydata()), [-0.6, -0.55, -0.5, -0.5])
 
+    def test_spectral_radius_is_no_policy_parameter(self):
+        # policies.csv ends with spectral_radius (since issue 13): the policy
+        # columns are the theta_ ones, so index 1 is still theta_F_v.
+        d = os.path.join(self.tmp, "radius")
+        write_run(d, synthetic_summary(2))
+        with open(os.path.join(d, "policies.csv"), "w") as f:
+            f.write("trial,split,task,method,theta_F_p,theta_F_v,spectral_radius\n"
+                    "0,train,0,alpha,-1,-2,0.9\n0,test,0,tadell,-1.5,-2.5,1.1\n")
+        data, why = figures.policies_data(RunDir(d), (1, 0))
+        self.assertEqual(why, "")
+        self.assertEqual(data.cols, ("theta_F_v", "theta_F_p"))
+        self.assertEqual(data.n_params, 2)
+        self.assertEqual(figures.policies_data(RunDir(d), (0, 2))[0], None)  # only 2 parameters
+        self.assertEqual(figures.policies_data(RunDir(d), ("theta_F_p", "spectral_radius"))[0], None)
+
     def test_two_trials_draw_their_intervals(self):
         d = os.path.join(self.tmp, "two")
         write_run(d, synthetic_summary(2))
