@@ -165,7 +165,7 @@ std::vector<double> Values(const std::map<int, double>& m) {
   return out;
 }
 
-// trial -> task -> the (trial, task)'s score (results.h, "Aggregates").
+// trial -> task -> the (trial, task)'s score (the aggregates of results.h).
 using TaskScores = std::map<int, std::map<int, double>>;
 
 // Per trial with tasks, each task's mean reward over iterations 0..length-1,
