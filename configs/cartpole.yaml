@@ -22,25 +22,32 @@ pg:
   sigma: 1.0
   learning_rate: 4      # issue 13 stage 1 (was 1)
   trajectories: 20
+  gamma_weight: normalized  # issue 13 stage 2 (was cost)
   theta_init: [0, 0, 30, 6]   # action-major (F on x, xdot, th, thdot); issue 13 stage 1 (was [0, 0, 10, 2])
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}
 warm_start: {iterations: 30}
-# k, mu, lambda chosen on the tuning tasks by a grid search (docs/results.md,
-# docs/tuning/cartpole_grid.csv).
-pg_ella: {k: 3, mu: 100, lambda: 100}
-tadell: {k: 3, mu: 100, lambda: 100}
-# The batch learners use the same values (tuned for the online learners).
-go_mtl: {k: 3, mu: 100, lambda: 100}
-tademtl: {k: 3, mu: 100, lambda: 100}
+# k, mu, lambda, the descriptor constant, TaDeLL's and TaDeMTL's rho_scale and
+# the Gamma weighting chosen on the tuning tasks (issue 13 stage 2,
+# docs/tuning.md; grid docs/tuning/0.3.0/cartpole_learners.csv). The first
+# reproduction had k = 3, mu = 100, lambda = 100, no constant, rho_scale 1 and
+# Gamma weighted by cost.
+descriptor: {constant: 30}
+pg_ella: {k: 5, mu: 1, lambda: 0.001}
+tadell: {k: 5, mu: 1, lambda: 0.001, rho_scale: 900}
+# The batch learners use the same values.
+go_mtl: {k: 5, mu: 1, lambda: 0.001}
+tademtl: {k: 5, mu: 1, lambda: 0.001, rho_scale: 900}
 sinapov: {pg_iterations: 10}
 methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
 experiments: [learning, zero_shot, warm_start, train_tasks, policies]
-# The grid `tadell tune configs/cartpole.yaml` searches (docs/tuning.md); the values
-# above are its best point (docs/tuning/cartpole_grid.csv).
+# The grid of issue 13 stage 2 (docs/tuning.md): `tadell tune configs/cartpole.yaml
+# --grid docs/tuning/grids/cartpole_learners.yaml` searches these k, mu, lambda
+# together with the grid file's descriptor.constant, rho_scale and gamma_weight;
+# the values above are its best point (docs/tuning/0.3.0/cartpole_learners.csv).
 tune:
-  k: [1, 2, 3, 4]
-  mu: [1, 100, 1000]
-  lambda: [0.1, 10, 100]
+  k: [3, 5]
+  mu: [100, 1]
+  lambda: [100, 0.001]
   methods: [pg_ella, tadell, go_mtl, tademtl]
   trials: 3

@@ -17,23 +17,31 @@ pg:
   sigma: 0.025         # issue 13 stage 1 (was 0.1)
   learning_rate: 0.075  # issue 13 stage 1 (was 0.3)
   trajectories: 20
+  gamma_weight: normalized  # issue 13 stage 2 (was cost)
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}
 warm_start: {iterations: 100}
-# k, mu, lambda chosen on the tuning tasks by a grid search with trials=3
-# (docs/results.md, docs/tuning/quadrotor_grid.csv); the batch learners use the same.
-pg_ella: {k: 2, mu: 1, lambda: 10}
-tadell: {k: 2, mu: 1, lambda: 10}
-go_mtl: {k: 2, mu: 1, lambda: 10}
-tademtl: {k: 2, mu: 1, lambda: 10}
+# k, mu, lambda, the descriptor constant, TaDeLL's and TaDeMTL's rho_scale and
+# the Gamma weighting chosen on the tuning tasks (issue 13 stage 2,
+# docs/tuning.md; grid docs/tuning/0.3.0/quadrotor_learners.csv). The first
+# reproduction had k = 2, mu = 1, lambda = 10, no constant, rho_scale 1 and
+# Gamma weighted by cost.
+descriptor: {constant: 30}
+pg_ella: {k: 5, mu: 1, lambda: 0.001}
+tadell: {k: 5, mu: 1, lambda: 0.001, rho_scale: 30}
+# The batch learners use the same values.
+go_mtl: {k: 5, mu: 1, lambda: 0.001}
+tademtl: {k: 5, mu: 1, lambda: 0.001, rho_scale: 30}
 sinapov: {pg_iterations: 10}
 methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
 experiments: [learning, zero_shot, warm_start, train_tasks, policies]
-# The grid `tadell tune configs/quadrotor.yaml` searches (docs/tuning.md); the values
-# above are its best point (docs/tuning/quadrotor_grid.csv).
+# The grid of issue 13 stage 2 (docs/tuning.md): `tadell tune configs/quadrotor.yaml
+# --grid docs/tuning/grids/quadrotor_learners.yaml` searches these k, mu, lambda
+# together with the grid file's descriptor.constant, rho_scale and gamma_weight;
+# the values above are its best point (docs/tuning/0.3.0/quadrotor_learners.csv).
 tune:
-  k: [2, 4, 6]
-  mu: [1, 100]
-  lambda: [0.1, 10]
+  k: [2, 5]
+  mu: [1]
+  lambda: [10, 0.001]
   methods: [pg_ella, tadell, go_mtl, tademtl]
   trials: 3
