@@ -2,7 +2,10 @@ cmake_minimum_required(VERSION 3.22)
 # The version is part of every result's provenance (meta.json): 0.2.0 changed
 # the random numbers (per-episode streams, the ziggurat normal; docs/performance.md);
 # 0.2.1 times the runtime study with its thread's CPU clock (no other number moved).
-project(tadell VERSION 0.2.1 LANGUAGES CXX)
+# 0.3.0 is the faithful reproduction (issue 13): new shipped settings chosen on the
+# tuning tasks, the feature-subset study's k = |subset| + 1, and new result fields
+# (spectral radius, unstable fraction, IQM, probability of improvement).
+project(tadell VERSION 0.3.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
