@@ -199,16 +199,20 @@ def rows(results: str) -> list[ClaimRow]:
             ("holds" if close else "does not hold") + " (criterion: mean at most 5% below PG's)")
 
     c6 = "TaDeLL's per-task runtime is flat in T, Sinapov's grows; ~100x apart at 40 tasks"
-    runtime_dir = os.path.join(results, "runtime")
-    runtime = RunDir(runtime_dir).runtime if os.path.isdir(runtime_dir) else None
-    if runtime and "tadell" in runtime.per_task and "sinapov" in runtime.per_task:
+    # runtime/ (10-iteration probes) and, when present, runtime_long/ (longer
+    # probes: the ratio is about probe iterations x T / (session iterations + 1)).
+    for name, label in (("runtime", "sm (runtime)"), ("runtime_long", "sm (runtime, long probes)")):
+        runtime_dir = os.path.join(results, name)
+        runtime = RunDir(runtime_dir).runtime if os.path.isdir(runtime_dir) else None
+        if not (runtime and "tadell" in runtime.per_task and "sinapov" in runtime.per_task):
+            continue
         tadell, sinapov = runtime.per_task["tadell"], runtime.per_task["sinapov"]
         ns = sorted(tadell)
         lo, hi = ns[0], ns[-1]
         tl, th = tadell[lo].mean, tadell[hi].mean
         sl, sh = sinapov[lo].mean, sinapov[hi].mean
         ratio = runtime.sinapov_over_tadell[hi]
-        add(c6, "2", "sm (runtime)", "ms per task at %d → %d tasks: TaDeLL %.2f → %.2f, Sinapov %.1f → %.1f; "
+        add(c6, "2", label, "ms per task at %d → %d tasks: TaDeLL %.2f → %.2f, Sinapov %.1f → %.1f; "
             "Sinapov / TaDeLL at %d tasks: %.0f" % (lo, hi, 1e3 * tl, 1e3 * th, 1e3 * sl, 1e3 * sh, hi, ratio),
             "flat / grows: %s; two orders of magnitude: %s" % (
                 "holds" if th <= 1.25 * tl and sh >= 2 * sl else "does not hold",
