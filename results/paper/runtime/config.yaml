@@ -16,14 +16,16 @@ tasks:  # task counts per trial
   test: 40  # test tasks per trial (zero-shot)
 pg:  # policy-gradient base learner
   learner: "enac"  # base policy-gradient learner
-  sigma: 0.5  # policy noise standard deviation (fixed, not learned)
-  learning_rate: 0.5  # step size eta
+  sigma: 0.25  # policy noise standard deviation (fixed, not learned)
+  learning_rate: 2  # step size eta
   normalize_step: true  # scale each step to unit length before eta
   trajectories: 20  # episodes per PG iteration (N)
   gamma: 0.99  # discount inside the estimators
   theta_init: []  # initial policy for every method, action-major; [] means zeros
   hessian: "full"  # Hessian Gamma: full matrix or its diagonal
   hessian_ridge: 1e-06  # ridge added to Gamma, times mean(diag(Gamma))
+  gamma_weight: "cost"  # task weighting of Gamma: cost = as estimated (scale -sum r); normalized = unit mean diagonal per task
+  hessian_horizon: 0  # steps of each episode of the Gamma batch; 0 = domain.horizon
 session_iterations: 30  # PG iterations per lifelong presentation
 evaluation:  # learning-curve evaluation
   iterations: 30  # PG iterations of each learning curve
@@ -33,6 +35,7 @@ warm_start:  # warm starts from zero-shot policies on the test tasks
 descriptor:  # task descriptor features phi(m)
   transform: "range"  # feature transform of the task parameters
   features: []  # task parameters used as descriptor features; [] = all
+  constant: 0  # constant feature c appended to phi (an intercept for D); 0 = none
 runtime:  # the runtime experiment (Figure 2)
   tasks: [5, 10, 20, 30, 40]  # numbers of training tasks to time (each a whole number <= tasks.train)
 pg_ella:  # PG-ELLA options
@@ -49,6 +52,7 @@ tadell:  # TaDeLL options
   lambda: 0.001  # ridge lambda on the bases
   init_scale: 1  # std of the random initial bases
   rho: auto  # descriptor weight: auto = mean(diag(Gamma(t))), or a number
+  rho_scale: 1  # multiplier on rho(t), auto or fixed: rho(t) = rho_scale * rho
   zero_shot_mu: auto  # mu of the zero-shot LASSO: auto = mu / mean(rho(t)), or a number
   lasso:  # sparse-coding solver
     tolerance: 1e-12  # coordinate-descent tolerance (relative)
@@ -69,6 +73,7 @@ tademtl:  # TaDeMTL options
   lambda: 0.001  # ridge lambda on the bases
   init_scale: 1  # std of the random initial bases
   rho: auto  # descriptor weight: auto = mean(diag(Gamma(t))), or a number
+  rho_scale: 1  # multiplier on rho(t), auto or fixed: rho(t) = rho_scale * rho
   zero_shot_mu: auto  # mu of the zero-shot LASSO: auto = mu / mean(rho(t)), or a number
   lasso:  # sparse-coding solver
     tolerance: 1e-12  # coordinate-descent tolerance (relative)
@@ -85,9 +90,11 @@ tune:  # the k, mu, lambda grid of `tadell tune` (docs/tuning.md)
   lambda: [0.001, 0.1, 10]  # ridge weights lambda to try; [] = keep each method's lambda
   methods: [pg_ella, tadell, go_mtl, tademtl]  # methods whose k, mu, lambda every grid point sets
   trials: 0  # trials per grid point; 0 = the config's trials
+  score: "combined"  # combined: the mean of every method's learning, zero-shot and warm-start numbers; pg: single-task PG's mean learning curve (tuning the base learner)
 methods: [pg]  # methods to compare
 lqr: true  # also evaluate the discrete LQR controller of each task's linearisation (method lqr: iteration 0 rows of curves.csv, zero_shot.csv rows; a reference, not a learner)
 studies:  # the appendix studies (experiments feature_subsets, train_tasks)
   methods: [tadell, tademtl]  # zero-shot learners of the appendix studies
   train_tasks: [10, 20, 30, 40]  # numbers of training tasks of the train_tasks study (whole numbers <= tasks.train)
+  subset_k: "auto"  # basis size k of each feature_subsets learner: auto = |subset| + 1, keep = the method's k
 experiments: [runtime]  # experiments to run
