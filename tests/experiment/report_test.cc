@@ -92,7 +92,9 @@ TEST(ReportTest, TextNamesEveryCellWithItsIntervalAndTheDirectionOfEachCompariso
 
 TEST(ReportTest, SeveralRunsSideBySideLabelledByDirectory) {
   const std::string md = Report({kPaperSm, kPaperBicycle}, ReportFormat::kMarkdown);
-  EXPECT_NE(md.find("| phase | method | statistic | " + kPaperSm + " | " + kPaperBicycle + " |"),
+  // With summaries that hold the aggregates, each run also has its IQM column.
+  EXPECT_NE(md.find("| phase | method | statistic | " + kPaperSm + " | " + kPaperSm + " IQM | " +
+                    kPaperBicycle + " | " + kPaperBicycle + " IQM |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("Paired comparisons of " + kPaperBicycle), std::string::npos);

@@ -145,7 +145,7 @@ class PaperTableTest(unittest.TestCase):
             doc = f.read()
         committed = doc.split(claims.BEGIN, 1)[1].split(claims.END, 1)[0]
         self.assertEqual(claims.render(self.rows), committed)
-        self.assertEqual(len(self.rows), 27)
+        self.assertEqual(len(self.rows), 28)  # 27 claims' rows and the long-probe runtime study
 
     def test_zero_shot_rows_against_the_csvs(self):
         for d, run in self.runs.items():

@@ -115,7 +115,7 @@ class SummaryTest(unittest.TestCase):
     def test_run_dirs(self):
         self.assertFalse(rio.is_run_dir(PAPER))
         self.assertEqual([os.path.basename(d) for d in rio.run_subdirs(PAPER)],
-                         ["bicycle", "cartpole", "quadrotor", "runtime", "sm"])
+                         ["bicycle", "cartpole", "quadrotor", "runtime", "runtime_long", "sm"])
         with self.assertRaises(FileNotFoundError):
             rio.RunDir(PAPER)
 
