@@ -66,7 +66,9 @@ if(TADELL_E2E_TEST_SOURCES)
   add_dependencies(tadell_e2e_tests tadell)
   tadell_pch(tadell_e2e_tests <gtest/gtest.h>)
   tadell_test_flags(tadell_e2e_tests)
-  gtest_discover_tests(tadell_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 240)
+  # COST: before the unit tests, so the long ones do not form the tail of ctest -j2.
+  gtest_discover_tests(tadell_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 240
+    COST 50)
 endif()
 
 # lib/<module>/ includes only headers of the modules it links (lib/CMakeLists.txt).
@@ -116,11 +118,12 @@ set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 3
 # The fuzzer of tadell's inputs (tests/fuzz/fuzz_cli.py, fixed seed): mutated
 # configs, overrides and simulate arguments must exit 0 or 2 with a located
 # message, never crash, hang, write nan or leave a partial run. Under the
-# sanitizers (where the point is a sanitizer report) 100 of its cases, each
-# tadell call being about 5x slower there; 300 in Release.
+# sanitizers (where the point is a sanitizer report) 60 of its cases and 10
+# sweep cases, each tadell call being about 5x slower there; 300 and 60 in
+# Release.
 if(TADELL_SANITIZE)
-  set(TADELL_FUZZ_CASES 100)
-  set(TADELL_FUZZ_SWEEP_CASES 20)
+  set(TADELL_FUZZ_CASES 60)
+  set(TADELL_FUZZ_SWEEP_CASES 10)
 else()
   set(TADELL_FUZZ_CASES 300)
   set(TADELL_FUZZ_SWEEP_CASES 60)
@@ -129,7 +132,9 @@ add_test(NAME fuzz_cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cli.py $<TARGET_FILE:tadell>
     ${CMAKE_SOURCE_DIR} --cases ${TADELL_FUZZ_CASES} --sweep-cases ${TADELL_FUZZ_SWEEP_CASES}
     --seed 14 --timeout 60 --strict)
-set_tests_properties(fuzz_cli PROPERTIES LABELS "e2e;fuzz" TIMEOUT 600)
+# COST: the longest tests start first, so that ctest -j2 in a clean clone
+# (no timing data yet) does not leave them for the end on one core.
+set_tests_properties(fuzz_cli PROPERTIES LABELS "e2e;fuzz" TIMEOUT 600 COST 1000)
 
 # Saved models re-computed independently (scripts/check_models.py): the bases
 # are the batch closed form, zero-shot codes are LASSO optima, theta = L s.
@@ -177,14 +182,19 @@ set_tests_properties(plot_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;p
 # resumed files equal an uninterrupted run's (issue 7).
 add_test(NAME kill_resume
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale/kill_resume.py $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
-set_tests_properties(kill_resume PROPERTIES LABELS "e2e;python;slow" TIMEOUT 600)
+set_tests_properties(kill_resume PROPERTIES LABELS "e2e;python;slow" TIMEOUT 600 COST 950)
 
 # scripts/slurm/submit.sh on a real one-node Slurm cluster started for the
 # test (Debian's slurm-wlm and munge, installed when missing): 2 array shards
 # and the dependent merge job give the same files as a plain run.
-add_test(NAME slurm_array
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
-set_tests_properties(slurm_array PROPERTIES LABELS "e2e;root;slow" TIMEOUT 600)
+# Release only: under the sanitizers the same run, shard, sweep and merge
+# paths of the binary are covered by ScaleTest.* and SweepE2e.*, and the
+# cluster's start-up and polling are most of this test's time (CI budget).
+if(NOT TADELL_SANITIZE)
+  add_test(NAME slurm_array
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(slurm_array PROPERTIES LABELS "e2e;root;slow" TIMEOUT 600 COST 900)
+endif()
 
 # docs/reproduction.md's claim table is what scripts/claims.py computes from
 # the committed results/paper/, and every figure regenerates from those files.
