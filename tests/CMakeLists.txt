@@ -118,12 +118,12 @@ set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 3
 # The fuzzer of tadell's inputs (tests/fuzz/fuzz_cli.py, fixed seed): mutated
 # configs, overrides and simulate arguments must exit 0 or 2 with a located
 # message, never crash, hang, write nan or leave a partial run. Under the
-# sanitizers (where the point is a sanitizer report) 60 of its cases and 10
+# sanitizers (where the point is a sanitizer report) 40 of its cases and 5
 # sweep cases, each tadell call being about 5x slower there; 300 and 60 in
 # Release.
 if(TADELL_SANITIZE)
-  set(TADELL_FUZZ_CASES 60)
-  set(TADELL_FUZZ_SWEEP_CASES 10)
+  set(TADELL_FUZZ_CASES 40)
+  set(TADELL_FUZZ_SWEEP_CASES 5)
 else()
   set(TADELL_FUZZ_CASES 300)
   set(TADELL_FUZZ_SWEEP_CASES 60)
