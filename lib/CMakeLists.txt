@@ -1,7 +1,9 @@
 # One static library per directory of lib/, each linking PUBLIC only the
 # module(s) directly below it, so a module can only use code from below:
 #
-#   core <- config <- domains <- {pg, sparse, control} <- learners <- experiment <- apps
+#   core <- config <- results <- runs            (generic: tables, statistics, run machinery)
+#   core <- config <- domains <- {pg, sparse, control} <- learners
+#   {learners, runs} <- rl <- families <- apps       (the RL protocol; the problem families)
 #
 # Headers are all included as "<module>/x.h" from this one include root, so
 # the compiler alone cannot stop an upward #include; the CTest test `layering`
@@ -46,8 +48,11 @@ tadell_module(pg DEPS domains)
 tadell_module(sparse DEPS domains)
 tadell_module(control DEPS domains)
 tadell_module(learners DEPS pg sparse control LIBS nlohmann_json::nlohmann_json)
-tadell_module(experiment DEPS learners)
-foreach(module pg learners experiment)
+tadell_module(results DEPS config)
+tadell_module(runs DEPS results)
+tadell_module(rl DEPS learners runs)
+tadell_module(families DEPS rl)
+foreach(module pg learners rl)
   tadell_pch(tadell_${module})
 endforeach()
 

@@ -28,7 +28,7 @@ set(TADELL_PLOT_PYTHON ${TADELL_PLOT_PYTHON_DEFAULT} CACHE FILEPATH "Python with
 # binary or whole runs; every other *_test.cc, new ones included, is unit. A
 # new end-to-end test file is named *_e2e_test.cc (or added to this list).
 # tune_test.cc is here for RunTune.*, which runs whole smoke runs in-process.
-set(TADELL_E2E_TEST_FILES experiment/cli_test.cc experiment/scale_test.cc experiment/tune_test.cc)
+set(TADELL_E2E_TEST_FILES apps/cli_test.cc apps/scale_test.cc rl/tune_test.cc)
 file(GLOB_RECURSE TADELL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 set(TADELL_E2E_TEST_SOURCES)
 foreach(source IN LISTS TADELL_TEST_SOURCES)
@@ -83,7 +83,7 @@ add_test(NAME layering_catches_upward_include
     -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(layering layering_catches_upward_include PROPERTIES LABELS unit TIMEOUT 60)
 set_tests_properties(layering_catches_upward_include PROPERTIES
-  PASS_REGULAR_EXPRESSION "lib/core/upward.h: #include \"experiment/runner.h\"")
+  PASS_REGULAR_EXPRESSION "lib/core/upward.h: #include \"runs/runner.h\"")
 
 # One smoke run (configs/smoke.yaml) shared by the checks below that read a
 # finished run: FIXTURES_REQUIRED smoke makes CTest run it first, once.
@@ -109,7 +109,7 @@ set_tests_properties(python_unit PROPERTIES FIXTURES_REQUIRED smoke LABELS "pyth
   ENVIRONMENT "TADELL_SMOKE_DIR=${TADELL_SMOKE_DIR};MPLCONFIGDIR=${CMAKE_BINARY_DIR}/fixtures/mpl"
   SKIP_RETURN_CODE 5)
 
-# `tadell simulate` against the independent pure-Python reference of SPEC
+# `tadell simulate` against the independent pure-Python reference of docs/method.md,
 # section 2 (tests/reference/domains_ref.py): every number to 1e-9.
 add_test(NAME simulate_reference
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_simulate.py $<TARGET_FILE:tadell>)
@@ -141,7 +141,7 @@ set_tests_properties(fuzz_cli PROPERTIES LABELS "e2e;fuzz" TIMEOUT 600 COST 1000
 add_test(NAME check_models_smoke
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_models.py ${TADELL_SMOKE_DIR})
 set_tests_properties(check_models_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python" TIMEOUT 120)
-# ... and on a smoke run with the options of issue 13 (descriptor constant,
+# ... and on a smoke run with the options of docs/method.md, section 8 (descriptor constant,
 # rho_scale, normalized Gamma, a 5-step Gamma batch): the closed form still
 # holds from the file alone, and its Gamma, rho and phi are what its recorded
 # settings say.
@@ -179,7 +179,7 @@ add_test(NAME plot_smoke
 set_tests_properties(plot_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python;slow" TIMEOUT 180)
 
 # SIGKILL at unit boundaries and at random moments, then --resume: the
-# resumed files equal an uninterrupted run's (issue 7).
+# resumed files equal an uninterrupted run's.
 add_test(NAME kill_resume
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale/kill_resume.py $<TARGET_FILE:tadell> ${CMAKE_SOURCE_DIR})
 set_tests_properties(kill_resume PROPERTIES LABELS "e2e;python;slow" TIMEOUT 600 COST 950)

@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace tadell {
@@ -21,6 +22,14 @@ inline void AppendDouble(std::string& out, double v) {
   char buf[32];
   auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
   out.append(buf, end);
+}
+
+// `v` with `digits` decimals ("%.*f"), "nan" for NaN: for tables people read.
+inline std::string FormatFixed(double v, int digits) {
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
 }
 
 inline std::string FormatDouble(double v) {

@@ -6,11 +6,16 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
 
 namespace tadell {
+
+// Told of every piece of work done (e.g. PG iterations); it may throw
+// Interrupted (core/interrupt.h).
+using Tick = std::function<void(std::uint64_t)>;
 
 class Progress {
  public:

@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "core/files.h"
-#include "experiment/config.h"
+#include "rl/config.h"
 
 namespace tadell::config {
 namespace {
@@ -702,7 +702,7 @@ TEST_F(LoaderTest, RuntimeTasksAreBoundedByTheTuningHalf) {
   EXPECT_TRUE(ExperimentErrors(file, {"runtime.tasks=[2, 3]"}).empty());
 }
 
-// The options of issue 13 (SPEC section 8): read, defaulted, and each bad
+// The options of docs/method.md, section 8: read, defaulted, and each bad
 // value an error naming file, line, column and key.
 TEST_F(LoaderTest, DescriptorAndGammaWeightingOptions) {
   const ExperimentConfig defaults;

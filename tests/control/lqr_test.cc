@@ -1,4 +1,4 @@
-// Tests of the LQR reference (SPEC section 7): the ZOH discretisation against
+// Tests of the LQR reference (docs/method.md, section 4.7): the ZOH discretisation against
 // closed forms, the DARE against the scalar closed form, its residual and
 // closed-loop stability on every domain, the policy layout against the
 // domain's own simulation, and optimality against an independent simulation
@@ -203,7 +203,7 @@ TEST(LqrTest, ZeroActionCostUsesTheRegulariserAndStaysStable) {
   EXPECT_THROW(LqrPolicy(sm, t, -0.1), CheckError);
 }
 
-// The layout of SPEC 1: the domain's own deterministic rollout of theta
+// The layout of docs/method.md, section 1: the domain's own deterministic rollout of theta
 // applies a_h = -K x_h at the states it visits.
 TEST(LqrTest, PolicyLayoutGivesMinusKxInTheDomainSimulation) {
   for (const char* name : {"sm", "quadrotor"}) {  // da = 1 and da = 3

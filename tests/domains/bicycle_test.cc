@@ -1,4 +1,4 @@
-// Exact tests of the bicycle (SPEC section 2): the linear roll-balance model
+// Exact tests of the bicycle (docs/method.md, section 2.5): the linear roll-balance model
 //   phidd = A21 phi + A22 phidot + B21 T + B22 Tdot, V = 20, g = 9.81,
 // with the head angle lambda given in degrees, dt = 0.01, failure |phi| > pi/2.
 // The model is linear, so under zero-order hold its exact solution is the
@@ -42,7 +42,7 @@ Task BikeTask(const Bike& k, const Eigen::Vector2d& x0 = Eigen::Vector2d::Zero()
   return MakeTask({k.m, k.a, k.h, k.b, k.c, k.lambda_deg}, x0);
 }
 
-// SPEC section 2, written out here from the SPEC text: (A, B) of
+// docs/method.md, Eq. 16, written out here from that page: (A, B) of
 // xdot = A x + B u for x = (phi, phidot), u = (T, Tdot).
 void SpecMatrices(const Bike& k, Eigen::MatrixXd* a, Eigen::MatrixXd* b) {
   const double g = 9.81, v = 20.0;
@@ -99,8 +99,8 @@ TEST(BicycleTest, DerivativeIsTheSpecEquationWithLambdaInDegrees) {
 
 // On every corner of the parameter box Q > 0 and the coefficients are finite
 // with fixed signs: b h cos(lambda) >= 1 * 0.4 * cos(80 deg) = 0.069 exceeds
-// a c sin(lambda) <= 0.06, so A21 < 0; with A22 < 0 the unforced model as SPEC
-// writes it is a damped oscillator (stable), and torque tips it (B21 > 0).
+// a c sin(lambda) <= 0.06, so A21 < 0; with A22 < 0 the unforced model of
+// docs/method.md, Eq. 16, is a damped oscillator (stable), and torque tips it (B21 > 0).
 TEST(BicycleTest, CoefficientsAreFiniteWithFixedSignsOnTheWholeRange) {
   const double lo[6] = {10, 0.2, 0.4, 1, 0.05, 60}, hi[6] = {14, 0.6, 0.8, 3, 0.1, 80};
   for (int corner = 0; corner < 64; ++corner) {
@@ -201,7 +201,7 @@ TEST(BicycleTest, FailureBoundIsAbsRollAboveHalfPi) {
   EXPECT_TRUE(bike.Failed(Eigen::Vector2d(0, std::numeric_limits<double>::quiet_NaN())));
 }
 
-// SPEC 2: r_h = -||x_{h+1}|| - c_u ||a_h||, the norm over both actions.
+// docs/method.md, Eq. 11: r_h = -||x_{h+1}|| - c_u ||a_h||, the norm over both actions.
 TEST(BicycleTest, RewardChargesTheNormOfBothActions) {
   const Task t = BikeTask({12, 0.4, 0.6, 2, 0.07, 70}, Eigen::Vector2d(0.3, 0.2));
   Eigen::MatrixXd actions(3, 2);

@@ -1,4 +1,4 @@
-// Exact tests of the cart-pole (SPEC section 2): a rigid pole, centre of mass
+// Exact tests of the cart-pole (docs/method.md, section 2.4): a rigid pole, centre of mass
 // at distance l from the pivot, I = m_p l^2 / 3 about its centre, viscous
 // friction d on the cart, th = 0 upright and positive toward +x:
 //   (m_c + m_p) xdd + m_p l cos(th) thdd = F - d xdot + m_p l thdot^2 sin(th)
@@ -184,7 +184,7 @@ TEST(CartPoleTest, EnergyChangeEqualsWorkOfForceAndFriction) {
   EXPECT_NEAR(gained, work, 1e-7);
 }
 
-// SPEC 2's linearisation, written out here from the SPEC text: with
+// The linearisation of docs/method.md, Eq. 15, written out here from that page: with
 // p = I (m_c + m_p) + m_c m_p l^2 and J = I + m_p l^2,
 //   xdd  = (J (F - d xdot) - m_p^2 g l^2 th) / p
 //   thdd = ((m_c + m_p) m_p g l th - m_p l (F - d xdot)) / p

@@ -1,5 +1,5 @@
 // The contract every registered domain must honour (OpenSpiel's shared game
-// tests): its type record matches SPEC section 2's table, rollouts are finite,
+// tests): its type record matches docs/method.md, section 2, rollouts are finite,
 // deterministic and have exactly H rewards, Rollouts agrees with a
 // step-by-step episode, and Linearize agrees with finite differences.
 // Each test loops over tadell::Domains().entries(), so a new domain is
@@ -26,7 +26,7 @@ using domain_test::FiniteDifferenceLinearization;
 using domain_test::MatricesNear;
 using domain_test::Rk4Step;
 
-// SPEC section 2's table, transcribed. `inside` and `outside` are states on
+// The domain table of docs/method.md, section 2, transcribed. `inside` and `outside` are states on
 // either side of the failure rule.
 struct NamedRange {
   std::string name;
@@ -122,7 +122,7 @@ TEST(DomainContractTest, SpecRecordMatchesSpecTable) {
     const DomainSpec& spec = entry.value->spec();
     EXPECT_EQ(spec.name, entry.name);
     auto it = SpecTable().find(entry.name);
-    ASSERT_NE(it, SpecTable().end()) << "domain not in SPEC section 2's table";
+    ASSERT_NE(it, SpecTable().end()) << "domain not in the table of docs/method.md, section 2";
     const SpecRow& row = it->second;
     EXPECT_EQ(spec.state_names, row.states);
     EXPECT_EQ(spec.action_names, row.actions);
@@ -154,7 +154,7 @@ TEST(DomainContractTest, FailureRuleMatchesSpecTable) {
     EXPECT_FALSE(domain.Failed(Eigen::VectorXd::Zero(ds)));
     for (const auto& s : row.inside) EXPECT_FALSE(domain.Failed(ToVec(s))) << ToVec(s).transpose();
     for (const auto& s : row.outside) EXPECT_TRUE(domain.Failed(ToVec(s))) << ToVec(s).transpose();
-    for (int i = 0; i < ds; ++i) {  // SPEC 2: "or stops being finite"
+    for (int i = 0; i < ds; ++i) {  // docs/method.md, section 2.1: "a non-finite coordinate"
       for (double bad : {nan, inf, -inf}) {
         Eigen::VectorXd s = Eigen::VectorXd::Zero(ds);
         s[i] = bad;
@@ -354,8 +354,8 @@ TEST(DomainContractTest, HugeActionFailsAndEveryLaterStepEarnsFailReward) {
 // next NextU64() (domain.h). With start_noise 0 the episode starts at exactly
 // x0 but still draws ds start normals, then da per step; SimulatePolicy draws
 // only the da per step. So SimulatePolicy on that stream advanced by ds
-// normals sees the same policy noise, and the batch must equal what SPEC 1-3
-// compute from that trajectory:
+// normals sees the same policy noise, and the batch must equal what sections 1-3 of
+// docs/method.md compute from that trajectory:
 // psi = sum_h gamma^h (a_h - Theta x_h) x_h' / sigma^2 over the steps that
 // took an action, returns with gamma^h, weighted_xx = (-sum r) sum_h x_h x_h'.
 TEST(DomainContractTest, OneEpisodeRolloutMatchesSimulatePolicy) {

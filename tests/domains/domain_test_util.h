@@ -1,7 +1,7 @@
 // Helpers shared by the domain tests: an RK4 of our own over the public
 // Derivative (so a step length other than the domain's dt can be used), a
-// central-difference linearisation, and an episode loop written from SPEC
-// section 2 that mirrors the order in which Rollouts draws its normals.
+// central-difference linearisation, and an episode loop written from docs/method.md,
+// section 2, that mirrors the order in which Rollouts draws its normals.
 #pragma once
 
 #include <algorithm>
@@ -18,7 +18,7 @@
 
 namespace tadell::domain_test {
 
-// Classic RK4 with the action held over the step (SPEC section 2), for any dt.
+// Classic RK4 with the action held over the step (docs/method.md, section 2), for any dt.
 inline Eigen::VectorXd Rk4Step(const Domain& domain, const Task& task, const Eigen::VectorXd& x,
                                const Eigen::VectorXd& u, double dt) {
   const Eigen::VectorXd k1 = domain.Derivative(task, x, u);
@@ -69,7 +69,7 @@ inline ::testing::AssertionResult MatricesNear(const Eigen::MatrixXd& a, const E
          << b;
 }
 
-// The RolloutBatch that SPEC sections 1-3 define, computed step by step with
+// The RolloutBatch that docs/method.md, sections 1-3, defines, computed step by step with
 // the public Step/Failed, one episode after the other. Streams as domain.h
 // states: one NextU64() of `rng` is the key, episode e draws from
 // Rng::ForStream(key, {e}): start x0 + start_noise * N(0, I) (ds normals,
@@ -84,7 +84,7 @@ inline RolloutBatch ManualRollouts(const Domain& domain, const Task& task,
   const int da = domain.spec().action_dim();
   Eigen::MatrixXd gain(da, ds);
   for (int j = 0; j < da; ++j)
-    for (int i = 0; i < ds; ++i) gain(j, i) = theta[j * ds + i];  // SPEC 1, action-major
+    for (int i = 0; i < ds; ++i) gain(j, i) = theta[j * ds + i];  // action-major (docs/method.md)
   RolloutBatch b;
   b.psi = Eigen::MatrixXd::Zero(episodes, ds * da);
   b.disc_return = Eigen::VectorXd::Zero(episodes);
@@ -142,9 +142,9 @@ inline void ExpectBatchesNear(const RolloutBatch& actual, const RolloutBatch& ex
 }
 
 // A stabilising gain for any domain, from nothing but its public interface:
-// the discrete LQR (state cost I, action cost r I, as SPEC section 7) of the
+// the discrete LQR (state cost I, action cost r I, as docs/method.md, section 4.7) of the
 // step map's Jacobian at the origin, by Riccati iteration. Returned as theta
-// in the action-major layout of SPEC section 1 (Theta = -K).
+// in the action-major layout of docs/method.md, section 1 (Theta = -K).
 inline Eigen::VectorXd LqrTheta(const Domain& domain, const Task& task, double r = 0.1) {
   const int ds = domain.spec().state_dim();
   const int da = domain.spec().action_dim();

@@ -1,4 +1,4 @@
-// Exact tests of the quadrotor attitude model (SPEC section 2, Bouabdallah &
+// Exact tests of the quadrotor attitude model (docs/method.md, section 2.6, Bouabdallah &
 // Siegwart 2005): state (roll, pitch, yaw, rolldot, pitchdot, yawdot), actions
 // (u_roll, u_pitch, u_yaw) on top of hover thrust U1 = mass g, rotor speeds
 // from the inverse mixing (W_i^2 clipped at 0), Wr = -W1 + W2 - W3 + W4, and
@@ -29,7 +29,7 @@ using domain_test::MatricesNear;
 using State = Eigen::Matrix<double, 6, 1>;
 using Action = Eigen::Vector3d;
 
-// SPEC's constants, transcribed here rather than taken from quadrotor.h.
+// The constants of docs/method.md, section 2.6, transcribed, not taken from quadrotor.h.
 constexpr double kMass = 0.65, kGravity = 9.81, kThrust = 3.13e-5, kDrag = 7.5e-7, kJr = 6.5e-5;
 
 const Domain& Quad() { return GetDomain("quadrotor"); }
@@ -47,7 +47,7 @@ Task QuadTask(const Frame& f, const State& x0 = State::Zero()) {
   return MakeTask({f.ixx, f.iyy, f.izz, f.l}, x0);
 }
 
-// SPEC's inverse mixing, each W_i^2 clipped at 0, and the signed speed sum.
+// The inverse mixing (docs/method.md, Eq. 17), each W_i^2 clipped at 0, and the signed speed sum.
 double SpecWr(const Action& u) {
   const double u1 = kMass * kGravity;
   const double w1 = u1 / (4 * kThrust) + u[1] / (2 * kThrust) - u[2] / (4 * kDrag);
@@ -89,7 +89,7 @@ TEST(QuadrotorTest, DerivativeIsTheSpecEquation) {
   }
 }
 
-// The inverse mixing must invert SPEC's forward definitions: pick rotor
+// The inverse mixing must invert the forward definitions of the actions: pick rotor
 // speeds near hover whose total thrust is U1, form u from
 // u_roll = b_t (W4^2 - W2^2), u_pitch = b_t (W1^2 - W3^2),
 // u_yaw = d_t (-W1^2 + W2^2 - W3^2 + W4^2), and Wr must come back.
@@ -179,14 +179,14 @@ TEST(QuadrotorTest, PureYawRateIsKeptWithoutCoupling) {
 
 // With Jr = 0 the gyroscopic term is gone: roll and pitch accelerations no
 // longer depend on the yaw torque (which only acts through Wr there), and
-// the difference from SPEC's Jr is exactly -(Jr/Ixx) pitchd Wr and
+// the difference from the model's Jr is exactly -(Jr/Ixx) pitchd Wr and
 // +(Jr/Iyy) rolld Wr.
 TEST(QuadrotorTest, GyroscopicTermVanishesWhenRotorInertiaIsZero) {
   Rng rng(157);
   for (int n = 0; n < 10; ++n) {
     const Frame f = RandomFrame(rng);
     const Quadrotor::Params with = Quadrotor::FromVector({f.ixx, f.iyy, f.izz, f.l});
-    EXPECT_EQ(with.Jr, kJr);  // SPEC's default
+    EXPECT_EQ(with.Jr, kJr);  // the model's value
     Quadrotor::Params without = with;
     without.Jr = 0.0;
     const State x = RandomState(rng);

@@ -1,4 +1,4 @@
-// Exact tests of the spring-mass-damper (SPEC section 2):
+// Exact tests of the spring-mass-damper (docs/method.md, section 2.3):
 //   pdot = v, vdot = (F - k p - d v) / m, dt = 0.05, failure |p| > 20.
 // The system is linear, so RK4's behaviour is known in closed form: these
 // tests compare against exact answers, not just against tolerances.
@@ -164,7 +164,7 @@ TEST(SmTest, FailureBoundIsAbsPositionAbove20) {
   EXPECT_TRUE(Sm().Failed(Eigen::Vector2d(0, std::numeric_limits<double>::infinity())));
 }
 
-// SPEC 2: r_h = -||x_{h+1}|| - c_u ||a_h||, with c_u from the options.
+// docs/method.md, Eq. 11: r_h = -||x_{h+1}|| - c_u ||a_h||, with c_u from the options.
 TEST(SmTest, RewardIsNextStateNormPlusActionCost) {
   const Task t = SmTask(1.7, 0.1, 3.0, 0.4, 1.2);
   Eigen::MatrixXd actions(4, 1);
@@ -184,8 +184,8 @@ TEST(SmTest, RewardIsNextStateNormPlusActionCost) {
 }
 
 // A constant force F = 50 on m = 1, k = 1 pushes p toward F/k = 50, so it
-// crosses 20 near t = acos(0.6) ~ 0.93 s, partway through the horizon. SPEC 2:
-// the failing step and every later one earn r_fail, exactly H rewards; the
+// crosses 20 near t = acos(0.6) ~ 0.93 s, partway through the horizon. docs/method.md,
+// section 2.1: the failing step and every later one earn r_fail, exactly H rewards; the
 // Trajectory keeps the first out-of-bounds state and NaN actions after it.
 TEST(SmTest, ConstantForceFailsPartwayAndPadsWithFailReward) {
   const double m = 1.0, d = 0.01, k = 1.0, force = 50.0;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A fixed-seed fuzzer of tadell's inputs (issue 14, item 5).
+"""A fixed-seed fuzzer of tadell's inputs.
 
 Cases, each run under a timeout:
   config    a mutation of a shipped config (a line deleted, duplicated,
@@ -10,8 +10,11 @@ Cases, each run under a timeout:
   override  `tadell validate configs/smoke.yaml KEY=VALUE` with keys of the
             config (and misspelt ones) and extreme or ill-typed values; the
             ones that validate are run;
-  simulate  a valid `tadell simulate` command of every domain with one
-            argument mutated, dropped, or an actions file that is malformed;
+  simulate  a valid `tadell simulate` command of every domain `tadell list`
+            names, with one argument mutated, dropped, or an actions file
+            that is malformed (a domain without arguments in SIMULATE gets
+            a task, start state and policy of its own from a one-trial run
+            of configs/smoke.yaml on it);
   sweep     `tadell sweep configs/smoke.yaml ARGS --dry-run` with axes of
             config keys (and bad ones), lists of extreme values, bad
             separators and brackets, tied keys and keys set twice, or a
@@ -38,6 +41,7 @@ with --strict).
 usage: fuzz_cli.py TADELL REPO [--cases N] [--seed S] [--timeout SEC] [--strict] [--keep DIR]
 """
 import argparse
+import csv
 import json
 import os
 import random
@@ -64,6 +68,10 @@ OVERRIDE_KEYS = ["trials", "seed", "name", "domain.name", "domain.horizon", "tas
                  "methods", "experiments", "runtime.tasks", "tune.k", "tune.mu", "evaluation.episodes",
                  "warm_start.iterations", "foo.bar", "pg.sigmaa", "tadel.k", "domain", "pg", ".", "",
                  "domain..name", "tasks.train.x", "studies.train_tasks"]
+# Valid `tadell simulate` arguments of the domains (the --theta of each has
+# action dimension x state dimension entries, action-major). The domains
+# fuzzed are the ones `tadell list` prints; one missing here gets its
+# arguments from a run (derived_simulate_args).
 SIMULATE = {
     "sm": ["--task", "m=1,d=0.1,k=2", "--x0", "1,0", "--theta", "-1,-0.5"],
     "cartpole": ["--task", "m_c=1,m_p=0.15,l=0.5,d=0.05", "--x0", "0,0,0.1,0", "--theta", "1,2,30,6"],
@@ -133,7 +141,57 @@ def mutate_config(rng, text, for_run):
     return "\n".join(lines)
 
 
-def make_cases(repo, rng, n, tmp):
+def list_domains(tadell):
+    """The domain names of `tadell list` (its "domains:" section)."""
+    p = subprocess.run([tadell, "list"], capture_output=True, text=True, timeout=60)
+    if p.returncode != 0:
+        raise RuntimeError("%s list: exit %d: %s" % (tadell, p.returncode, p.stderr.strip()[-300:]))
+    domains, section = [], None
+    for line in p.stdout.splitlines():
+        if line and not line[0].isspace():
+            section = line.strip().rstrip(":")
+        elif section == "domains" and line.strip():
+            domains.append(line.split()[0])
+    if not domains:
+        raise RuntimeError("%s list printed no domains" % tadell)
+    return domains
+
+
+def derived_simulate_args(tadell, repo, domain, tmp, timeout):
+    """Valid simulate arguments of DOMAIN: the first training task (its
+    parameters and x0) of a one-trial run of configs/smoke.yaml on it, and
+    that task's single-task PG policy."""
+    out = os.path.join(tmp, "simulate-args-" + domain)
+    cmd = [tadell, "run", os.path.join(repo, "configs", "smoke.yaml"), "domain.name=" + domain, "trials=1",
+           "methods=[pg]", "experiments=[policies]", "--out", out, "--threads", "1"]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    if p.returncode != 0:
+        raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), p.returncode, p.stderr.strip()[-300:]))
+    with open(os.path.join(out, "tasks.csv")) as f:
+        task = next(csv.DictReader(f))
+    with open(os.path.join(out, "policies.csv")) as f:
+        policy = next(csv.DictReader(f))
+    names = list(task)[list(task).index("task") + 1:]
+    params = [k for k in names if not k.startswith("x0_")]
+    shutil.rmtree(out, ignore_errors=True)
+    return ["--task", ",".join("%s=%s" % (k, task[k]) for k in params),
+            "--x0", ",".join(task[k] for k in names if k.startswith("x0_")),
+            "--theta", ",".join(v for k, v in policy.items() if k.startswith("theta_"))]
+
+
+def simulate_table(tadell, repo, tmp, timeout):
+    """Domain -> valid simulate arguments, for every domain of `tadell list`."""
+    return {d: list(SIMULATE[d]) if d in SIMULATE else derived_simulate_args(tadell, repo, d, tmp, timeout)
+            for d in list_domains(tadell)}
+
+
+def action_dim(sim_args):
+    """The action dimension: --theta has action x state dimension entries."""
+    n = {sim_args[i]: len(sim_args[i + 1].split(",")) for i in range(0, len(sim_args) - 1, 2)}
+    return n["--theta"] // n["--x0"]
+
+
+def make_cases(repo, rng, n, tmp, simulate):
     configs = sorted(f for f in os.listdir(os.path.join(repo, "configs")) if f.endswith(".yaml"))
     texts = {c: open(os.path.join(repo, "configs", c)).read() for c in configs}
     smoke = os.path.join(repo, "configs", "smoke.yaml")
@@ -154,8 +212,8 @@ def make_cases(repo, rng, n, tmp):
             cases.append(Case("override", ["validate", smoke, arg], arg,
                               run_dir=os.path.join(tmp, "run%04d" % i)))
         else:
-            domain = rng.choice(sorted(SIMULATE))
-            args = ["simulate", "--domain", domain] + list(SIMULATE[domain])
+            domain = rng.choice(sorted(simulate))
+            args = ["simulate", "--domain", domain] + list(simulate[domain])
             op = rng.choice(["option", "option", "task", "x0", "theta", "drop", "actions", "domain"])
             expect = None
             files = {}
@@ -195,7 +253,7 @@ def make_cases(repo, rng, n, tmp):
                 expect = ["--domain", "domain '%s'" % args[2]]
             else:
                 path = os.path.join(tmp, "actions%04d.csv" % i)
-                dim = {"sm": 1, "cartpole": 1, "bicycle": 2, "quadrotor": 3}[domain]
+                dim = action_dim(simulate[domain])
                 content = rng.choice([
                     b"", b"\x00\x01\xff\xfe" * 8, b"nan" + b",0" * (dim - 1) + b"\n",
                     (",".join(["1"] * (dim + 1)) + "\n").encode(), b"a,b,c\n", b"1e309\n",
@@ -330,7 +388,12 @@ def main():
                              "runs", "crash", "hang", "nan", "partial", "bad exit"]}
     problems = []
     try:
-        cases = make_cases(args.repo, rng, args.cases, tmp)
+        try:
+            simulate = simulate_table(args.tadell, args.repo, tmp, args.timeout)
+        except (RuntimeError, OSError, StopIteration, subprocess.TimeoutExpired) as e:
+            print("fuzz_cli: no simulate arguments for the domains of `tadell list`: %s" % e)
+            return 1
+        cases = make_cases(args.repo, rng, args.cases, tmp, simulate)
         cases += make_sweep_cases(args.repo, random.Random(args.seed + 1), args.sweep_cases, tmp)
         for case in cases:
             for path, content in case.files.items():

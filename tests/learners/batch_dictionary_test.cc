@@ -1,4 +1,4 @@
-// GO-MTL and TaDeMTL (SPEC section 4): the alternating optimisation never
+// GO-MTL and TaDeMTL (docs/method.md, section 4.5): the alternating optimisation never
 // increases its objective, on random problems and on a real lifelong stream,
 // and its result is a fixed point of both blocks.
 #include "learners/batch_dictionary.h"
@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
-#include "experiment/config.h"
-#include "experiment/descriptors.h"
-#include "experiment/protocol.h"
+#include "rl/config.h"
+#include "rl/descriptors.h"
+#include "rl/protocol.h"
 #include "learners/tademtl.h"
 #include "sparse/lasso.h"
 
@@ -87,7 +87,7 @@ TEST(BatchDictionary, ObjectiveNeverIncreasesOnARealStream) {
   }
 }
 
-// TaDeMTL with pg.gamma_weight: normalized against cost (SPEC section 8):
+// TaDeMTL with pg.gamma_weight: normalized against cost (docs/method.md, section 8):
 // when every Gamma(t) has mean diagonal g, the cost objective J with
 // (g mu, g lambda) is g times the normalized one with (mu, lambda) (rho:
 // auto is g rho_scale against rho_scale), so both alternations take the

@@ -1,4 +1,4 @@
-// PG-ELLA and TaDeLL (SPEC section 4) on synthetic streams: the bases equal
+// PG-ELLA and TaDeLL (docs/method.md, sections 4.3-4.4) on synthetic streams: the bases equal
 // the batch closed form of each task's latest contribution, zero-shot codes
 // are LASSO optima on the final D, and theta = L s.
 #include "learners/dictionary.h"
@@ -171,7 +171,7 @@ TaskStream WithGammaMeanDiagonal(TaskStream s, double g, bool normalized) {
   return s;
 }
 
-// pg.gamma_weight: normalized against cost (SPEC section 8). When every
+// pg.gamma_weight: normalized against cost (docs/method.md, section 8). When every
 // Gamma(t) has the same mean diagonal g, normalising divides every term of
 // the codes' LASSO (Eq. 2 with rho: auto = rho_scale * g, or rho_scale after
 // normalising) by g, which is the cost form with mu' = g mu; and the basis

@@ -1,4 +1,4 @@
-// Sinapov et al. (SPEC section 4) with a synthetic probe whose
+// Sinapov et al. (docs/method.md, section 4.6) with a synthetic probe whose
 // transferability is a known linear function of the pair features: the
 // regression must recover it and the source selection must follow it.
 #include "learners/sinapov.h"

@@ -1,9 +1,9 @@
 // Tests of the base policy-gradient estimators and the Hessian Gamma
-// (SPEC section 3) against independently computed answers:
+// (docs/method.md, section 3) against independently computed answers:
 //   - REINFORCE and eNAC against the gradient of the expected return obtained
 //     by central finite differences with common random numbers on sm;
 //   - both on synthetic batches whose answers are known in closed form;
-//   - Gamma against the SPEC formula recomputed from per-step trajectories.
+//   - Gamma against the formula of docs/method.md, Eq. 23, recomputed from per-step trajectories.
 #include "pg/estimators.h"
 
 #include <algorithm>
@@ -48,7 +48,7 @@ RolloutBatch SyntheticBatch(const Eigen::MatrixXd& psi, const Eigen::VectorXd& d
 //
 // With gamma = 1 the estimators' psi_j and R_j are the undiscounted score sum
 // and return, whose E[psi R] is the gradient of J(theta) = E[sum_h r_h]
-// (SPEC section 3). Rollouts draws its noise as a = Theta x + sigma * eps, so
+// (docs/method.md, section 3). Rollouts draws its noise as a = Theta x + sigma * eps, so
 // with the same Rng seed at theta + h e_i and theta - h e_i every episode sees
 // the same start noise and the same eps: the sample-average return is then a
 // smooth function of theta (the reparameterised, pathwise estimate of J) as
@@ -87,7 +87,7 @@ std::vector<SmCase> SmCases() {
 RolloutOptions GradientRolloutOptions() {
   RolloutOptions o;
   o.horizon = kGradientHorizon;
-  o.sigma = 0.5;  // the sm setting of SPEC section 2
+  o.sigma = 0.5;  // the sm setting of the first reproduction
   o.gamma = 1.0;  // see above: makes E[psi R] the exact gradient of J
   return o;
 }
@@ -194,9 +194,9 @@ TEST(EnacTest, RecoversExactLinearModel) {
 
 // Columns whose scales differ by 1e8 (as psi components do when state
 // coordinates have very different magnitudes): unscaled, the normal equations
-// would have condition number ~1e16 and fall into the ridge; SPEC section 3's
-// unit-standard-deviation scaling keeps the system well conditioned, so the
-// solution stays exact to rounding and no ridge is used.
+// would have condition number ~1e16 and fall into the ridge; eNAC's
+// unit-standard-deviation scaling (docs/method.md, section 3.3) keeps the system well
+// conditioned, so the solution stays exact to rounding and no ridge is used.
 TEST(EnacTest, ColumnScalingHandlesWildlyDifferentScales) {
   Rng rng(12);
   const int n = 60, d = 3;
@@ -253,7 +253,7 @@ TEST(EnacTest, RidgeWhenScoresAreCollinear) {
 }
 
 // ---------------------------------------------------------------------------
-// REINFORCE on synthetic data against a direct implementation of SPEC 3.
+// REINFORCE on synthetic data against a direct implementation of docs/method.md, Eq. 22.
 // ---------------------------------------------------------------------------
 
 TEST(ReinforceTest, MatchesDirectImplementation) {
@@ -296,7 +296,7 @@ TEST(ReinforceTest, ConstantReturnAndZeroScoreColumnGiveZero) {
 }
 
 // ---------------------------------------------------------------------------
-// The Hessian Gamma (SPEC section 3, PG-ELLA section 4.2).
+// The Hessian Gamma (docs/method.md, section 3.5; PG-ELLA section 4.2).
 // ---------------------------------------------------------------------------
 
 // A hand-made batch for a policy with 2 actions and 3 state coordinates.
@@ -319,7 +319,7 @@ TEST(HessianGammaTest, HasIdentityKronBlockStructureForTwoActions) {
       HessianGamma(b, sigma, /*action_dim=*/2, {.diagonal = false, .ridge = 0.0});
   ASSERT_EQ(gamma.rows(), 6);
   ASSERT_EQ(gamma.cols(), 6);
-  // Action-major theta (SPEC 1): block (j, j) is action j's gains, and the
+  // Action-major theta (docs/method.md, section 1): block (j, j) is action j's gains, and the
   // actions' noises are independent, so the cross blocks are zero.
   const Eigen::MatrixXd expected =
       Eigen::kroneckerProduct(Eigen::MatrixXd::Identity(2, 2), b.weighted_xx).eval() /
@@ -374,7 +374,7 @@ TEST(HessianGammaTest, DiagonalOptionKeepsOnlyTheDiagonal) {
     }
 }
 
-// pg.gamma_weight: normalized (SPEC section 8): the cost form divided by
+// pg.gamma_weight: normalized (docs/method.md, section 8): the cost form divided by
 // its mean diagonal, after the ridge, so its mean diagonal is 1 whatever the
 // task's cost; a batch with 100 times the cost gives the same matrix.
 TEST(HessianGammaTest, NormalizedHasUnitMeanDiagonalAndForgetsTheCost) {
@@ -420,7 +420,7 @@ std::vector<Trajectory> ReplayEpisodes(const Domain& domain, const Task& task,
 // marks those rows with a NaN action).
 bool TookAction(const Trajectory& t, int h) { return t.actions.row(h).allFinite(); }
 
-// Gamma is recomputed from the SPEC section 3 formula,
+// Gamma is recomputed from docs/method.md, Eq. 23,
 //   (1/N) sum_j (-sum_h r_h^j) (1/sigma^2) sum_h (I_da kron x_h x_h'),
 // on the per-step data of every episode, for every registered domain (with a
 // zero policy the cart-pole falls, so its episodes exercise the failure tail:
@@ -467,10 +467,10 @@ TEST(HessianGammaTest, MatchesSpecFormulaOnReplayedTrajectories) {
   }
 }
 
-// The same replay checks the estimators' inputs against their SPEC section 3
-// definitions: psi_j = sum_h gamma^h (a_h - Theta x_h) x_h / sigma^2 in the
+// The same replay checks the estimators' inputs against their definitions in
+// docs/method.md, section 3: psi_j = sum_h gamma^h (a_h - Theta x_h) x_h / sigma^2 in the
 // action-major layout, R_j = sum_h gamma^h r_h over all H rewards (r_fail for
-// every step after a failure, SPEC 2), reward_sum = sum_h r_h.
+// every step after a failure, docs/method.md, section 2.1), reward_sum = sum_h r_h.
 TEST(ReinforceTest, BatchScoresAndReturnsMatchSpecDefinitions) {
   for (const auto& entry : Domains().entries()) {
     const Domain& domain = *entry.value;

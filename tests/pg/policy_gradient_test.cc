@@ -1,6 +1,6 @@
-// Tests of one policy-gradient learner on one task (SPEC section 3): the
+// Tests of one policy-gradient learner on one task (docs/method.md, section 3): the
 // update rule exactly, determinism under fixed streams, and that eNAC and
-// REINFORCE learn sm with the settings of SPEC section 2.
+// REINFORCE learn sm with the first reproduction's settings.
 #include "pg/policy_gradient.h"
 
 #include <cstdint>
@@ -23,7 +23,7 @@ Task SmTask(std::uint64_t index) {
   return SampleTask(sm.spec(), sm.spec().start_box, rng);
 }
 
-// The SPEC section 2 sm settings: sigma 0.5, eta 0.5, 20 trajectories of 100
+// The first reproduction's sm settings: sigma 0.5, eta 0.5, 20 trajectories of 100
 // steps, steps normalised.
 PgOptions SmOptions(const std::string& learner) {
   PgOptions pg;
@@ -143,7 +143,7 @@ TEST(PolicyGradientTest, HessianIsGammaOfAFreshBatch) {
   RolloutBatch batch;
   sm.Rollouts(task, theta, same, pg.trajectories, replay, &batch);
   EXPECT_EQ(gamma, HessianGamma(batch, pg.sigma, 1, {.diagonal = true, .ridge = 1e-3}));
-  // And that is the diagonal of SPEC 3's Gamma (sm has one action, so Gamma
+  // And that is the diagonal of Gamma (docs/method.md, Eq. 23) (sm has one action, so Gamma
   // is W / (N sigma^2)) plus the relative ridge, with zero off-diagonals.
   const Eigen::VectorXd diag =
       batch.weighted_xx.diagonal() / (pg.trajectories * pg.sigma * pg.sigma);
@@ -208,8 +208,8 @@ TEST(PolicyGradientTest, UnknownLearnerIsAnInputError) {
   EXPECT_THROW(PolicyGradient(sm, task, pg, Horizon100()), InputError);
 }
 
-// Learning on sm with the SPEC section 2 settings (which report about -2.0 to
-// -0.4 in 30 iterations). Each task is evaluated at theta = 0 and after 30
+// Learning on sm with the first reproduction's settings (a NumPy prototype: about
+// -2.0 to -0.4 in 30 iterations). Each task is evaluated at theta = 0 and after 30
 // iterations on the same evaluation stream (common random numbers), 100
 // episodes each. Measured on 60 tasks (Release): eNAC improves the mean
 // per-step reward by 68% on average and by at least 44% on every task;

@@ -358,7 +358,7 @@ class SyntheticRunTest(unittest.TestCase):
         self.assertEqual(list(lines["tadell"].get_ydata()), [-0.6, -0.55, -0.5, -0.5])
 
     def test_spectral_radius_is_no_policy_parameter(self):
-        # policies.csv ends with spectral_radius (since issue 13): the policy
+        # policies.csv ends with spectral_radius (since version 0.3.0): the policy
         # columns are the theta_ ones, so index 1 is still theta_F_v.
         d = os.path.join(self.tmp, "radius")
         write_run(d, synthetic_summary(2))

@@ -3,17 +3,17 @@
 
 Usage: check_simulate.py TADELL_BINARY
 
-Runs `tadell simulate` on several random tasks of each of SPEC's four domains
-(`sm`, `cartpole`, `bicycle`, `quadrotor`) with deterministic policies
-(`--theta`, `--sigma 0`) and with action files (`--actions`), including
-trajectories that fail partway and on the first step (and, for the quadrotor,
-actions beyond what hovering rotors can deliver, so that the clip of W_i^2 at
-0 is exercised), and compares every number of the CSV with the reference to
-1e-9 (absolute + relative). With `--sigma > 0` the noise cannot be reproduced
-here, so the states and rewards are checked against the reference driven by
-the actions tadell printed, and the seed is checked to be what decides the
-noise. Also checks that bad task parameters exit with status 2 and name the
-parameter. Prints a summary; exits 1 on any mismatch.
+Runs `tadell simulate` on several random tasks of each of the four domains
+(`sm`, `cartpole`, `bicycle`, `quadrotor`; docs/method.md, section 2) with
+deterministic policies (`--theta`, `--sigma 0`) and with action files
+(`--actions`), including trajectories that fail partway and on the first step
+(and, for the quadrotor, actions beyond what hovering rotors can deliver, so
+that the clip of W_i^2 at 0 is exercised), and compares every number of the
+CSV with the reference to 1e-9 (absolute + relative). With `--sigma > 0` the
+noise cannot be reproduced here, so the states and rewards are checked against
+the reference driven by the actions tadell printed, and the seed is checked to
+be what decides the noise. Also checks that bad task parameters exit with
+status 2 and name the parameter. Prints a summary; exits 1 on any mismatch.
 """
 
 import csv
@@ -243,7 +243,7 @@ def check_noisy(ch, rng, domain):
 
 
 def check_bad_input(ch):
-    """A missing or unknown task parameter: exit status 2, naming it (SPEC 2's names)."""
+    """A missing or unknown task parameter: exit status 2, naming it (names: docs/method.md, section 2)."""
     cases = [
         ("sm", "m=1,d=0.1", "k", "missing"),
         ("sm", "m=1,k=2", "d", "missing"),
@@ -252,7 +252,7 @@ def check_bad_input(ch):
         ("bicycle", "m=12,a=0.4,h=0.6,b=2,c=0.07", "lambda", "missing"),
         ("bicycle", "m=12,a=0.4,h=0.6,b=2,c=0.07,lambda=70,V=20", "V", "unknown"),
         ("quadrotor", "Ixx=5e-3,Iyy=4.5e-3,l=0.28", "Izz", "missing"),
-        # Jr is a constant of SPEC's model, not a task parameter.
+        # Jr is a constant of the model (docs/method.md, section 2.6), not a task parameter.
         ("quadrotor", "Ixx=5e-3,Iyy=4.5e-3,Izz=1.8e-2,l=0.28,Jr=6.5e-5", "Jr", "unknown"),
     ]
     for domain, task, name, kind in cases:

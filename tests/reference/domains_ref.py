@@ -1,7 +1,7 @@
-"""Independent reference implementation of SPEC section 2 for all four domains:
+"""Independent reference implementation of docs/method.md, section 2, for all four domains:
 `sm`, `cartpole`, `bicycle` and `quadrotor`.
 
-Written from the SPEC text (not from the C++), in plain Python 3 with the
+Written from docs/method.md (not from the C++), in plain Python 3 with the
 standard library only, so that `tadell simulate` can be checked against a
 second implementation of the same maths:
 
@@ -19,11 +19,11 @@ x_{f+1}, a NaN action (none was applied) and r_fail.
 
 import math
 
-G = 9.81  # SPEC section 2: cart-pole, bicycle and quadrotor
+G = 9.81  # docs/method.md, sections 2.4-2.6: cart-pole, bicycle and quadrotor
 
 
 def _sm_derivative(par, x, u):
-    # SPEC 2: pdot = v, vdot = (F - k p - d v) / m.
+    # docs/method.md, Eq. 13: pdot = v, vdot = (F - k p - d v) / m.
     p, v = x
     (force,) = u
     return [v, (force - par["k"] * p - par["d"] * v) / par["m"]]
@@ -34,7 +34,7 @@ def _sm_failed(x):
 
 
 def _cartpole_derivative(par, x, u):
-    # SPEC 2: the two equations of motion, solved for (xdd, thdd) by Cramer's
+    # docs/method.md, Eq. 14: the two equations of motion, solved for (xdd, thdd) by Cramer's
     # rule. I = m_p l^2 / 3 is the pole's inertia about its centre.
     _, xdot, th, thdot = x
     (force,) = u
@@ -58,7 +58,7 @@ def _cartpole_failed(x):
 
 
 def _bicycle_derivative(par, x, u):
-    # SPEC 2, the linear balance model: V = 20 m/s, Dm = m a h, J = m h^2,
+    # docs/method.md, Eq. 16, the linear balance model: V = 20 m/s, Dm = m a h, J = m h^2,
     # Q = V^2 sin(lambda) - b g cos(lambda); lambda is given in degrees.
     phi, phidot = x
     torque, torque_rate = u
@@ -79,7 +79,7 @@ def _bicycle_failed(x):
     return abs(x[0]) > math.pi / 2
 
 
-# SPEC 2, quadrotor constants.
+# docs/method.md, section 2.6: quadrotor constants.
 QUAD_MASS = 0.65
 QUAD_BT = 3.13e-5  # thrust factor b_t
 QUAD_DT = 7.5e-7  # drag factor d_t
@@ -87,7 +87,7 @@ QUAD_JR = 6.5e-5  # rotor inertia Jr
 
 
 def quadrotor_wr(u):
-    """SPEC 2: rotor speeds from the inverse mixing on top of hover thrust
+    """docs/method.md, Eq. 17: rotor speeds from the inverse mixing on top of hover thrust
     U1 = mass g, each W_i^2 clipped at 0; Wr = -W1 + W2 - W3 + W4."""
     u_roll, u_pitch, u_yaw = u
     u1 = QUAD_MASS * G
@@ -102,7 +102,7 @@ def quadrotor_wr(u):
 
 
 def _quadrotor_derivative(par, x, u):
-    # SPEC 2 (Bouabdallah & Siegwart 2005); the angles' rates are the rates.
+    # docs/method.md, Eq. 18 (Bouabdallah & Siegwart 2005); the angles' rates are the rates.
     _, _, _, rolld, pitchd, yawd = x
     u_roll, u_pitch, u_yaw = u
     ixx, iyy, izz, l = par["Ixx"], par["Iyy"], par["Izz"], par["l"]
@@ -139,7 +139,7 @@ DOMAINS = {
     "bicycle": {
         "state_names": ["phi", "phidot"],
         "action_names": ["T", "Tdot"],
-        # lambda in degrees, as in SPEC's table.
+        # lambda in degrees, as in the table of docs/method.md, section 2.5.
         "params": [("m", 10.0, 14.0), ("a", 0.2, 0.6), ("h", 0.4, 0.8), ("b", 1.0, 3.0),
                    ("c", 0.05, 0.1), ("lambda", 60.0, 80.0)],
         "dt": 0.01,
@@ -177,7 +177,7 @@ def rk4_step(domain, par, x, u):
 
 
 def failed(domain, x):
-    """SPEC 2: out of the domain's bounds, or not finite."""
+    """docs/method.md, section 2.1: out of the domain's bounds, or not finite."""
     return not all(math.isfinite(v) for v in x) or DOMAINS[domain]["out_of_bounds"](x)
 
 
@@ -186,7 +186,7 @@ def norm(v):
 
 
 def linear_policy(domain, theta):
-    """a = Theta x with theta action-major: theta[j*ds + i] = Theta(j, i) (SPEC 1)."""
+    """a = Theta x, theta action-major: theta[j*ds + i] = Theta(j, i) (docs/method.md, section 1)."""
     ds = len(DOMAINS[domain]["state_names"])
     da = len(DOMAINS[domain]["action_names"])
     assert len(theta) == ds * da
@@ -271,7 +271,7 @@ def _solve(m, rhs):
 
 def lqr_theta(domain, par, action_cost=0.1, iterations=5000, tol=1e-12):
     """A stabilising gain: the discrete LQR (state cost I, action cost c_u I,
-    SPEC section 7) of the step map's Jacobian, by Riccati iteration until P
+    docs/method.md, section 4.7) of the step map's Jacobian, by Riccati iteration until P
     stops changing (at most `iterations` times).
     Returns theta = vec(-K), action-major."""
     a, b = step_jacobians(domain, par)

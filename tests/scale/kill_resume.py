@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """SIGKILL a run at unit boundaries and at random moments inside units,
-resume it, and compare with an uninterrupted run (issue 7, item 6).
+resume it, and compare with an uninterrupted run.
 
 A unit is complete only once its file has been renamed into place, so a
 killed run may leave temporary files but never a unit that looks complete

@@ -1,4 +1,4 @@
-// LASSO by coordinate descent (SPEC section 4): optimality conditions,
+// LASSO by coordinate descent (docs/method.md, section 4.2): optimality conditions,
 // closed forms, and agreement with an independent proximal-gradient solver.
 #include "sparse/lasso.h"
 

@@ -3,4 +3,4 @@
 // include only core).
 #pragma once
 
-#include "experiment/runner.h"
+#include "runs/runner.h"
