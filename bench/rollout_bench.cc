@@ -16,7 +16,7 @@
 //   BM_PgIteration/<domain>  PolicyGradient::Iterate: rollouts + eNAC + step.
 //
 // Every domain is run with the discrete-time LQR gain of its linearisation
-// (SPEC section 7's reference controller, computed here), so the episodes run
+// (the reference controller of docs/method.md, section 4.7, computed here), so the episodes run
 // their full horizon instead of failing early: a failed episode skips its
 // remaining steps and would flatter the steps/s figure. The counter fail_frac
 // reports the fraction of episodes that failed anyway.
@@ -44,10 +44,10 @@
 namespace tadell {
 namespace {
 
-constexpr int kEpisodes = 20;  // SPEC section 3's batch (config `trajectories`)
+constexpr int kEpisodes = 20;  // the PG batch, docs/method.md, section 3.2 (`pg.trajectories`)
 constexpr int kHorizon = 100;
 
-// Policy noise per domain, as in SPEC section 2 and the shipped configs.
+// Policy noise per domain, as in the first reproduction's configs.
 double Sigma(const std::string& domain) {
   static const std::map<std::string, double> sigma = {
       {"sm", 0.5}, {"cartpole", 1.0}, {"bicycle", 0.5}, {"quadrotor", 0.1}};

@@ -1,4 +1,4 @@
-# The runtime study (SPEC section 5, step 7; Figure 2) on the spring-mass-damper:
+# The runtime study (docs/method.md, section 6.7; Figure 2) on the spring-mass-damper:
 # per-task CPU time of TaDeLL (sessions plus updates) and of Sinapov et al.
 # (pairwise transferability plus regression) for 5..40 tasks, on one thread
 # (whatever --threads says: measurements side by side disturb each other
@@ -9,7 +9,7 @@ seed: 1
 trials: 7
 domain: {name: sm, horizon: 100}
 tasks: {train: 40, tune: 20, test: 40}
-pg: {learner: enac, sigma: 0.25, learning_rate: 2, trajectories: 20}  # configs/sm.yaml's (issue 13 stage 1)
+pg: {learner: enac, sigma: 0.25, learning_rate: 2, trajectories: 20}  # configs/sm.yaml's (tuning stage 1)
 session_iterations: 30
 tadell: {k: 1, mu: 0.1, lambda: 0.001}
 sinapov: {pg_iterations: 10}

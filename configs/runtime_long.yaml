@@ -1,7 +1,7 @@
 # The runtime study with long probes (docs/reproduction.md, "Runtime"):
 # configs/runtime.yaml with Sinapov et al.'s per-task PG probes at 78
 # iterations instead of 10. Per task, Sinapov's cost over TaDeLL's is about
-# (probe iterations x T) / (session iterations + 1) (SPEC section 8):
+# (probe iterations x T) / (session iterations + 1) (docs/method.md, Eq. 33):
 # 10 x 40 / 31 = 13 with 10-iteration probes, 78 x 40 / 31 = 101 with these,
 # the paper's "two orders of magnitude". 5 and 40 tasks, 3 trials, one thread.
 name: runtime_long

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The ablation of docs/reproduction.md (issue 13, item 7): TaDeLL's learning
-# and zero-shot results under the first reproduction's settings (SPEC-literal:
-# no constant feature, rho_scale 1, Gamma weighted by cost, SPEC's PG
-# settings and the first k, mu, lambda), each single change of issue 13 on
-# its own, and the shipped settings, on the same tasks and random streams
+# The ablation of docs/reproduction.md: TaDeLL's learning and zero-shot
+# results under the first reproduction's settings (the paper's form: no
+# constant feature, rho_scale 1, Gamma weighted by cost; its PG settings and
+# k, mu, lambda), each single change of version 0.3.0 on its own, and the
+# shipped settings, on the same tasks and random streams
 # (same seed): one `tadell sweep` per domain over the variants of
 # configs/ablation/<domain>.yaml, with methods pg, tadell and sinapov and
 # experiments learning and zero_shot. Then prints the table

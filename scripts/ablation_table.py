@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The ablation table of docs/reproduction.md (issue 13, item 7), from the
+"""The ablation table of docs/reproduction.md, from the
 sweeps scripts/ablation.sh writes: per domain and variant, TaDeLL's mean
 learning reward (iterations 0..N, training tasks), its zero-shot reward on
 the test tasks (mean ± s.e. over trials, median, interquartile mean), the

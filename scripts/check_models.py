@@ -5,14 +5,14 @@ For every models/<method>_trial<r>.json of RESULTS_DIR it checks, with its
 own linear algebra (pure Python, no numpy needed):
   * L (and D) equal the batch closed form of each task's latest contribution:
     vec(L) = (A/T + lambda I)^-1 (b/T), A = sum_t (s s') kron Gamma,
-    b = sum_t vec(Gamma alpha s')  (SPEC section 4; D likewise with phi, rho I),
+    b = sum_t vec(Gamma alpha s')  (docs/method.md, Eqs. 3-5; D likewise with phi, rho I),
     judged by the relative residual of those normal equations (the system can
     be ill-conditioned, so the forward difference is printed, not judged);
   * every training task's theta equals L s;
   * every zero-shot code satisfies the LASSO optimality conditions of
     min ||phi - D s||^2 + mu0 ||s||_1 on the final D (mu0 = zero_shot_mu),
     and its theta equals L s;
-  * the inputs are what the model's recorded settings say (SPEC section 8):
+  * the inputs are what the model's recorded settings say (docs/method.md, section 8):
     with gamma_weight "normalized" every Gamma has mean diagonal 1; with
     rho_auto every rho = rho_scale * mean(diag(Gamma)); with a non-zero
     descriptor_constant c every phi (training and test) ends in c.

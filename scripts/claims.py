@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The claim table of docs/reproduction.md, from a reproduction's summaries.
 
-For every claim of SPEC section 6 it prints the numbers the report shows,
+For every claim of the paper it prints the numbers the report shows,
 taken from RESULTS_DIR/<domain>/summary.json (across-trial mean ± standard
 error, ddof = 1, of per-trial task means, the auc cells included; paired
 sign-flip tests across trials from `comparisons`, `zero_shot_vs_trained` and

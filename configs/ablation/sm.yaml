@@ -1,10 +1,10 @@
-# The ablation of docs/reproduction.md (issue 13 item 7), run by scripts/ablation.sh:
+# The ablation of docs/reproduction.md, run by scripts/ablation.sh:
 #   tadell sweep configs/sm.yaml --grid configs/ablation/sm.yaml \
 #     'methods=[pg, tadell, sinapov]' 'experiments=[learning, zero_shot]'
 # Each variant is a set of overrides of the shipped configs/sm.yaml; all
 # share the seed, so the tasks and random streams are the same.
 variants:
-  # the first reproduction: SPEC's PG settings, its k, mu, lambda, no constant, rho_scale 1, Gamma by cost
+  # the first reproduction's PG settings and k, mu, lambda, no constant, rho_scale 1, Gamma by cost
   literal: {pg.sigma: 0.5, pg.learning_rate: 0.5, tadell.k: 1, tadell.mu: 0.1, tadell.lambda: 0.001, descriptor.constant: 0, tadell.rho_scale: 1, pg.gamma_weight: cost}
   # stage 1's base learner
   literal+pg: {tadell.k: 1, tadell.mu: 0.1, tadell.lambda: 0.001, descriptor.constant: 0, tadell.rho_scale: 1, pg.gamma_weight: cost}

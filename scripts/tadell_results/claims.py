@@ -1,4 +1,4 @@
-"""The claim table of docs/reproduction.md (SPEC section 6).
+"""The claim table of docs/reproduction.md (the paper's claims).
 
 Every number comes from the runs' summary.json (means, standard errors and
 paired sign-flip tests across trials, computed once by the C++ summary:
@@ -29,7 +29,7 @@ from tadell_results.io import Cell, Comparison, RunDir
 
 DOMAINS = ["sm", "cartpole", "bicycle", "quadrotor"]
 ALPHA = 0.05
-HEADER = ("| claim (SPEC 6) | figure | domain | ours (mean ± s.e. over trials; paired sign-flip test) | holds? |\n"
+HEADER = ("| claim | figure | domain | ours (mean ± s.e. over trials; paired sign-flip test) | holds? |\n"
           "|---|---|---|---|---|\n")
 BEGIN, END = "<!-- claims:begin -->\n", "<!-- claims:end -->"
 
@@ -260,7 +260,7 @@ def rows(results: str) -> list[ClaimRow]:
     for d, run in runs.items():
         if run.has("learning", "lqr") and run.has("learning", "tadell") and run.has("learning", "pg"):
             s = run.summary
-            add("(reference, SPEC 7) LQR controller of each task's linearisation", "1 (dashed)", d,
+            add("(reference) LQR controller of each task's linearisation", "1 (dashed)", d,
                 "LQR %s; after 30 iterations TaDeLL %s, PG %s" % (
                     fmt(s.curve("learning", "lqr").first), fmt(s.curve("learning", "tadell").last),
                     fmt(s.curve("learning", "pg").last)), "—")

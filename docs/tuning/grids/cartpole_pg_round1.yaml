@@ -1,4 +1,4 @@
-# Stage 1 of issue 13 (docs/tuning.md): the base learner, scored by single-task PG.
+# Tuning stage 1 (docs/tuning.md): the base learner, scored by single-task PG.
 #   tadell tune configs/cartpole.yaml --grid docs/tuning/grids/cartpole_pg.yaml tune.score=pg \
 #     'tune.k=[]' 'tune.mu=[]' 'tune.lambda=[]' tune.trials=0
 pg.theta_init: [[0, 0, 10, 2], [0, 0, 30, 6]]

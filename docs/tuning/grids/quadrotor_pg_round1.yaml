@@ -1,4 +1,4 @@
-# Stage 1 of issue 13 (docs/tuning.md): the base learner, scored by single-task PG.
+# Tuning stage 1 (docs/tuning.md): the base learner, scored by single-task PG.
 #   tadell tune configs/quadrotor.yaml --grid docs/tuning/grids/quadrotor_pg.yaml tune.score=pg \
 #     'tune.k=[]' 'tune.mu=[]' 'tune.lambda=[]' tune.trials=0
 pg.sigma: [0.05, 0.1, 0.2]

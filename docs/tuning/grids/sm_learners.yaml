@@ -1,4 +1,4 @@
-# Stage 2 of issue 13 (docs/tuning.md): the lifelong and batch learners, scored by every method.
+# Tuning stage 2 (docs/tuning.md): the lifelong and batch learners, scored by every method.
 #   tadell tune configs/sm.yaml --grid docs/tuning/grids/sm_learners.yaml tune.trials=3 \
 #     'tune.k=[1, 4]' 'tune.mu=[0.1, 1]' 'tune.lambda=[0.001]'
 # (k: the config's and dm + 1; mu: the config's and 1; lambda: the config's and 0.001.)
