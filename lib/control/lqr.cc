@@ -152,7 +152,8 @@ Eigen::VectorXd LqrPolicy(const Domain& domain, const Task& task, double action_
   const LqrProblem p = MakeLqrProblem(domain, task, action_cost);
   const DareSolution sol = SolveDare(p.system.A, p.system.B, p.Q, p.R);
   const int ds = domain.spec().state_dim(), da = domain.spec().action_dim();
-  // SPEC 1 (action-major, as DomainImpl::ToGain): theta[j*ds + i] = Theta(j, i), Theta = -K.
+  // The layout of docs/method.md, section 1 (action-major, as DomainImpl::ToGain):
+  // theta[j*ds + i] = Theta(j, i), Theta = -K.
   Eigen::VectorXd theta(ds * da);
   for (int j = 0; j < da; ++j)
     for (int i = 0; i < ds; ++i) theta[j * ds + i] = -sol.K(j, i);

@@ -1,4 +1,4 @@
-// The model-based LQR reference controller (SPEC section 7): for a task, the
+// The model-based LQR reference controller (docs/method.md, section 4.7): for a task, the
 // discrete-time LQR of its linearisation at the origin, zero-order-hold
 // discretised with the domain's dt, with state cost Q = I and action cost
 // R = c_u I, expressed as a policy theta that the domain's linear Gaussian
@@ -78,7 +78,7 @@ double SpectralRadius(const Eigen::MatrixXd& M);
 // equations singular (G = B R^{-1} B'); this regulariser is used instead.
 inline constexpr double kLqrMinActionCost = 1e-6;
 
-// The system and cost of the LQR reference of a task (SPEC 7).
+// The system and cost of the LQR reference of a task (docs/method.md, section 4.7).
 struct LqrProblem {
   DiscreteSystem system;  // ZOH of Domain::Linearize over the domain's dt
   Eigen::MatrixXd Q;      // I (ds x ds)
@@ -86,8 +86,8 @@ struct LqrProblem {
 };
 LqrProblem MakeLqrProblem(const Domain& domain, const Task& task, double action_cost);
 
-// The LQR policy of a task (SPEC 7) in the layout of Domain::Rollouts
-// (SPEC 1, action-major): theta[j*ds + i] = Theta(j, i) with Theta = -K, so
+// The LQR policy of a task (docs/method.md, section 4.7) in the layout of Domain::Rollouts
+// (docs/method.md, section 1, action-major): theta[j*ds + i] = Theta(j, i) with Theta = -K, so
 // that the domain's policy a = Theta x is the LQR controller a = -K x.
 // action_cost is c_u of the reward (RewardOptions::action_cost); it must be
 // >= 0, and 0 is replaced by kLqrMinActionCost.

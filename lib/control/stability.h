@@ -1,10 +1,10 @@
-// Stability of a linear policy on a task (issue 13): the spectral radius of
+// Stability of a linear policy on a task (docs/method.md, section 4.8): the spectral radius of
 // the closed loop of the task's linearisation at its equilibrium, sampled
 // with the domain's dt.
 //
 // The equilibrium is the origin (x = 0, u = 0: sm at rest, the pole upright,
 // the bicycle level, the quadrotor hovering), where the reward -||x|| is
-// largest and Domain::Linearize is taken. The policy a = Theta x (SPEC 1,
+// largest and Domain::Linearize is taken. The policy a = Theta x (docs/method.md, section 1,
 // theta action-major) closes the loop x_{h+1} = (Ad + Bd Theta) x_h; it is
 // asymptotically stable iff every eigenvalue lies inside the unit circle.
 //
@@ -16,8 +16,8 @@
 // M = [[A, B], [0, 0]] dt: relative to the entries, up to 1.1e-4 on the
 // stiffest cart-pole (l = 0.2), 1.3e-6 on sm, 2e-11 on the bicycle and 0 on
 // the quadrotor, whose M is nilpotent (tests/control/stability_test.cc). The
-// spectral radii differ by as little. The diagnostic uses ZOH, as
-// the issue asks and as the LQR reference is designed (lqr.h), so an LQR
+// spectral radii differ by as little. The diagnostic uses ZOH,
+// as the LQR reference's design does (lqr.h), so an LQR
 // policy's radius here is the one SolveDare guarantees below 1.
 #pragma once
 
@@ -44,7 +44,7 @@ DiscreteSystem SampledLinearization(const Domain& domain, const Task& task);
 // itself, everywhere.
 DiscreteSystem Rk4Linearization(const Domain& domain, const Task& task);
 
-// Theta (da x ds) of theta in the action-major layout of SPEC 1:
+// Theta (da x ds) of theta in the action-major layout of docs/method.md, section 1:
 // Theta(j, i) = theta[j * ds + i] (as DomainImpl::ToGain and LqrPolicy).
 Eigen::MatrixXd PolicyGain(const Eigen::VectorXd& theta, int state_dim, int action_dim);
 

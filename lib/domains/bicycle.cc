@@ -10,7 +10,7 @@ DomainSpec Bicycle::Spec() {
   s.summary = "bicycle: linear roll balance at 20 m/s, handlebar torque and its rate";
   s.state_names = {"phi", "phidot"};
   s.action_names = {"T", "Tdot"};
-  // Names and ranges of SPEC section 2's table; lambda in degrees.
+  // Names and ranges of docs/method.md, section 2.5; lambda in degrees.
   s.params = {{"m", 10.0, 14.0, "mass"},
               {"a", 0.2, 0.6, "horizontal distance, rear contact to centre of mass"},
               {"h", 0.4, 0.8, "height of the centre of mass"},

@@ -1,4 +1,4 @@
-// Bicycle (SPEC section 2): the linear roll-balance model used by the PG-ELLA
+// Bicycle (docs/method.md, section 2.5): the linear roll-balance model used by the PG-ELLA
 // authors, at forward speed V = 20 m/s, g = 9.81, with Dm = m a h, J = m h^2
 // and Q = V^2 sin(lambda) - b g cos(lambda):
 //
@@ -11,7 +11,7 @@
 // The action (T, Tdot) is the handlebar torque and its derivative, both
 // chosen by the policy (as in the paper), so Tdot is an independent input, not
 // the time derivative of T. The head angle lambda is a task parameter in
-// degrees (SPEC's table and the configs) and converted to radians here.
+// degrees (docs/method.md, section 2.5, and the configs) and converted to radians here.
 #pragma once
 
 #include <cmath>
@@ -50,7 +50,7 @@ struct Bicycle {
   static DomainSpec Spec();
   static Params FromVector(const std::vector<double>& v);
   static Linearization Linearize(const Params& p);
-  // SPEC section 2's formulas, lambda converted from degrees to radians.
+  // The formulas of docs/method.md, Eq. 16, lambda converted from degrees to radians.
   static Coefficients CoefficientsOf(double m, double a, double h, double b, double c,
                                      double lambda_deg);
 

@@ -28,7 +28,7 @@ CartPole::Params CartPole::FromVector(const std::vector<double>& v) {
 }
 
 Linearization CartPole::Linearize(const Params& p) {
-  // SPEC section 2: with p = I (m_c + m_p) + m_c m_p l^2 and J = I + m_p l^2,
+  // docs/method.md, Eq. 15: with p = I (m_c + m_p) + m_c m_p l^2 and J = I + m_p l^2,
   //   xdd  = (J (F - d xdot) - m_p^2 g l^2 th) / p
   //   thdd = ((m_c + m_p) m_p g l th - m_p l (F - d xdot)) / p
   const double inertia = p.m_p * p.l * p.l / 3.0;

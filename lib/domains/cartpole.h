@@ -1,4 +1,4 @@
-// Cart-pole (SPEC section 2): a rigid pole of mass m_p whose centre of mass is
+// Cart-pole (docs/method.md, section 2.4): a rigid pole of mass m_p whose centre of mass is
 // at distance l from the pivot (moment of inertia about its centre
 // I = m_p l^2 / 3), viscous friction d on the cart, th = 0 upright and
 // positive toward +x:

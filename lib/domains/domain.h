@@ -1,4 +1,4 @@
-// The domain interface (SPEC section 2): a family of continuous-time
+// The domain interface (docs/method.md, section 2): a family of continuous-time
 // dynamical systems, one per task, integrated with RK4 under zero-order hold,
 // with the reward, failure rule and linearisation every learner and test
 // relies on.
@@ -50,14 +50,14 @@ struct DomainSpec {
 };
 
 // One task: its physical parameters (in DomainSpec::params order) and its own
-// start state x0, drawn once and kept (SPEC section 2, "Initial states").
+// start state x0, drawn once and kept (docs/method.md, section 2.2).
 struct Task {
   std::vector<double> params;
   Eigen::VectorXd x0;
 };
 
 // Reward r_h = -||x_{h+1}|| - c_u ||a_h||, and r_fail for the failing step and
-// every step after it (SPEC section 2).
+// every step after it (docs/method.md, section 2).
 struct RewardOptions {
   double action_cost = 0.1;
   double fail_reward = -10.0;
@@ -65,12 +65,12 @@ struct RewardOptions {
 
 struct RolloutOptions {
   int horizon = 100;
-  double sigma = 0.5;         // policy noise std (SPEC 1: fixed, not learned)
-  double gamma = 0.99;        // discount inside the estimators (SPEC 3)
+  double sigma = 0.5;         // policy noise std (docs/method.md, section 1: fixed, not learned)
+  double gamma = 0.99;        // discount inside the estimators (docs/method.md, section 3)
   double start_noise = 0.01;  // episodes start at x0 + N(0, start_noise^2 I)
   RewardOptions reward;
   // When non-empty, every episode starts uniformly in this box instead of
-  // at x0 + noise (the "whole-box" switch of SPEC section 2).
+  // at x0 + noise (the "whole-box" switch of docs/method.md, section 2.2).
   std::vector<Interval> start_box;
   // When false, only rewards are accumulated (evaluation episodes).
   bool accumulate_score = true;
@@ -88,7 +88,7 @@ struct RolloutBatch {
   Eigen::VectorXd disc_return;  // N: sum_h gamma^h r_h
   Eigen::VectorXd reward_sum;   // N: sum_h r_h (undiscounted, H terms)
   // ds x ds: sum_j (-reward_sum_j) sum_h x_h x_h' over the steps that took an
-  // action: the data of the Hessian Gamma (SPEC section 3).
+  // action: the data of the Hessian Gamma (docs/method.md, Eq. 23).
   Eigen::MatrixXd weighted_xx;
   int horizon = 0;
   long failures = 0;  // episodes that failed
@@ -131,7 +131,7 @@ class Domain {
   virtual Linearization Linearize(const Task& task) const = 0;
 
   // N episodes of the linear Gaussian policy a ~ N(Theta x, sigma^2 I),
-  // theta = vec of Theta in action-major layout (SPEC section 1).
+  // theta = vec of Theta in action-major layout (docs/method.md, section 1).
   // Randomness: the call takes one NextU64() `key` from `rng`, and episode e
   // draws its start state and then its action noise, step by step, from its
   // own stream Rng::ForStream(key, {e}). So an episode's numbers depend on

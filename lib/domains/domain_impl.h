@@ -1,4 +1,4 @@
-// DomainImpl<D>: the episode loop of SPEC section 2, compiled once per
+// DomainImpl<D>: the episode loop of docs/method.md, section 2.1, compiled once per
 // concrete domain with fixed-size Eigen types, so a simulation step does no
 // allocation and no virtual call.
 //
@@ -80,7 +80,7 @@ class DomainImpl final : public Domain {
     return Sqrt(sum);
   }
 
-  // r_h = -||x_{h+1}|| - c_u ||a_h|| (SPEC section 2).
+  // r_h = -||x_{h+1}|| - c_u ||a_h|| (docs/method.md, Eq. 11).
   template <class T>
   static T StepReward(const StateOf<T>& next, const ActionOf<T>& a, const RewardOptions& reward) {
     return -Norm(next) - reward.action_cost * Norm(a);
@@ -98,7 +98,7 @@ class DomainImpl final : public Domain {
     return a;
   }
 
-  // theta[j*ds + i] = Theta(j, i) (SPEC section 1, action-major).
+  // theta[j*ds + i] = Theta(j, i) (docs/method.md, section 1, action-major).
   static Gain ToGain(const Eigen::VectorXd& theta) {
     TADELL_CHECK_EQ(theta.size(), kS * kA);
     Gain g;
@@ -248,7 +248,7 @@ class DomainImpl final : public Domain {
     return x;
   }
 
-  // The episodes of a batch, W at a time in lock step (SPEC sections 1-3):
+  // The episodes of a batch, W at a time in lock step (docs/method.md, sections 1-3):
   // per step, every live lane draws its action noise from its own stream,
   // then all lanes take one RK4 step together, element-wise, so the loop
   // over lanes is innermost and vectorised. An episode that fails is masked,
@@ -304,7 +304,7 @@ class DomainImpl final : public Domain {
         V r = Select(fail, Broadcast<V>(fail_reward), StepReward<V>(next, a, o.reward));
         r = Select(live, r, V{});
         if (score) {
-          // grad log pi block j = (a_j - Theta_j x) x / sigma^2 (SPEC 1); idle
+          // grad log pi block j = (a_j - Theta_j x) x / sigma^2 (docs/method.md, section 3.1); idle
           // and failed lanes have zero noise, so add exactly zero.
           const double w = discount * inv_var;
           for (int j = 0; j < kA; ++j)

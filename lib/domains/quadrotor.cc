@@ -23,7 +23,7 @@ DomainSpec Quadrotor::Spec() {
 
 Quadrotor::Params Quadrotor::FromVector(const std::vector<double>& v) {
   TADELL_CHECK_EQ(v.size(), 4u);
-  return {v[0], v[1], v[2], v[3]};  // Jr keeps SPEC's value
+  return {v[0], v[1], v[2], v[3]};  // Jr keeps the model's value
 }
 
 Linearization Quadrotor::Linearize(const Params& p) {

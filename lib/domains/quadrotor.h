@@ -1,4 +1,4 @@
-// Quadrotor attitude (SPEC section 2, after Bouabdallah & Siegwart 2005).
+// Quadrotor attitude (docs/method.md, section 2.6, after Bouabdallah & Siegwart 2005).
 // State (roll, pitch, yaw, rolldot, pitchdot, yawdot); the angles' rates are
 // the body rates (the model's small-angle simplification). The actions are
 // the differential thrusts and the yaw torque on top of hover thrust
@@ -14,7 +14,7 @@
 //   pitchdd = rolld yawd (Izz - Ixx)/Iyy + (Jr/Iyy) rolld Wr + (l/Iyy) u_pitch
 //   yawdd   = rolld pitchd (Ixx - Iyy)/Izz + u_yaw/Izz
 //
-// As SPEC writes it, the torques use the actions themselves; the clip only
+// As in docs/method.md, section 2.6, the torques use the actions themselves; the clip only
 // changes Wr (when an action exceeds what hovering rotors can deliver).
 #pragma once
 
@@ -50,7 +50,7 @@ struct Quadrotor {
     double Iyy;  // [4.2e-3, 5.2e-3]
     double Izz;  // [1.5e-2, 2.1e-2]
     double l;    // arm length, [0.27, 0.30]
-    // Not a task parameter (SPEC fixes it); a field so that tests can switch
+    // Not a task parameter (the model fixes it); a field so that tests can switch
     // the gyroscopic term off.
     double Jr = kRotorInertia;
   };
@@ -59,7 +59,7 @@ struct Quadrotor {
   static Params FromVector(const std::vector<double>& v);
   static Linearization Linearize(const Params& p);
 
-  // Wr = -W1 + W2 - W3 + W4 from SPEC's inverse mixing, each W_i^2 clipped
+  // Wr = -W1 + W2 - W3 + W4 from the inverse mixing (docs/method.md, Eq. 17), each W_i^2 clipped
   // at 0. Exactly 0 at zero action: the four W_i^2 are then the same number.
   // T is double or lanes (core/lanes.h).
   template <class T>

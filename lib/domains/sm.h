@@ -1,4 +1,4 @@
-// Spring-mass-damper (SPEC section 2): pdot = v, vdot = (F - k p - d v) / m.
+// Spring-mass-damper (docs/method.md, section 2.3): pdot = v, vdot = (F - k p - d v) / m.
 // Ranges from Table 1 of Bou Ammar et al. 2014 (PG-ELLA).
 #pragma once
 

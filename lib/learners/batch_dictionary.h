@@ -1,4 +1,4 @@
-// The batch multi-task learners of SPEC section 4: GO-MTL (Kumar & Daume
+// The batch multi-task learners of docs/method.md, section 4.5: GO-MTL (Kumar & Daume
 // 2012; Eq. 1 solved in batch) and TaDeMTL (Eq. 7 in batch). Given every
 // training task's latest alpha(t), Gamma(t) (and phi(m(t))), they minimise
 //

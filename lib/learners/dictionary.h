@@ -1,4 +1,4 @@
-// The online coupled-dictionary learners of SPEC section 4: PG-ELLA (Bou
+// The online coupled-dictionary learners of docs/method.md, sections 4.3-4.4: PG-ELLA (Bou
 // Ammar et al. 2014, Eqs. 2-5) and TaDeLL (Alg. 1), which is PG-ELLA with the
 // descriptor basis D coupled to L through the shared codes.
 //
@@ -33,7 +33,7 @@ struct DictionaryOptions {
   double init_scale = 1.0;  // L (and D) start N(0, init_scale^2); zero columns are redrawn so
   config::AutoNumber rho;   // TaDeLL's descriptor weight: auto = mean(diag(Gamma(t)))
   // A multiplier on rho(t), auto or fixed: rho(t) = rho_scale * (mean(diag(Gamma(t))) or rho).
-  // The descriptor block's weight against the policy block (SPEC section 8);
+  // The descriptor block's weight against the policy block (docs/method.md, section 8);
   // 1 = the paper's weight. Up to the ridge lambda on D (and D's random
   // start), the same as scaling phi by sqrt(rho_scale).
   double rho_scale = 1.0;
@@ -66,7 +66,7 @@ struct DictionaryOptions {
 // The basis size limit: k <= kMaxBasisPerPolicyDim * d (d = ds * da, the
 // policy dimension). One update costs O(k^2 d^3) time and O(k^2 d^2) memory
 // (sparse/basis.h): k = 300 on sm (d = 2) took 110 s and k = 2^31 - 1 ran out
-// of memory (issue 14). k > d is allowed up to the limit (an overcomplete
+// of memory. k > d is allowed up to the limit (an overcomplete
 // basis, which sparse codes can use) but warned about.
 inline constexpr int kMaxBasisPerPolicyDim = 4;
 

@@ -1,4 +1,4 @@
-// GO-MTL (Kumar & Daume 2012; SPEC section 4, Eq. 1 solved in batch): one
+// GO-MTL (Kumar & Daume 2012; docs/method.md, section 4.5, Eq. 1 solved in batch): one
 // shared basis L and sparse codes fitted to every training task's latest
 // alpha and Gamma at once. The mechanism is BatchDictionary
 // (batch_dictionary.h) without descriptors; this file is the method: its

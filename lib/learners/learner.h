@@ -19,7 +19,7 @@
 
 namespace tadell {
 
-// One session's result (SPEC section 5, step 3): task t's new alpha(t) and
+// One session's result (docs/method.md, section 6.3): task t's new alpha(t) and
 // Gamma(t), with its descriptor features phi(m(t)).
 struct Observation {
   int task = 0;

@@ -1,4 +1,4 @@
-// PG-ELLA (Bou Ammar et al. 2014, SPEC section 4, Eqs. 2-5): the lifelong
+// PG-ELLA (Bou Ammar et al. 2014; docs/method.md, section 4.3, Eqs. 2-5): the lifelong
 // learner with one shared policy basis L and a sparse code per task, updated
 // online on every presentation. The mechanism is LifelongDictionary
 // (dictionary.h) without the descriptor basis; this file is the method:

@@ -1,4 +1,4 @@
-// Sinapov et al. 2015, learned inter-task transferability, as SPEC section 4
+// Sinapov et al. 2015, learned inter-task transferability, as docs/method.md, section 4.6
 // describes it (their paper is not at hand; the choices are ours and are
 // documented in docs/design.md).
 //

@@ -1,4 +1,4 @@
-// Single-task PG (SPEC section 4): each task learns alone from theta_init;
+// Single-task PG (docs/method.md, section 4.1): each task learns alone from theta_init;
 // the lifelong stream teaches it nothing.
 #pragma once
 

@@ -1,4 +1,4 @@
-// TaDeLL (the paper's Alg. 1 and Alg. 2, SPEC section 4): PG-ELLA with a
+// TaDeLL (the paper's Alg. 1 and Alg. 2; docs/method.md, sections 4.4 and 5): PG-ELLA with a
 // descriptor basis D coupled to the policy basis L through the shared codes,
 // s(t) from the LASSO over [alpha; phi] with weights blockdiag(Gamma, rho I);
 // zero-shot policies theta~ = L s~ from a new task's descriptor alone. The

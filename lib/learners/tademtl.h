@@ -1,4 +1,4 @@
-// TaDeMTL (the paper's Eq. 7, SPEC section 4): the batch counterpart of
+// TaDeMTL (the paper's Eq. 7; docs/method.md, section 4.5): the batch counterpart of
 // TaDeLL, coupled bases [L; D] fitted to every training task at once, with
 // TaDeLL's zero-shot policies. The mechanism is BatchDictionary
 // (batch_dictionary.h) with descriptors; this file is the method: its

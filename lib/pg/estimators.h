@@ -1,4 +1,4 @@
-// The base policy-gradient estimators and the Hessian Gamma (SPEC section 3),
+// The base policy-gradient estimators and the Hessian Gamma (docs/method.md, section 3),
 // as pure functions of a batch of episode statistics.
 #pragma once
 
@@ -39,7 +39,7 @@ struct HessianOptions {
 // positive definite. Action-major layout: block j of theta is action j.
 // With `normalize`, that matrix divided by its mean diagonal (after the
 // ridge; left as is if the mean diagonal is not positive), so its scale, the
-// task's cost, no longer weights the task (SPEC section 8).
+// task's cost, no longer weights the task (docs/method.md, section 8).
 Eigen::MatrixXd HessianGamma(const RolloutBatch& batch, double sigma, int action_dim,
                              const HessianOptions& options);
 

@@ -1,4 +1,4 @@
-// One policy-gradient learner on one task (SPEC section 3): sample N
+// One policy-gradient learner on one task (docs/method.md, section 3): sample N
 // episodes at theta, estimate a direction, theta <- theta + eta * step.
 #pragma once
 
@@ -15,9 +15,9 @@
 namespace tadell {
 
 // The smallest pg.sigma a run accepts. The score and the Hessian Gamma scale
-// as 1/sigma^2 (SPEC section 3), so below it Gamma is more than 10^12 times
+// as 1/sigma^2 (docs/method.md, section 3), so below it Gamma is more than 10^12 times
 // its data and the learners' products of Gamma overflow to inf and nan
-// (sigma = 1e-100 did, issue 14). Policies this close to deterministic have
+// (sigma = 1e-100 did). Policies this close to deterministic have
 // nothing to learn from anyway.
 inline constexpr double kMinPgSigma = 1e-6;
 
@@ -31,7 +31,7 @@ struct PgOptions {
   std::vector<double> theta_init;  // initial policy, empty = zeros (shared by every method)
   std::string hessian = "full";    // full | diagonal
   double hessian_ridge = 1e-6;     // relative ridge on Gamma
-  // How Gamma(t) weights task t in the learners (SPEC section 8): cost = the
+  // How Gamma(t) weights task t in the learners (docs/method.md, section 8): cost = the
   // PG lower bound's Hessian as is (its scale is the task's cost -sum r, so
   // the worst policies weigh most); normalized = Gamma(t) / mean(diag(Gamma(t))),
   // unit mean diagonal, so every task counts equally in L, D and rho(t).
@@ -95,7 +95,7 @@ class PolicyGradient {
   // `iterations` iterations, the i-th drawing from stream(i).
   void Run(Eigen::VectorXd& theta, int iterations, const IterationStream& stream) const;
 
-  // Gamma from N fresh episodes at theta (SPEC section 3), each of
+  // Gamma from N fresh episodes at theta (docs/method.md, section 3), each of
   // pg.hessian_horizon steps (0: the rollout's horizon), weighted as
   // pg.gamma_weight says.
   Eigen::MatrixXd Hessian(const Eigen::VectorXd& theta, Rng& rng) const;

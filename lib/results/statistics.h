@@ -1,4 +1,4 @@
-// Across-trial statistics (SPEC section 5, "Statistics"): mean and standard
+// Across-trial statistics (docs/method.md, section 7): mean and standard
 // error with ddof = 1, a percentile-bootstrap interval of the mean, a paired
 // comparison of two methods across trials, and rliable's aggregates over
 // per-(trial, task) scores (interquartile mean, median, probability of

@@ -370,7 +370,7 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
        "zero_shot.<method>: the share of its zero-shot policies whose closed loop on the task's "
        "sampled linearisation has spectral radius >= 1 (zero_shot.csv spectral_radius)"}};
   // Each zero-shot policy against PG trained on the test task (the
-  // warm-start pg curve's last iteration): the quadrotor claim of SPEC 6.
+  // warm-start pg curve's last iteration): the paper's quadrotor claim (docs/reproduction.md).
   if (zero_shot) {
     nlohmann::json trained = nlohmann::json::array();
     const auto pg = std::find_if(curves.begin(), curves.end(), [](const CurveSet& c) {

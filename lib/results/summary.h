@@ -33,7 +33,7 @@ struct ZeroShotScore {
   bool unstable = false;
 };
 
-// The bootstrap intervals of summary.json (SPEC section 5, "Statistics"):
+// The bootstrap intervals of summary.json (docs/method.md, section 7):
 // BootstrapMeanInterval (results/statistics.h) with this many resamples
 // at this level. The resamples of a cell (phase, method, iteration; or
 // zero-shot method and statistic) draw from their own stream, so no number

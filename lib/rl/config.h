@@ -55,7 +55,7 @@ struct TaskCounts {
 };
 
 struct EvaluationOptions {
-  int iterations = 30;  // PG iterations of the learning curves (SPEC 5, step 4)
+  int iterations = 30;  // PG iterations of the learning curves (docs/method.md, section 6.4)
   int episodes = 20;    // fresh episodes measuring the reward at each iteration
 
   template <class V>
@@ -66,7 +66,7 @@ struct EvaluationOptions {
 };
 
 struct WarmStartOptions {
-  int iterations = 30;  // PG iterations from each zero-shot policy (SPEC 5, step 6)
+  int iterations = 30;  // PG iterations from each zero-shot policy (docs/method.md, section 6.6)
 
   template <class V>
   void Visit(V& v) {
@@ -84,14 +84,14 @@ struct RuntimeOptions {
   }
 };
 
-// The appendix studies (SPEC section 5, step 8; experiments feature_subsets
+// The appendix studies (docs/method.md, section 6.8; experiments feature_subsets
 // and train_tasks).
 struct StudyOptions {
   std::vector<std::string> methods = {"tadell", "tademtl"};  // learners studied
   std::vector<double> train_tasks = {10, 20, 30, 40};        // n of the train_tasks study
   // The basis size of each feature subset's learner: auto = |subset| + 1 (as
   // many codes as descriptor dimensions plus one, so that D s ~ phi
-  // determines s; SPEC section 8), keep = each method's own k.
+  // determines s; docs/method.md, section 8), keep = each method's own k.
   std::string subset_k = "auto";
 
   template <class V>
@@ -128,7 +128,7 @@ struct ExperimentConfig {
   DescriptorOptions descriptor;
   MethodOptions method_options;  // visited as the top-level sections pg_ella:, tadell:
   TuneOptions tune;              // the grid of `tadell tune` (rl/tune_options.h)
-  bool lqr = true;  // evaluate the model-based LQR reference (SPEC section 7) as method lqr
+  bool lqr = true;  // evaluate the LQR reference as method lqr (docs/method.md, section 4.7)
   StudyOptions studies;
   std::vector<std::string> methods = {"pg"};
   std::vector<std::string> experiments = {"learning"};

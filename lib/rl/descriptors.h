@@ -1,10 +1,10 @@
-// Task descriptors phi(m) (SPEC section 1): the task's physical parameters,
+// Task descriptors phi(m) (docs/method.md, section 1): the task's physical parameters,
 // optionally a subset of them, transformed feature by feature.
 //   range:       (m - lo) / (hi - lo), by the parameter's sampling range (default)
 //   raw:         m as is (the paper's choice)
 //   standardize: (m - mean) / std over the trial's training tasks
 // and, with descriptor.constant = c != 0, the constant feature c appended
-// last (SPEC section 8: the intercept of the linear model D s ~ phi, which
+// last (docs/method.md, section 8: the intercept of the linear model D s ~ phi, which
 // the paper's "linear features" suggest; phi in [0, 1] alone has none):
 //   phi(m) = [f(m_1), ..., f(m_n), c],  dm = n + 1.
 // Every consumer of phi builds it here (the trial, the appendix studies, the

@@ -20,7 +20,7 @@ struct TrialContext;      // trial.h
 struct Tables;            // rows.h
 
 struct ExperimentInfo {
-  // Its place in a trial (SPEC section 5's step order; ties keep name order):
+  // Its place in a trial (the step order of docs/method.md, section 6; ties keep name order):
   // experiments run in ascending `step`, so rows land in a fixed order
   // whatever the order of the config's list.
   double step = 0;

@@ -1,4 +1,4 @@
-// Experiment `learning` (SPEC section 5, step 4; Figure 1): PG on every
+// Experiment `learning` (docs/method.md, section 6.4; Figure 1): PG on every
 // training task from each method's policy after the lifelong phase,
 // evaluation.iterations iterations; the LQR reference at iteration 0 only
 // (a fixed controller, not a learner). Rows: curves.csv, phase learning.

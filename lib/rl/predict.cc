@@ -113,7 +113,7 @@ json Predict(const PredictRequest& request) {
     throw InputError(file + ": D has " + std::to_string(d.rows()) +
                      " rows, the run's descriptor " + std::to_string(descriptors.dim()));
   // The constant feature the model was trained with (models record it since
-  // issue 13): a config.yaml edited since would give another phi.
+  // version 0.3.0): a config.yaml edited since would give another phi.
   if (model.contains("descriptor_constant") &&
       (!model["descriptor_constant"].is_number() ||
        model["descriptor_constant"].get<double>() != config.descriptor.constant))

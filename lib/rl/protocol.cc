@@ -81,7 +81,8 @@ std::vector<Presentation> RunSessions(const ExperimentConfig& config, int trial,
 
   ParallelFor(train.size(), threads, [&](std::size_t t) {
     const PolicyGradient pg(domain, train[t], config.pg, rollout);
-    Eigen::VectorXd alpha = theta_init;  // SPEC 5.3: a new task starts at theta_init
+    // docs/method.md, section 6.3: a new task starts at theta_init.
+    Eigen::VectorXd alpha = theta_init;
     int visit = 0;
     for (int p : by_task[t]) {
       Presentation& out = stream[p];

@@ -1,4 +1,4 @@
-// The experiment protocol of SPEC section 5, steps 1-4: task sets, the
+// The experiment protocol of docs/method.md, sections 6.1-6.4: task sets, the
 // lifelong schedule, the sessions producing the per-trial stream of
 // (task, alpha, Gamma), and the learning-curve evaluation.
 //
@@ -14,7 +14,7 @@
 //                                   {trial, "warm_start-eval", t, i}
 //   learner of a method:           {trial, "method", method} (LearnerSeed)
 // Streams never include the method, so every method sees the same random
-// numbers for the same experience (common random numbers, SPEC section 4).
+// numbers for the same experience (common random numbers, docs/method.md, section 6.10).
 #pragma once
 
 #include <array>

@@ -12,7 +12,7 @@
 
 namespace tadell {
 
-// tasks.csv: the tasks of every trial (SPEC section 5, step 1).
+// tasks.csv: the tasks of every trial (docs/method.md, section 6.1).
 struct TaskRow {
   static constexpr const char* kFile = "tasks.csv";
   int trial = 0;

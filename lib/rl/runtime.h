@@ -1,4 +1,4 @@
-// The runtime experiment (SPEC section 5, step 7; Figure 2): per-task CPU
+// The runtime experiment (docs/method.md, section 6.7; Figure 2): per-task CPU
 // time (of the one thread it runs on) of TaDeLL (sessions plus updates) and of Sinapov et al. (pairwise
 // transferability plus regression) for growing numbers of tasks, on one
 // thread, with the same code paths as a normal run (MakeLearners).

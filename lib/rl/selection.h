@@ -1,5 +1,5 @@
 // Warnings for a config whose selected experiments have little or nothing
-// to compute with its methods (issue 14: a researcher should hear it before
+// to compute with its methods (a researcher should hear it before
 // the run, not find an empty file after it).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The appendix studies (SPEC section 5, step 8), each an experiment a config
+// The appendix studies (docs/method.md, section 6.8), each an experiment a config
 // can name:
 //   feature_subsets  zero-shot reward with every non-empty subset of the
 //                    descriptor features (Figure 5)

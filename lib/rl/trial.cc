@@ -349,7 +349,7 @@ TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, con
       out.coherence[config.methods[m]] = Coherence(*model, r);
   out.timings["learners_seconds"] = seconds_since(t0);
 
-  // The model-based reference (SPEC section 7): each task's LQR controller.
+  // The model-based reference (docs/method.md, section 4.7): each task's LQR controller.
   if (config.lqr) {
     for (const Task& t : ctx.tasks.train)
       ctx.lqr_train.push_back(LqrPolicy(ctx.domain, t, config.domain.action_cost));

@@ -1,4 +1,4 @@
-// One trial of the protocol (SPEC section 5), the unit of a run: its tasks,
+// One trial of the protocol (docs/method.md, section 6), the unit of a run: its tasks,
 // the lifelong stream, the learners trained on it, and every selected
 // experiment (rl/experiment.h) run on that shared context.
 //

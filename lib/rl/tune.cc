@@ -84,7 +84,7 @@ SweepPlan TunePlan(const std::string& config_file, const std::vector<std::string
         "tune.score pg scores single-task PG, which has no k, mu, lambda: set 'tune.k=[]' "
         "'tune.mu=[]' 'tune.lambda=[]' and sweep the base learner's keys (e.g. "
         "pg.sigma=0.1,0.5)");
-  // SPEC 5, step 9: on the tuning tasks only (EffectiveConfig splits them).
+  // docs/method.md, section 6.9: on the tuning tasks only (EffectiveConfig splits them).
   std::vector<std::string> fixed = user.fixed;
   fixed.push_back("tuning=true");
   if (pg) {

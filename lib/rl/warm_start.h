@@ -1,4 +1,4 @@
-// Experiment `warm_start` (SPEC section 5, step 6; Figures 3b-d, 4): PG on
+// Experiment `warm_start` (docs/method.md, section 6.6; Figures 3b-d, 4): PG on
 // every test task from each zero-shot policy (pg: from theta_init),
 // warm_start.iterations iterations; the LQR reference at iteration 0 only.
 // Rows: curves.csv, phase warm_start.

@@ -1,4 +1,4 @@
-// Experiment `zero_shot` (SPEC section 5, step 5; Figure 3a): the reward of
+// Experiment `zero_shot` (docs/method.md, section 6.5; Figure 3a): the reward of
 // each method's zero-shot policy on every test task (pg: theta_init; lqr:
 // the task's LQR controller) and its jumpstart over theta_init, with the
 // same measurement streams for every method (common random numbers), and

@@ -1,4 +1,4 @@
-// Sparse coding (SPEC section 4; Eqs. 2 and 10, Alg. 1 line 11):
+// Sparse coding (docs/method.md, section 4.2; Eqs. 2 and 10, Alg. 1 line 11):
 //
 //   s = argmin_s ||beta - K s||_A^2 + mu ||s||_1
 //     = argmin_s s' G s - 2 s' c + mu ||s||_1,   G = K'AK, c = K'A beta
