@@ -93,7 +93,6 @@ std::set<std::string> SelectedFiles(const ExperimentConfig& config) {
 WrittenResults WriteTrialResults(const fs::path& dir, const ExperimentConfig& config,
                                  const std::vector<TrialResult>& units) {
   WrittenResults out;
-  std::vector<std::string>* written = &out.files;
   const DomainSpec& spec = GetDomain(config.domain.name).spec();
   std::vector<const Tables*> parts;
   for (const auto& u : units) parts.push_back(&u.tables);
@@ -103,7 +102,6 @@ WrittenResults WriteTrialResults(const fs::path& dir, const ExperimentConfig& co
     using Row = typename std::decay_t<decltype(rows)>::value_type;
     if (!files.count(Row::kFile)) return;
     WriteFileAtomic(dir / Row::kFile, WriteCsv(rows, spec));
-    written->push_back(Row::kFile);
   });
   bool any_model = false;
   json timings = json::object();    // summed over units
@@ -113,7 +111,6 @@ WrittenResults WriteTrialResults(const fs::path& dir, const ExperimentConfig& co
       if (!any_model) fs::create_directories(dir / "models");
       any_model = true;
       WriteFileAtomic(dir / "models" / file, DumpJson(model));
-      written->push_back("models/" + file);
     }
     for (const auto& [k, v] : u.timings.items())
       timings[k] = timings.value(k, 0.0) + v.get<double>();
@@ -134,7 +131,6 @@ WrittenResults WriteTrialResults(const fs::path& dir, const ExperimentConfig& co
     summary["study_comparisons"] = StudyComparisons(data.studies, config.seed);
   }
   WriteFileAtomic(dir / "summary.json", DumpJson(summary));
-  written->push_back("summary.json");
   if (!data.runtime.empty()) out.meta["runtime"] = RuntimeSummary(data.runtime);
   out.meta["timings"] = timings;
   out.summary = std::move(summary);

@@ -35,8 +35,7 @@ struct TuneScore {
 
 // What writing a run's result files gives back.
 struct WrittenResults {
-  nlohmann::json summary;                      // what summary.json holds
-  std::vector<std::string> files;              // written, relative to the run directory
+  nlohmann::json summary;                          // what summary.json holds
   nlohmann::json meta = nlohmann::json::object();  // extra meta.json entries (e.g. timings)
 };
 

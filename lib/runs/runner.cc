@@ -100,7 +100,6 @@ std::string ShardName(const RunOptions& options) {
 RunSummary CompletedRun(const RunOptions& options, const PreparedDir& prepared, bool sharded) {
   RunSummary run;
   run.out_dir = options.out_dir;
-  run.moved_aside = prepared.moved_aside;
   run.status = ToString(RunStatus::kCompleted);
   run.unchanged = true;
   run.completed_at = prepared.end_time;
@@ -121,14 +120,12 @@ RunSummary CompletedRun(const RunOptions& options, const PreparedDir& prepared, 
 // is checked whole before anything is removed, so a resume that finds a bad
 // unit has deleted nothing when it says so.
 std::vector<int> UnitsToRun(const RunConfig& config, const std::vector<int>& mine,
-                            const RunOptions& options, const std::string& hash, Meta& meta,
-                            RunSummary& run) {
+                            const RunOptions& options, const std::string& hash, Meta& meta) {
   std::vector<int> todo;
   for (int u : mine) {
     std::string mismatch;
     if (options.resume && ReadUnit(options.out_dir, u, hash, config, &mismatch)) {
       meta.j["units_reused"].push_back(u);
-      run.units_reused.push_back(u);
       continue;
     }
     if (!mismatch.empty()) spdlog::warn("recomputing unit {}: {}", u, mismatch);
@@ -182,10 +179,9 @@ std::vector<json> ReadBackUnits(const RunConfig& config, const fs::path& dir,
 // Writes the result files of `units` into `dir`, recording what they add to
 // meta.json.
 json WriteRunResults(const RunConfig& config, const fs::path& dir, const std::vector<json>& units,
-                     Meta& meta, RunSummary& run) {
+                     Meta& meta) {
   WrittenResults written = config.WriteResults(dir, units);
   for (const auto& [key, value] : written.meta.items()) meta.j[key] = value;
-  run.files = std::move(written.files);
   return std::move(written.summary);
 }
 
@@ -251,12 +247,11 @@ RunSummary Run(const RunConfig& config, const RunOptions& options) {
 
   RunSummary run;
   run.out_dir = options.out_dir;
-  run.moved_aside = prepared.moved_aside;
   LogStart(config, options);
   Meta meta = RunMeta(config, options);
   // Written first, so an older state's `completed` never outlives this run.
   WithMeta(meta, [&] {
-    const std::vector<int> todo = UnitsToRun(config, mine, options, hash, meta, run);
+    const std::vector<int> todo = UnitsToRun(config, mine, options, hash, meta);
     if (prepared.action == DirAction::kContinue) {
       // The directory holds this config's run (PrepareOutputDir): a resume
       // drops its result files, which the units rewrite, and a resumed
@@ -278,10 +273,8 @@ RunSummary Run(const RunConfig& config, const RunOptions& options) {
                    mine.size(), todo.size());
     ComputeUnits(config, todo, options, hash, meta, run);
     if (sharded) return;
-    run.summary = WriteRunResults(config, dir, ReadBackUnits(config, dir, hash), meta, run);
+    run.summary = WriteRunResults(config, dir, ReadBackUnits(config, dir, hash), meta);
   });
-  run.timings = meta.j.value("timings", json::object());
-  run.wall_seconds = meta.j.value("wall_seconds", 0.0);
   run.status = meta.j.value("status", "");
   return run;
 }
@@ -371,7 +364,6 @@ RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& ou
   PreparedDir prepared = PrepareOutputDir(out, config->ResolvedYaml(), ConfigHash(*config), request);
   RunSummary run;
   run.out_dir = out.string();
-  run.moved_aside = prepared.moved_aside;
   if (prepared.action == DirAction::kComplete) {
     run.status = ToString(RunStatus::kCompleted);
     run.unchanged = true;
@@ -399,10 +391,9 @@ RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& ou
       RemoveTemporaries(out, *config, {}, /*sharded=*/false, "");
     }
     WriteFileAtomic(out / "config.yaml", config->ResolvedYaml());
-    run.summary = WriteRunResults(*config, out, units, meta, run);
+    run.summary = WriteRunResults(*config, out, units, meta);
   });
   run.status = meta.j.value("status", "");
-  run.wall_seconds = meta.j.value("wall_seconds", 0.0);
   return run;
 }
 

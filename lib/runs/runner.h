@@ -45,12 +45,8 @@ struct RunSummary {
   // `completed_at`): nothing was run or written, `summary` is its summary.json.
   bool unchanged = false;
   std::string completed_at;
-  std::string moved_aside;  // where --force moved the old contents of out_dir, or ""
-  double wall_seconds = 0;
-  nlohmann::json timings = nlohmann::json::object();  // seconds per stage, summed over units
-  std::vector<int> units_computed, units_reused;
-  std::vector<std::string> files;  // result files written, relative to out_dir (none for a shard)
-  nlohmann::json summary;          // what summary.json holds (null for a shard)
+  std::vector<int> units_computed;  // the units this process computed
+  nlohmann::json summary;           // what summary.json holds (null for a shard)
 };
 
 // Runs the units of `config` that `options` selects, each written to
