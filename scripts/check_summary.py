@@ -36,8 +36,9 @@ it recomputes:
     enumeration or the same Monte Carlo draws), and the Student-t p-value
     against the closed form of Abramowitz & Stegun 26.7.3-4 for integer df
     (1e-9 absolute), an independent route to the C++ continued fraction.
-A summary.json without one of these fields (written by an older tadell)
-fails, naming the field.
+It expects every field this tadell writes (results.h, studies.h); a
+summary.json without one of them (written by an older tadell) fails with
+exit 1, naming the first missing field.
 It is the independent check of the C++ statistics, so it shares no code with
 scripts/tadell_results (which plot.py and claims.py use): its own CSV
 reading and its own statistics are the point.
@@ -377,9 +378,6 @@ class Checker:
     def trial_values(self, where, got, want):
         """A cell's per-trial `values` (got, from summary.json) against the
         recomputed ones (want, in trial order): the same count, each to 1e-12."""
-        if got is None:
-            self.fail(where, "missing (summary.json written by a tadell that predates per-trial values?)")
-            return
         if len(got) != len(want):
             self.fail(where, f"has {len(got)} values, expected {len(want)}")
             return
@@ -445,11 +443,11 @@ def check_cell(ck, where, got, values, rng, resamples, level, with_values=True, 
     ck.equal(where + ".n", got.get("n"), len(values))
     if rng is not None:
         lo, hi = bootstrap(values, rng, resamples, level)
-        ci = got.get("ci") or [None, None]
+        ci = got["ci"]
         ck.bound(where + ".ci[0]", ci[0], lo, identical_ci)
         ck.bound(where + ".ci[1]", ci[1], hi, identical_ci)
     if with_values:
-        ck.trial_values(where + ".values", got.get("values"), values)
+        ck.trial_values(where + ".values", got["values"], values)
 
 
 def comparison_entry(phase, statistic, iteration, a, b, va, vb, seed):
@@ -468,10 +466,7 @@ COMPARISON_KEYS = ("phase", "statistic", "iteration", "a", "b", "n", "wins", "lo
 def check_comparisons(ck, name, got_list, expected, extra_keys=()):
     """summary.json's list NAME against the expected entries, one by one and
     in order; returns the number of exact sign-flip tests expected."""
-    if got_list is None:
-        ck.fail(name, "missing (summary.json written by a tadell that predates it?)")
-        got_list = []
-    elif len(got_list) != len(expected):
+    if len(got_list) != len(expected):
         ck.fail(name, f"{len(got_list)} entries, expected {len(expected)}")
     for k, (got, want) in enumerate(zip(got_list, expected)):
         where = f"{name}[{k}] ({want['phase']} {want['statistic']} {want['a']} - {want['b']})"
@@ -489,15 +484,11 @@ def check_aggregates(ck, where, got, scores, rng, resamples, level):
     """The aggregates of a cell over `scores` (trial -> task -> score)."""
     clusters = [[tasks[t] for t in sorted(tasks)] for _, tasks in sorted(scores.items()) if tasks]
     pool = [x for c in clusters for x in c]
-    for key in ("iqm", "iqm_ci", "median", "n_scores"):
-        if key not in got:
-            ck.fail(f"{where}.{key}", "missing (summary.json written by a tadell that predates rliable's aggregates?)")
-            return
     ck.equal(where + ".n_scores", got["n_scores"], len(pool))
     ck.close(where + ".iqm", got["iqm"], iqm(pool))
     ck.close(where + ".median", got["median"], median(pool))
     lo, hi = bootstrap_iqm(clusters, rng, resamples, level)
-    ci = got.get("iqm_ci") or [None, None]
+    ci = got["iqm_ci"]
     ck.bound(where + ".iqm_ci[0]", ci[0], lo, identical=True)
     ck.bound(where + ".iqm_ci[1]", ci[1], hi, identical=True)
 
@@ -533,9 +524,6 @@ def improvement_entries(phase, score, methods, scores, comparable, seed, resampl
 
 def check_improvements(ck, got_list, expected):
     name = "probability_of_improvement"
-    if got_list is None:
-        ck.fail(name, "missing (summary.json written by a tadell that predates it?)")
-        return
     if len(got_list) != len(expected):
         ck.fail(name, f"{len(got_list)} entries, expected {len(expected)}")
     for k, (got, want) in enumerate(zip(got_list, expected)):
@@ -543,7 +531,7 @@ def check_improvements(ck, got_list, expected):
         for key in ("phase", "score", "a", "b", "direction", "pairs", "wins", "ties", "losses"):
             ck.equal(f"{where}.{key}", got.get(key), want[key])
         ck.equal(f"{where}.p", got.get("p"), None if not math.isfinite(want["p"]) else want["p"])
-        ci = got.get("ci") or [None, None]
+        ci = got["ci"]
         ck.bound(f"{where}.ci[0]", ci[0], want["ci"][0], identical=True)
         ck.bound(f"{where}.ci[1]", ci[1], want["ci"][1], identical=True)
 
@@ -582,22 +570,15 @@ def main():
         return 2
     summary = json.load(open(os.path.join(d, "summary.json")))
     ck = Checker()
-    boot = summary.get("bootstrap")
-    if not boot:
-        print(f"{d}/summary.json has no `bootstrap` section (written by an older tadell?)")
-        return 1
+    boot = summary["bootstrap"]
     resamples, level, seed = boot["resamples"], boot["level"], boot["seed"]
-    provisional = bool(boot.get("seed_provisional"))
-    if provisional:
-        print(f"WARNING: summary.json was written with the provisional seed {seed} (the runner does not pass "
-              "its seed yet); no zero-shot comparisons expected")
-    elif os.path.exists(os.path.join(d, "meta.json")):
+    if os.path.exists(os.path.join(d, "meta.json")):
         meta_seed = json.load(open(os.path.join(d, "meta.json"))).get("seed")
         ck.equal("bootstrap.seed (against meta.json)", seed, meta_seed)
 
     # Curves.
     curves = read_curves(os.path.join(d, "curves.csv"))
-    phases = summary.get("phases", {})
+    phases = summary["phases"]
     cells = 0
     aggregate_cells = 0
     order = {}  # phase -> methods in order of appearance
@@ -612,10 +593,10 @@ def main():
         length = max(len(task) for tasks in trials.values() for task in tasks)
         lengths[(phase, method)] = length
         ck.equal(where + ".iterations", entry.get("iterations"), length - 1)
-        curve = entry.get("curve", {})
-        bad = [key for key in ("mean", "se", "ci_lo", "ci_hi") if len(curve.get(key, [])) != length]
+        curve = entry["curve"]
+        bad = [key for key in ("mean", "se", "ci_lo", "ci_hi") if len(curve[key]) != length]
         for key in bad:
-            ck.fail(f"{where}.curve.{key}", f"has {len(curve.get(key, []))} values, expected {length}")
+            ck.fail(f"{where}.curve.{key}", f"has {len(curve[key])} values, expected {length}")
         if bad:
             continue
         for i in range(length):
@@ -629,22 +610,19 @@ def main():
                 if i == at:
                     rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label(phase),
                                                 stream_label(method), i])
-                    check_cell(ck, f"{where}.{name}", entry.get(name, {}), values, rng, resamples, level)
+                    check_cell(ck, f"{where}.{name}", entry[name], values, rng, resamples, level)
         auc = per_trial(trials, length, None)
         rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label(phase), stream_label(method),
                                     stream_label("auc")])
-        if "auc" not in entry:
-            ck.fail(where + ".auc", "missing (summary.json written by a tadell that predates it?)")
-        else:
-            check_cell(ck, where + ".auc", entry["auc"], [auc[r] for r in sorted(auc)], rng, resamples, level,
-                       identical_ci=True)
-            rng = Rng.for_stream(seed, [stream_label("iqm"), stream_label(phase), stream_label(method)])
-            check_aggregates(ck, where + ".auc", entry["auc"], curve_task_scores(trials, length), rng,
-                             resamples, level)
-            aggregate_cells += 1
+        check_cell(ck, where + ".auc", entry["auc"], [auc[r] for r in sorted(auc)], rng, resamples, level,
+                   identical_ci=True)
+        rng = Rng.for_stream(seed, [stream_label("iqm"), stream_label(phase), stream_label(method)])
+        check_aggregates(ck, where + ".auc", entry["auc"], curve_task_scores(trials, length), rng,
+                         resamples, level)
+        aggregate_cells += 1
     for phase, methods in phases.items():
-        for method, entry in methods.items():
-            if (phase, method) not in curves and entry.get("iterations") != 0:
+        for method in methods:
+            if (phase, method) not in curves:
                 ck.fail(f"phases.{phase}.{method}", "not in curves.csv")
 
     # Zero-shot.
@@ -678,43 +656,31 @@ def main():
                 a[1] += float(row["jumpstart"])
                 a[2] += 1
                 zscores[m].setdefault(int(row["trial"]), {})[int(row["task"])] = float(row["reward"])
-                if row.get("spectral_radius") is None:
-                    raise ValueError(f"{zs_path} has no spectral_radius column (written by an older tadell?)")
                 radii[m].append(float(row["spectral_radius"]))
         reward = {m: {r: a[0] / a[2] for r, a in acc[m].items()} for m in zorder}
         jump = {m: {r: a[1] / a[2] for r, a in acc[m].items()} for m in zorder}
-        zs = summary.get("zero_shot")
-        if zs is None:
-            ck.fail("zero_shot", "missing from summary.json")
-        else:
-            for m in zorder:
-                for stat, per in (("reward", reward), ("jumpstart", jump)):
-                    where = f"zero_shot.{m}.{stat}"
-                    got = zs.get(m, {}).get(stat)
-                    if got is None:
-                        ck.fail(where, "missing")
-                        continue
-                    rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label("zero_shot"),
-                                                stream_label(m), stream_label(stat)])
-                    check_cell(ck, where, got, [per[m][r] for r in sorted(per[m])], rng, resamples, level)
-                    zs_cells += 1
-                rng = Rng.for_stream(seed, [stream_label("iqm"), stream_label("zero_shot"), stream_label(m)])
-                check_aggregates(ck, f"zero_shot.{m}.reward", zs.get(m, {}).get("reward", {}), zscores[m], rng,
-                                 resamples, level)
-                aggregate_cells += 1
-                unstable = sum(1 for x in radii[m] if x >= 1.0)
-                if "unstable_fraction" not in zs.get(m, {}):
-                    ck.fail(f"zero_shot.{m}.unstable_fraction", "missing (written by an older tadell?)")
-                else:
-                    ck.equal(f"zero_shot.{m}.unstable_fraction", zs[m]["unstable_fraction"],
-                             unstable / len(radii[m]))
-            for m in zs:
-                if m not in acc:
-                    ck.fail(f"zero_shot.{m}", "not in zero_shot.csv")
-        if not provisional:
-            for i, a in enumerate(zorder):
-                for b in zorder[i + 1:]:
-                    expected.append(comparison_entry("zero_shot", "reward", None, a, b, reward[a], reward[b], seed))
+        zs = summary["zero_shot"]
+        for m in zorder:
+            if m not in zs:
+                ck.fail(f"zero_shot.{m}", "missing from summary.json")
+                continue
+            for stat, per in (("reward", reward), ("jumpstart", jump)):
+                where = f"zero_shot.{m}.{stat}"
+                rng = Rng.for_stream(seed, [stream_label("bootstrap"), stream_label("zero_shot"),
+                                            stream_label(m), stream_label(stat)])
+                check_cell(ck, where, zs[m][stat], [per[m][r] for r in sorted(per[m])], rng, resamples, level)
+                zs_cells += 1
+            rng = Rng.for_stream(seed, [stream_label("iqm"), stream_label("zero_shot"), stream_label(m)])
+            check_aggregates(ck, f"zero_shot.{m}.reward", zs[m]["reward"], zscores[m], rng, resamples, level)
+            aggregate_cells += 1
+            unstable = sum(1 for x in radii[m] if x >= 1.0)
+            ck.equal(f"zero_shot.{m}.unstable_fraction", zs[m]["unstable_fraction"], unstable / len(radii[m]))
+        for m in zs:
+            if m not in acc:
+                ck.fail(f"zero_shot.{m}", "not in zero_shot.csv")
+        for i, a in enumerate(zorder):
+            for b in zorder[i + 1:]:
+                expected.append(comparison_entry("zero_shot", "reward", None, a, b, reward[a], reward[b], seed))
 
     # rliable's probability of improvement: the ordered pairs of a phase's
     # methods with curves of one length, then of the zero-shot methods.
@@ -728,12 +694,12 @@ def main():
     if zorder:
         improvements += improvement_entries("zero_shot", "reward", zorder, zscores, lambda a, b: True, seed,
                                             resamples, level)
-    check_improvements(ck, summary.get("probability_of_improvement"), improvements)
+    check_improvements(ck, summary["probability_of_improvement"], improvements)
 
     # Paired tests: between methods of a phase and zero-shot methods; each
     # zero-shot method against the warm-start pg curve's last iteration (PG
     # trained on the test tasks); between the variants of a study.
-    exact_p = check_comparisons(ck, "comparisons", summary.get("comparisons", []), expected)
+    exact_p = check_comparisons(ck, "comparisons", summary["comparisons"], expected)
     trained = []
     pg = ("warm_start", "pg")
     if pg in lengths:
@@ -741,7 +707,7 @@ def main():
         last = per_trial(curves[pg], lengths[pg], at)
         trained = [comparison_entry("zero_shot_vs_trained", "reward-last", at, m, "pg", reward[m], last, seed)
                    for m in zorder]
-    exact_p += check_comparisons(ck, "zero_shot_vs_trained", summary.get("zero_shot_vs_trained"), trained)
+    exact_p += check_comparisons(ck, "zero_shot_vs_trained", summary["zero_shot_vs_trained"], trained)
 
     studies = read_studies(d)
     study_cells = 0
@@ -752,10 +718,7 @@ def main():
                 ck.fail(key, "in summary.json, but studies.csv has no rows")
     else:
         groups, sacc = studies
-        got_studies = summary.get("studies")
-        if got_studies is None:
-            ck.fail("studies", "missing from summary.json")
-            got_studies = {}
+        got_studies = summary["studies"]
         for (study, variant, method), by_trial in sacc.items():
             for stat, k in (("reward", 0), ("jumpstart", 1)):
                 where = f"studies.{study}.{variant}.{method}.{stat}"
@@ -778,7 +741,7 @@ def main():
                     e = comparison_entry(study + "/" + method, "reward", None, a, b, means[a], means[b], seed)
                     e.update({"study": study, "method": method})
                     study_pairs.append(e)
-        exact_p += check_comparisons(ck, "study_comparisons", summary.get("study_comparisons"), study_pairs,
+        exact_p += check_comparisons(ck, "study_comparisons", summary["study_comparisons"], study_pairs,
                                      extra_keys=("study", "method"))
     n_tests = len(expected) + len(trained) + len(study_pairs)
 
@@ -812,3 +775,6 @@ if __name__ == "__main__":
         sys.exit(main())
     except (OSError, ValueError) as e:  # unreadable or malformed files: one line, no traceback
         sys.exit("check_summary.py: %s" % e)
+    except KeyError as e:  # a field every summary.json (and CSV) of this tadell has
+        sys.exit("check_summary.py: no field %s in summary.json or a CSV (written by an older tadell? "
+                 "rerun the run with this one)" % e)

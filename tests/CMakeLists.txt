@@ -85,6 +85,19 @@ set_tests_properties(layering layering_catches_upward_include PROPERTIES LABELS 
 set_tests_properties(layering_catches_upward_include PROPERTIES
   PASS_REGULAR_EXPRESSION "lib/core/upward.h: #include \"runs/runner.h\"")
 
+# No file of lib/ or apps/ over 500 lines, no function over 80 (the lines
+# clang-tidy's readability-function-size counts; scripts/check_size.py) ...
+add_test(NAME size_limits
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_size.py ${CMAKE_SOURCE_DIR}/lib
+    ${CMAKE_SOURCE_DIR}/apps)
+# ... and the check does catch a function of 81 lines, and only it
+# (tests/size/functions.cc: one of 80 lines, and long non-functions).
+add_test(NAME size_limits_catches_long_function
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_size.py ${CMAKE_CURRENT_SOURCE_DIR}/size)
+set_tests_properties(size_limits size_limits_catches_long_function PROPERTIES LABELS "unit;python" TIMEOUT 60)
+set_tests_properties(size_limits_catches_long_function PROPERTIES
+  PASS_REGULAR_EXPRESSION "^tests/size/functions\\.cc:358: function TooLong is 81 lines \\(limit 80\\)\ncheck_size\\.py: 1 violation ")
+
 # One smoke run (configs/smoke.yaml) shared by the checks below that read a
 # finished run: FIXTURES_REQUIRED smoke makes CTest run it first, once.
 set(TADELL_SMOKE_DIR ${CMAKE_BINARY_DIR}/fixtures/smoke)

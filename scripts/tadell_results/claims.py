@@ -25,9 +25,8 @@ from collections import defaultdict
 from dataclasses import dataclass
 from typing import Iterable, Optional, Sequence
 
-from tadell_results.io import Cell, Comparison, RunDir
+from tadell_results.io import Cell, Comparison, RunDir, domain_runs
 
-DOMAINS = ["sm", "cartpole", "bicycle", "quadrotor"]
 ALPHA = 0.05
 HEADER = ("| claim | figure | domain | ours (mean ± s.e. over trials; paired sign-flip test) | holds? |\n"
           "|---|---|---|---|---|\n")
@@ -129,8 +128,9 @@ class _Domain:
 
 
 def rows(results: str) -> list[ClaimRow]:
-    runs = {d: _Domain(RunDir(os.path.join(results, d))) for d in DOMAINS
-            if os.path.isdir(os.path.join(results, d))}
+    # One run per domain: each subdirectory named after its run's domain
+    # (results/paper/sm/, ...; io.domain_runs), in the paper's order.
+    runs = {os.path.basename(d): _Domain(RunDir(d)) for d in domain_runs(results)}
     out: list[ClaimRow] = []
 
     def add(claim: str, fig: str, domain: str, numbers: str, holds: str) -> None:

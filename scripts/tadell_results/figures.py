@@ -44,7 +44,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from tadell_results.io import Cell, Curve, RunDir, Runtime
+from tadell_results.io import Cell, Curve, RunDir, Runtime, domain_rank
 
 # Okabe & Ito, "Color Universal Design" (2002/2008): eight colours that stay
 # distinct under the common colour-vision deficiencies. One colour per
@@ -70,7 +70,8 @@ LINESTYLES = {"pg": ":", "pg_ella": "--", "tadell": "--", "go_mtl": "-", "tademt
 RUN_LINESTYLES = ["-", "--", ":", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (1, 3))]
 RUN_MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*"]
 METHOD_ORDER = ["pg", "alpha", "pg_ella", "tadell", "go_mtl", "tademtl", "sinapov", "lqr"]
-DOMAIN_ORDER = ["sm", "cartpole", "bicycle", "quadrotor"]
+# Panel titles; a domain not named here is titled by its name. The order of
+# the panels is io.domain_rank.
 DOMAIN_TITLES = {"sm": "Spring-mass-damper", "cartpole": "Cart-pole", "bicycle": "Bicycle",
                  "quadrotor": "Quadrotor"}
 THETA_INIT = r"$\theta_{\mathrm{init}}$"
@@ -228,8 +229,7 @@ class RunData:
     warnings: tuple[str, ...] = ()            # what was asked for and not drawn (--params)
 
     def order(self) -> tuple[int, str]:
-        dom = DOMAIN_ORDER.index(self.domain) if self.domain in DOMAIN_ORDER else len(DOMAIN_ORDER)
-        return (dom, self.basename)
+        return (domain_rank(self.domain), self.basename)
 
 
 def phase_data(run: RunDir, phase: str, interval: str, level: float) -> Optional[dict[str, Series]]:

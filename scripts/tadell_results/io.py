@@ -27,6 +27,7 @@ import io
 import json
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from typing import Any, Dict, Optional, Tuple
 
@@ -321,3 +322,60 @@ def run_subdirs(directory: str) -> list[str]:
     """The subdirectories of DIRECTORY that are run directories, by name."""
     return [os.path.join(directory, s) for s in sorted(os.listdir(directory))
             if is_run_dir(os.path.join(directory, s))]
+
+
+# ---------------------------------------------------------------------------
+# Domains
+
+# The order of the paper's domains: its figures' panels and the claim table's
+# rows. The domains themselves come from the runs (run_domain, domain_runs);
+# one missing from this order comes after these, by name.
+PAPER_DOMAIN_ORDER = ("sm", "cartpole", "bicycle", "quadrotor")
+
+
+def domain_rank(domain: str) -> int:
+    """The place of DOMAIN in PAPER_DOMAIN_ORDER (after them when not in it)."""
+    return PAPER_DOMAIN_ORDER.index(domain) if domain in PAPER_DOMAIN_ORDER else len(PAPER_DOMAIN_ORDER)
+
+
+def _config_domain(path: str) -> Optional[str]:
+    """domain.name of the config.yaml `tadell run` writes into a run
+    (`domain:` and, indented under it, `name: "..."`); None when absent."""
+    if not os.path.exists(path):
+        return None
+    in_domain = False
+    with open(path) as f:
+        for line in f:
+            text = line.split("#", 1)[0].rstrip()
+            if not text.strip():
+                continue
+            if not text[0].isspace():
+                in_domain = text.startswith("domain:")
+                flow = re.search(r"\bname:\s*\"?([^\",}\s]+)", text) if in_domain else None
+                if flow:
+                    return flow.group(1)
+                continue
+            m = re.match(r"\s+name:\s*\"?([^\"\s]+)\"?\s*$", text)
+            if in_domain and m:
+                return m.group(1)
+    return None
+
+
+def run_domain(directory: str) -> Optional[str]:
+    """The domain of the run in DIRECTORY: summary.json's `domain`, else
+    (a run that has not finished) config.yaml's domain.name; None when the
+    directory holds neither."""
+    summary = read_json(os.path.join(directory, "summary.json"))
+    if summary is not None:
+        return summary.get("domain") or None
+    return _config_domain(os.path.join(directory, "config.yaml"))
+
+
+def domain_runs(directory: str) -> list[str]:
+    """The subdirectories of DIRECTORY that hold one domain's run: those
+    named after a domain, the domain of a run in DIRECTORY (run_domain:
+    results/paper/cartpole/) or one of PAPER_DOMAIN_ORDER; not runtime/ (a
+    study run on sm). In domain order (domain_rank, then by name)."""
+    subs = sorted(s for s in os.listdir(directory) if os.path.isdir(os.path.join(directory, s)))
+    domains = set(PAPER_DOMAIN_ORDER) | {run_domain(os.path.join(directory, s)) for s in subs}
+    return [os.path.join(directory, s) for s in sorted(subs, key=lambda s: (domain_rank(s), s)) if s in domains]

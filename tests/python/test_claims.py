@@ -26,7 +26,7 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.join(REPO, "scripts"))
 
 from tadell_results import claims  # noqa: E402
-from tadell_results.io import Cell, Comparison, RunDir, SummaryFieldMissing  # noqa: E402
+from tadell_results.io import PAPER_DOMAIN_ORDER, Cell, Comparison, RunDir, SummaryFieldMissing  # noqa: E402
 
 PAPER = os.environ.get("TADELL_PAPER_DIR") or os.path.join(REPO, "results", "paper")
 DOC = os.path.join(REPO, "docs", "reproduction.md")
@@ -35,7 +35,7 @@ SMOKE = os.environ.get("TADELL_SMOKE_DIR")
 
 def paper_lacks_fields():
     """Why PAPER's summaries cannot make the table ("" when they can)."""
-    for d in claims.DOMAINS:
+    for d in PAPER_DOMAIN_ORDER:
         path = os.path.join(PAPER, d, "summary.json")
         try:
             with open(path) as f:
@@ -138,7 +138,7 @@ class PaperTableTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.rows = claims.rows(PAPER)
-        cls.runs = {d: Recomputed(os.path.join(PAPER, d)) for d in claims.DOMAINS}
+        cls.runs = {d: Recomputed(os.path.join(PAPER, d)) for d in PAPER_DOMAIN_ORDER}
 
     def test_table_is_the_committed_one(self):
         with open(DOC) as f:
