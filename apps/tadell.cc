@@ -20,6 +20,7 @@
 #include "experiment/run_dir.h"
 #include "experiment/runner.h"
 #include "experiment/predict.h"
+#include "experiment/headline.h"
 #include "experiment/report.h"
 #include "experiment/selection.h"
 #include "experiment/simulate.h"
@@ -368,9 +369,8 @@ int main(int argc, char** argv) {
         spdlog::info("shard done: {} (merge with `tadell merge`)", options.out_dir);
       else
         spdlog::info("done: {}", options.out_dir);
-      // The finished run's tables (`tadell report DIR` prints them again).
-      if (options.shard_count == 1)
-        std::cout << tadell::Report({options.out_dir}, tadell::ReportFormat::kText);
+      // The finished run's headline (`tadell report DIR` prints every table).
+      if (options.shard_count == 1) std::cout << tadell::HeadlineReport(options.out_dir);
       return 0;
     }
     if (*merge) {

@@ -113,21 +113,7 @@ std::string ImprovementText(const ImprovementTable& t, const std::string& a, con
   return ReportNumber((*it->second)["p"].get<double>()) + IntervalText(*it->second, "ci");
 }
 
-ReportRun LoadRun(const std::string& dir) {
-  const fs::path file = fs::path(dir) / "summary.json";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError("report: " + dir + ": no such directory");
-  if (!fs::is_regular_file(file, ec))
-    throw InputError("report: " + dir + " holds no summary.json (not a finished tadell run)");
-  ReportRun r{dir, {}};
-  try {
-    r.summary = json::parse(ReadFile(file));
-  } catch (const json::exception& e) {
-    throw InputError("report: " + file.string() + ": not JSON (" + e.what() + ")");
-  }
-  if (!r.summary.is_object()) throw InputError("report: " + file.string() + ": not a summary");
-  return r;
-}
+ReportRun LoadRun(const std::string& dir) { return {dir, ReadRunSummary(dir)}; }
 
 // The rows of every run, in the first run's order, then whatever later runs add.
 std::vector<ReportRow> Rows(const std::vector<ReportRun>& runs) {
@@ -368,6 +354,22 @@ std::string Json(const std::vector<ReportRun>& runs) {
 }
 
 }  // namespace
+
+json ReadRunSummary(const std::string& dir) {
+  const fs::path file = fs::path(dir) / "summary.json";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError("report: " + dir + ": no such directory");
+  if (!fs::is_regular_file(file, ec))
+    throw InputError("report: " + dir + " holds no summary.json (not a finished tadell run)");
+  json summary;
+  try {
+    summary = json::parse(ReadFile(file));
+  } catch (const json::exception& e) {
+    throw InputError("report: " + file.string() + ": not JSON (" + e.what() + ")");
+  }
+  if (!summary.is_object()) throw InputError("report: " + file.string() + ": not a summary");
+  return summary;
+}
 
 ReportFormat ParseReportFormat(const std::string& name) {
   if (name == "text") return ReportFormat::kText;

@@ -8,11 +8,14 @@
 // comparisons with their direction spelled out ("tadell − pg_ella"). Several
 // runs side by side, labelled by directory. Nothing is recomputed: every
 // number is summary.json's; a summary without the newer fields shows none
-// of them.
+// of them. `tadell run` ends with the shorter headline of
+// experiment/headline.h instead.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace tadell {
 
@@ -24,5 +27,10 @@ ReportFormat ParseReportFormat(const std::string& name);
 // The report of the run directories `dirs` (each holding summary.json).
 // Throws InputError naming a directory without a readable summary.json.
 std::string Report(const std::vector<std::string>& dirs, ReportFormat format);
+
+// The parsed summary.json of the run directory `dir`. Throws InputError
+// naming `dir` when it is no directory or holds no summary.json, or the
+// file when it is no JSON object.
+nlohmann::json ReadRunSummary(const std::string& dir);
 
 }  // namespace tadell

@@ -26,6 +26,7 @@
 #include "core/files.h"
 #include "core/version.h"
 #include "experiment/config.h"
+#include "experiment/headline.h"
 #include "learners/learner.h"
 
 namespace tadell {
@@ -213,6 +214,36 @@ TEST_F(CliTest, SummaryJsonHasFirstAndLastMeanAndSe) {
         EXPECT_TRUE(entry[at][stat].is_number()) << m << " " << at << " " << stat;
     EXPECT_EQ(entry["first"]["n"], SmokeConfig().trials);
   }
+}
+
+// `tadell run` ends with the headline of its run (experiment/headline.h):
+// a line per method, one screen, then the command that prints the rest.
+TEST_F(CliTest, RunEndsWithTheHeadline) {
+  const Result& r = SmokeResult(1);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, HeadlineReport(SmokeDir(1).string()));
+  const std::vector<std::string> lines = Lines(r.out);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_LE(lines.size(), 40u) << r.out;
+  EXPECT_EQ(lines.back(), "full report: tadell report " + SmokeDir(1).string());
+  for (const auto& m : SmokeConfig().methods)
+    EXPECT_TRUE(std::any_of(lines.begin(), lines.end(),
+                            [&m](const std::string& l) { return l.starts_with("  " + m + "  "); }))
+        << m << " has no line in:\n"
+        << r.out;
+}
+
+TEST_F(CliTest, ARunOfOnlyPgEndsWithoutZeroShotOrWarmStart) {
+  const fs::path out = *scratch_ / "pg";
+  const Result r =
+      Tadell({"run", kSmoke, "methods=[pg]", "experiments=[learning]", "--out", out.string()},
+             scratch_->path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "learning auc"));
+  EXPECT_TRUE(Contains(r.out, "\n  pg  "));
+  EXPECT_FALSE(Contains(r.out, "zero-shot")) << r.out;
+  EXPECT_FALSE(Contains(r.out, "warm-start")) << r.out;
+  EXPECT_TRUE(r.out.ends_with("\nfull report: tadell report " + out.string() + "\n")) << r.out;
 }
 
 TEST_F(CliTest, ResultsDoNotDependOnThreadCount) {

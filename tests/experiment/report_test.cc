@@ -1,12 +1,16 @@
 // `tadell report` (lib/experiment/report.h) on the committed reproduction:
 // every number it prints is summary.json's, found by walking summary.json
 // independently here; comparisons keep summary.json's direction (a − b).
+// The headline `tadell run` ends with (experiment/headline.h) on the smoke
+// run's golden summary.json and the reproduction.
 #include "experiment/report.h"
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +20,7 @@
 
 #include "core/check.h"
 #include "core/files.h"
+#include "experiment/headline.h"
 #include "experiment/results.h"
 #include "experiment/rows.h"
 
@@ -209,6 +214,160 @@ TEST_F(ReportAggregatesTest, ASummaryWithoutTheAggregatesShowsNone) {
   EXPECT_NE(text.find(Interval(auc, "mean", "ci")), std::string::npos);
   EXPECT_FALSE(json::parse(Report({old_dir.string()}, ReportFormat::kJson))[0].contains(
       "probability_of_improvement"));
+}
+
+// Run directories of one summary.json each, under a scratch directory
+// removed with the object.
+class ScratchRuns {
+ public:
+  ScratchRuns() {
+    static std::atomic<int> counter{0};
+    root_ = fs::temp_directory_path() /
+            ("report_runs_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  ~ScratchRuns() { fs::remove_all(root_); }
+  ScratchRuns(const ScratchRuns&) = delete;
+  ScratchRuns& operator=(const ScratchRuns&) = delete;
+
+  std::string Add(const std::string& rel, const json& summary) {
+    const fs::path dir = root_ / rel;
+    fs::create_directories(dir);
+    WriteFileAtomic(dir / "summary.json", DumpJson(summary));
+    return dir.string();
+  }
+  const fs::path& root() const { return root_; }
+
+ private:
+  fs::path root_;
+};
+
+// The summary of a run named `name` with learning curves of `methods` only.
+json LearningSummary(const std::string& name, const std::vector<std::string>& methods) {
+  std::vector<CurveSet> curves;
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    CurveSet c{"learning", methods[m], {}};
+    for (int r = 0; r < 3; ++r)
+      c.values.push_back({{-1.0 + 0.1 * r, -0.5 + 0.2 * static_cast<double>(m)}});
+    curves.push_back(c);
+  }
+  return Summary(name, "sm", 3, curves, {}, 5);
+}
+
+std::vector<std::string> TextLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// Columns of a line: UTF-8 lead bytes ("−" and "±" are one column each).
+std::size_t Columns(const std::string& line) {
+  std::size_t n = 0;
+  for (unsigned char ch : line) n += (ch & 0xC0) != 0x80;
+  return n;
+}
+
+// At most 40 lines of at most 100 columns, the last `full report: tadell
+// report DIR`.
+void ExpectOneScreen(const std::string& headline, const std::string& dir) {
+  const std::vector<std::string> lines = TextLines(headline);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_LE(lines.size(), 40u) << headline;
+  for (const std::string& line : lines) EXPECT_LE(Columns(line), 100u) << line;
+  EXPECT_EQ(lines.back(), "full report: tadell report " + dir);
+}
+
+// The headline line of `method` (it starts "  <method>  "), or "".
+std::string MethodLine(const std::string& headline, const std::string& method) {
+  for (const std::string& line : TextLines(headline))
+    if (line.starts_with("  " + method + "  ")) return line;
+  return "";
+}
+
+// The golden summary.json is the smoke run's (configs/smoke.yaml: every
+// method and experiment; tests/CMakeLists.txt, golden_smoke).
+TEST(HeadlineTest, TheSmokeRunFitsOneScreenWithEveryMethodAndThePapersComparisons) {
+  ScratchRuns runs;
+  const json summary =
+      json::parse(ReadFile(fs::path(TADELL_SOURCE_DIR) / "tests/golden/summary.json"));
+  const std::string dir = runs.Add("smoke", summary);
+  const std::string headline = HeadlineReport(dir);
+  ExpectOneScreen(headline, dir);
+  EXPECT_TRUE(headline.starts_with("== smoke (domain sm, 2 trials): " + dir + "\n")) << headline;
+  for (const auto& [method, entry] : summary["zero_shot"].items())
+    EXPECT_NE(MethodLine(headline, method), "") << method << "\n" << headline;
+  for (const auto& [phase, methods] : summary["phases"].items())
+    for (const auto& [method, entry] : methods.items())
+      EXPECT_NE(MethodLine(headline, method), "") << method << "\n" << headline;
+  // tadell's line: its learning auc, zero-shot reward and warm-start auc, in order.
+  const std::string tadell = MethodLine(headline, "tadell");
+  const auto cell = [](const json& c) {
+    return Short(c["mean"].get<double>()) + " [" + Short(c["ci"][0].get<double>()) + ", " +
+           Short(c["ci"][1].get<double>()) + "]";
+  };
+  const std::size_t learning = tadell.find(cell(summary["phases"]["learning"]["tadell"]["auc"]));
+  const std::size_t zero_shot = tadell.find(cell(summary["zero_shot"]["tadell"]["reward"]));
+  const std::size_t warm = tadell.find(cell(summary["phases"]["warm_start"]["tadell"]["auc"]));
+  ASSERT_NE(warm, std::string::npos) << tadell;
+  EXPECT_LT(learning, zero_shot);
+  EXPECT_LT(zero_shot, warm);
+  // summary.json holds pg_ella − tadell and pg − tadell: the headline turns
+  // them around (the mean negated, wins and losses swapped).
+  for (const json& c : summary["comparisons"]) {
+    const bool learning_auc = c["phase"] == "learning" && c["statistic"] == "auc" &&
+                              c["a"] == "pg_ella" && c["b"] == "tadell";
+    const bool zero_shot_pg = c["phase"] == "zero_shot" && c["a"] == "pg" && c["b"] == "tadell";
+    if (!learning_auc && !zero_shot_pg) continue;
+    char mean[32];
+    std::snprintf(mean, sizeof mean, "%+.4g", -c["mean"].get<double>());
+    const std::string rest = std::string(mean) + " ± ";
+    const std::string what = learning_auc ? "tadell − pg_ella  " : "tadell − pg (theta_init)  ";
+    const std::size_t at = headline.find(what);
+    ASSERT_NE(at, std::string::npos) << headline;
+    const std::string line = headline.substr(at, headline.find('\n', at) - at);
+    EXPECT_NE(line.find(rest), std::string::npos) << rest << " not in " << line;
+    EXPECT_NE(line.find(std::to_string(c["losses"].get<int>()) + " of 2 trials"), std::string::npos)
+        << line;
+  }
+  for (const json& c : summary["zero_shot_vs_trained"]) {
+    if (c["a"] != "tadell") continue;
+    char mean[32];
+    std::snprintf(mean, sizeof mean, "%+.4g", c["mean"].get<double>());
+    EXPECT_NE(headline.find("tadell − pg (trained)"), std::string::npos);
+    EXPECT_NE(headline.find(std::string(mean) + " ± "), std::string::npos) << headline;
+  }
+}
+
+TEST(HeadlineTest, TheReproductionsRunsFitOneScreen) {
+  for (const char* run : {"sm", "cartpole", "bicycle", "quadrotor", "runtime"}) {
+    const std::string dir = std::string(TADELL_SOURCE_DIR) + "/results/paper/" + run;
+    const std::string headline = HeadlineReport(dir);
+    ExpectOneScreen(headline, dir);
+    if (std::string(run) == "runtime") continue;  // the runtime study has no curves
+    EXPECT_NE(MethodLine(headline, "tadell"), "") << headline;
+    EXPECT_NE(headline.find("tadell − pg_ella"), std::string::npos) << headline;
+    EXPECT_NE(headline.find("tadell − pg (theta_init)"), std::string::npos) << headline;
+  }
+}
+
+TEST(HeadlineTest, ARunOfOnlyPgHasNoZeroShotOrWarmStartSection) {
+  ScratchRuns runs;
+  const json summary = LearningSummary("pg_only", {"pg"});
+  const std::string dir = runs.Add("pg_only", summary);
+  const std::string headline = HeadlineReport(dir);
+  ExpectOneScreen(headline, dir);
+  EXPECT_NE(headline.find("learning auc"), std::string::npos) << headline;
+  EXPECT_NE(MethodLine(headline, "pg"), "") << headline;
+  EXPECT_EQ(headline.find("zero-shot"), std::string::npos) << headline;
+  EXPECT_EQ(headline.find("warm-start"), std::string::npos) << headline;
+  EXPECT_EQ(headline.find("comparisons"), std::string::npos) << headline;
+  // A directory with a space is one shell word in the closing line.
+  const std::string spaced = runs.Add("with space", summary);
+  EXPECT_NE(HeadlineReport(spaced).find("full report: tadell report '" + spaced + "'\n"),
+            std::string::npos);
+  EXPECT_THROW(HeadlineReport((runs.root() / "none").string()), InputError);
 }
 
 TEST(ReportTest, BadInputIsAnInputErrorNamingIt) {
