@@ -9,9 +9,11 @@
 #include <utility>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "core/check.h"
 #include "core/files.h"
+#include "experiment/sweep.h"
 
 namespace tadell {
 
@@ -22,6 +24,7 @@ using nlohmann::json;
 
 struct ReportRun {
   std::string dir;
+  std::string label;  // its column's heading (RunLabels)
   json summary;
 };
 
@@ -113,7 +116,79 @@ std::string ImprovementText(const ImprovementTable& t, const std::string& a, con
   return ReportNumber((*it->second)["p"].get<double>()) + IntervalText(*it->second, "ci");
 }
 
-ReportRun LoadRun(const std::string& dir) { return {dir, ReadRunSummary(dir)}; }
+ReportRun LoadRun(const std::string& dir) { return {dir, dir, ReadRunSummary(dir)}; }
+
+// `dir` without "." or ".." parts where they can go, and without a trailing
+// separator ("a/./b/" -> "a/b").
+fs::path NormalDir(const std::string& dir) {
+  fs::path p = fs::path(dir).lexically_normal();
+  return p.filename().empty() && p.has_relative_path() ? p.parent_path() : p;
+}
+
+// The names of `dir`'s path, its root left out: "/a/./b/" -> {a, b}.
+std::vector<std::string> PathNames(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const fs::path& part : NormalDir(dir).relative_path())
+    if (!part.empty() && part != ".") names.push_back(part.string());
+  return names;
+}
+
+// A run's own label: a sweep point (points/<label>/ of a directory holding
+// sweep.json) by its point's label, else the run's name (summary.json's,
+// else config.yaml's), else its directory.
+std::string OwnLabel(const ReportRun& r) {
+  const std::vector<std::string> names = PathNames(r.dir);
+  if (names.size() >= 2 && names[names.size() - 2] == "points" && names.back() != ".." &&
+      IsSweepDir(NormalDir(r.dir).parent_path().parent_path().string()))
+    return names.back();
+  if (r.summary.contains("name") && r.summary["name"].is_string() &&
+      !r.summary["name"].get<std::string>().empty())
+    return r.summary["name"];
+  try {
+    const YAML::Node name = YAML::LoadFile((fs::path(r.dir) / "config.yaml").string())["name"];
+    if (name.IsScalar() && !name.Scalar().empty()) return name.Scalar();
+  } catch (const YAML::Exception&) {
+    // No readable config.yaml: the directory labels the run.
+  }
+  return r.dir;
+}
+
+// Every run's own label, where two runs would share one each of them
+// labelled instead by the shortest suffix of its path (the last k names)
+// that no other run of the group shares and that is no other run's label;
+// where none does (the same directory twice), by its directory as given.
+void RunLabels(std::vector<ReportRun>& runs) {
+  std::map<std::string, std::vector<std::size_t>> by_label;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].label = OwnLabel(runs[i]);
+    by_label[runs[i].label].push_back(i);
+  }
+  for (const auto& [label, group] : by_label) {
+    if (group.size() < 2) continue;
+    std::size_t longest = 0;
+    for (std::size_t i : group) longest = std::max(longest, PathNames(runs[i].dir).size());
+    bool found = false;
+    for (std::size_t k = 1; k <= longest && !found; ++k) {
+      std::set<std::string> suffixes;
+      std::vector<std::string> labels;
+      for (std::size_t i : group) {
+        const std::vector<std::string> names = PathNames(runs[i].dir);
+        std::string suffix;
+        for (std::size_t j = names.size() - std::min(k, names.size()); j < names.size(); ++j)
+          suffix += (suffix.empty() ? "" : "/") + names[j];
+        labels.push_back(suffix);
+        suffixes.insert(suffix);
+      }
+      found = suffixes.size() == group.size() &&
+              std::none_of(labels.begin(), labels.end(), [&](const std::string& l) {
+                return l != label && by_label.count(l) > 0;
+              });
+      for (std::size_t g = 0; found && g < group.size(); ++g) runs[group[g]].label = labels[g];
+    }
+    if (!found)
+      for (std::size_t i : group) runs[i].label = runs[i].dir;
+  }
+}
 
 // The rows of every run, in the first run's order, then whatever later runs add.
 std::vector<ReportRow> Rows(const std::vector<ReportRun>& runs) {
@@ -185,7 +260,8 @@ std::string Header(const ReportRun& r) {
   const int n = s.contains("trials") && s["trials"].is_number() ? s["trials"].get<int>() : -1;
   const std::string trials =
       n < 0 ? "? trials" : std::to_string(n) + (n == 1 ? " trial" : " trials");
-  return r.dir + " (domain " + domain + ", " + trials + ")";
+  return (r.label == r.dir ? "" : r.label + ": ") + r.dir + " (domain " + domain + ", " + trials +
+         ")";
 }
 
 std::string Pad(const std::string& s, std::size_t width) {
@@ -265,8 +341,8 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
   // Columns: phase, method, statistic, one per run (and its IQM).
   std::vector<std::string> head = {"phase", "method", "statistic"};
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    head.push_back(runs.size() == 1 ? "mean [95% interval]" : runs[i].dir);
-    if (iqm[i]) head.push_back(runs.size() == 1 ? "IQM [95% interval]" : runs[i].dir + " IQM");
+    head.push_back(runs.size() == 1 ? "mean [95% interval]" : runs[i].label);
+    if (iqm[i]) head.push_back(runs.size() == 1 ? "IQM [95% interval]" : runs[i].label + " IQM");
   }
   std::vector<std::vector<std::string>> table;
   for (const auto& row : rows) {
@@ -283,7 +359,7 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
     for (const ImprovementTable& t : ImprovementTables(r.summary)) {
       out += markdown ? "\n### Probability of improvement: " : "\n  probability of improvement: ";
       out += t.phase + (t.score.empty() ? "" : " (" + t.score + ")") +
-             (runs.size() > 1 ? " of " + r.dir : std::string()) +
+             (runs.size() > 1 ? " of " + r.label : std::string()) +
              (markdown ? "\n\nP(row > column): the share of the (trial, task) pairs on which "
                          "the row's method scores higher, ties half, with its 95% bootstrap "
                          "interval over trials.\n"
@@ -304,7 +380,7 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
     const json* comps = Find(r.summary, {"comparisons"});
     if (!comps || !comps->is_array() || comps->empty()) continue;
     out += markdown ? "\n### Paired comparisons" : "\n  paired comparisons";
-    out += (runs.size() > 1 ? " of " + r.dir : std::string()) +
+    out += (runs.size() > 1 ? " of " + r.label : std::string()) +
            (markdown ? "\n\n" : " (over trials; a − b, mean ± s.e.):\n");
     for (const auto& c : *comps) {
       if (!c.is_object()) continue;
@@ -321,7 +397,10 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
 std::string Json(const std::vector<ReportRun>& runs) {
   json out = json::array();
   for (const auto& r : runs) {
-    json run = {{"dir", r.dir}, {"rows", json::array()}, {"comparisons", json::array()}};
+    json run = {{"label", r.label},
+                {"dir", r.dir},
+                {"rows", json::array()},
+                {"comparisons", json::array()}};
     const std::vector<ReportRun> one = {r};  // Rows points into it: keep it alive
     for (const auto& row : Rows(one)) {
       const json* c = row.cells[0];
@@ -382,6 +461,7 @@ std::string Report(const std::vector<std::string>& dirs, ReportFormat format) {
   if (dirs.empty()) throw InputError("report: name at least one run directory");
   std::vector<ReportRun> runs;
   for (const auto& d : dirs) runs.push_back(LoadRun(d));
+  RunLabels(runs);
   if (format == ReportFormat::kJson) return Json(runs);
   return TextOrMarkdown(runs, format == ReportFormat::kMarkdown);
 }

@@ -6,9 +6,11 @@
 // per-(trial, task) scores with its trial-bootstrap interval), per phase a
 // table of the probability of improvement P(row > column), and the paired
 // comparisons with their direction spelled out ("tadell − pg_ella"). Several
-// runs side by side, labelled by directory. Nothing is recomputed: every
-// number is summary.json's; a summary without the newer fields shows none
-// of them. `tadell run` ends with the shorter headline of
+// runs side by side, each labelled by its name (summary.json's `name`) or,
+// a sweep point, by its point's label; where two would share a label, by
+// the shortest suffix of their paths that tells them apart. Nothing is
+// recomputed: every number is summary.json's; a summary without the newer
+// fields shows none of them. `tadell run` ends with the shorter headline of
 // experiment/headline.h instead.
 #pragma once
 
@@ -24,7 +26,13 @@ enum class ReportFormat { kText, kMarkdown, kJson };
 // Throws InputError for a name other than text, markdown or json.
 ReportFormat ParseReportFormat(const std::string& name);
 
-// The report of the run directories `dirs` (each holding summary.json).
+// The report of the run directories `dirs` (each holding summary.json), in
+// that order. A directory <sweep>/points/<label>/ of a sweep directory
+// (one holding sweep.json) is labelled <label>; any other by its run's
+// name, summary.json's (else config.yaml's), else by the directory itself.
+// Runs that would share a label are each labelled by the last names of its
+// path, as few as tell them apart (the full directory as given when none
+// do: the same directory twice). json: per run {label, dir, rows, ...}.
 // Throws InputError naming a directory without a readable summary.json.
 std::string Report(const std::vector<std::string>& dirs, ReportFormat format);
 

@@ -2,7 +2,8 @@
 // every number it prints is summary.json's, found by walking summary.json
 // independently here; comparisons keep summary.json's direction (a − b).
 // The headline `tadell run` ends with (experiment/headline.h) on the smoke
-// run's golden summary.json and the reproduction.
+// run's golden summary.json and the reproduction; the labels of runs side
+// by side.
 #include "experiment/report.h"
 
 #include <unistd.h>
@@ -95,14 +96,21 @@ TEST(ReportTest, TextNamesEveryCellWithItsIntervalAndTheDirectionOfEachCompariso
   EXPECT_NE(text.find("(domain sm, 7 trials)"), std::string::npos);
 }
 
-TEST(ReportTest, SeveralRunsSideBySideLabelledByDirectory) {
+TEST(ReportTest, SeveralRunsSideBySideLabelledByName) {
   const std::string md = Report({kPaperSm, kPaperBicycle}, ReportFormat::kMarkdown);
   // With summaries that hold the aggregates, each run also has its IQM column.
-  EXPECT_NE(md.find("| phase | method | statistic | " + kPaperSm + " | " + kPaperSm + " IQM | " +
-                    kPaperBicycle + " | " + kPaperBicycle + " IQM |"),
+  EXPECT_NE(md.find("| phase | method | statistic | sm | sm IQM | bicycle | bicycle IQM |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("Paired comparisons of " + kPaperBicycle), std::string::npos);
+  EXPECT_NE(md.find("Paired comparisons of bicycle"), std::string::npos);
+  // The list of runs says which directory each label stands for.
+  EXPECT_NE(md.find("- bicycle: " + kPaperBicycle + " (domain bicycle, 7 trials)"),
+            std::string::npos)
+      << md;
+  const json j = json::parse(Report({kPaperSm, kPaperBicycle}, ReportFormat::kJson));
+  EXPECT_EQ(j[0]["label"], "sm");
+  EXPECT_EQ(j[0]["dir"], kPaperSm);
+  EXPECT_EQ(j[1]["label"], "bicycle");
 }
 
 // A run directory holding only a summary.json made by Summary from a small
@@ -216,8 +224,8 @@ TEST_F(ReportAggregatesTest, ASummaryWithoutTheAggregatesShowsNone) {
       "probability_of_improvement"));
 }
 
-// Run directories of one summary.json each, under a scratch directory
-// removed with the object.
+// Run directories of one summary.json (and a config.yaml where given) each,
+// under a scratch directory removed with the object.
 class ScratchRuns {
  public:
   ScratchRuns() {
@@ -231,10 +239,11 @@ class ScratchRuns {
   ScratchRuns(const ScratchRuns&) = delete;
   ScratchRuns& operator=(const ScratchRuns&) = delete;
 
-  std::string Add(const std::string& rel, const json& summary) {
+  std::string Add(const std::string& rel, const json& summary, const std::string& config = "") {
     const fs::path dir = root_ / rel;
     fs::create_directories(dir);
     WriteFileAtomic(dir / "summary.json", DumpJson(summary));
+    if (!config.empty()) WriteFileAtomic(dir / "config.yaml", config);
     return dir.string();
   }
   const fs::path& root() const { return root_; }
@@ -368,6 +377,58 @@ TEST(HeadlineTest, ARunOfOnlyPgHasNoZeroShotOrWarmStartSection) {
   EXPECT_NE(HeadlineReport(spaced).find("full report: tadell report '" + spaced + "'\n"),
             std::string::npos);
   EXPECT_THROW(HeadlineReport((runs.root() / "none").string()), InputError);
+}
+
+// Labels are the runs' names; two runs of one name fall back to the
+// shortest path suffixes that tell them apart.
+TEST(ReportTest, RunsAreLabelledByNameAndSharedNamesByTheirPaths) {
+  ScratchRuns runs;
+  const std::string a = runs.Add("x/a/run", LearningSummary("same", {"pg", "tadell"}));
+  const std::string b = runs.Add("x/b/run", LearningSummary("same", {"pg", "tadell"}));
+  const std::string other = runs.Add("y/run", LearningSummary("other", {"pg", "tadell"}));
+  json unnamed = LearningSummary("", {"pg"});
+  unnamed.erase("name");
+  const std::string configured = runs.Add("z", unnamed, "name: from_config\ntrials: 3\n");
+  const json j = json::parse(Report({a, b, other, configured}, ReportFormat::kJson));
+  ASSERT_EQ(j.size(), 4u);
+  EXPECT_EQ(j[0]["label"], "a/run");
+  EXPECT_EQ(j[1]["label"], "b/run");
+  EXPECT_EQ(j[2]["label"], "other");
+  EXPECT_EQ(j[3]["label"], "from_config");
+  EXPECT_EQ(j[0]["dir"], a);
+  const std::string md = Report({a, b, other}, ReportFormat::kMarkdown);
+  EXPECT_NE(md.find("| phase | method | statistic | a/run | a/run IQM | b/run | b/run IQM | "
+                    "other | other IQM |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Paired comparisons of b/run"), std::string::npos) << md;
+  // The same directory twice: nothing tells the two apart but their order.
+  const json twice = json::parse(Report({other, other}, ReportFormat::kJson));
+  EXPECT_EQ(twice[0]["label"], other);
+  EXPECT_EQ(twice[1]["label"], other);
+}
+
+// A sweep's points (points/<label>/ beside sweep.json) are labelled by their
+// point's label, as `tadell report SWEEP` expands them; the same label in
+// two sweeps falls back to the paths.
+TEST(ReportTest, SweepPointsAreLabelledByTheirPointLabel) {
+  ScratchRuns runs;
+  const std::string p1 = runs.Add("s1/points/pg.sigma=0.1", LearningSummary("base", {"pg"}));
+  const std::string p2 = runs.Add("s1/points/pg.sigma=0.5/", LearningSummary("base", {"pg"}));
+  const std::string q1 = runs.Add("s2/points/pg.sigma=0.1", LearningSummary("base", {"pg"}));
+  for (const char* sweep : {"s1", "s2"}) WriteFileAtomic(runs.root() / sweep / "sweep.json", "{}");
+  // points/ without sweep.json beside it is no sweep: its run's name labels it.
+  const std::string loose = runs.Add("loose/points/x", LearningSummary("loose", {"pg"}));
+  const json j = json::parse(Report({p1, p2, loose}, ReportFormat::kJson));
+  EXPECT_EQ(j[0]["label"], "pg.sigma=0.1");
+  EXPECT_EQ(j[1]["label"], "pg.sigma=0.5");
+  EXPECT_EQ(j[2]["label"], "loose");
+  const json both = json::parse(Report({p1, q1}, ReportFormat::kJson));
+  EXPECT_EQ(both[0]["label"], "s1/points/pg.sigma=0.1");
+  EXPECT_EQ(both[1]["label"], "s2/points/pg.sigma=0.1");
+  const std::string text = Report({p1, p2}, ReportFormat::kText);
+  EXPECT_NE(text.find("  pg.sigma=0.1: " + p1 + " (domain sm, 3 trials)"), std::string::npos)
+      << text;
 }
 
 TEST(ReportTest, BadInputIsAnInputErrorNamingIt) {

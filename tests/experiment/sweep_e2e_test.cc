@@ -2,7 +2,8 @@
 // smoke config, sharded in two and merged, equals the same sweep run
 // plainly, byte for byte (issue 15's check); an interrupted one resumes to
 // the same bytes; a point equals the plain `tadell run` of its overrides;
-// and a directory holding something else is refused with nothing changed.
+// and a directory holding something else is refused with nothing changed;
+// `tadell report` of a sweep labels its points by their labels.
 #include <string>
 #include <vector>
 
@@ -62,6 +63,13 @@ TEST(SweepE2e, ShardedInTwoAndMergedEqualsThePlainSweep) {
   EXPECT_EQ(Fields(csv[0])[3], "mu");
   EXPECT_TRUE(Contains(csv[0], "tadell_zero_shot"));
   EXPECT_TRUE(Contains(plain.out, "tadell_learning"));  // the table
+  // `tadell report SWEEP`: a column per point, headed by the point's label.
+  const Result report =
+      Tadell({"report", (dir / "plain").string(), "--format", "markdown"}, dir.path());
+  ASSERT_EQ(report.status, 0) << report.err;
+  std::string head = "| phase | method | statistic |";
+  for (const auto& label : kLabels) head += " " + label + " | " + label + " IQM |";
+  EXPECT_TRUE(Contains(report.out, head));
 
   const std::string shared = (dir / "sharded").string();
   for (const char* s : {"0/2", "1/2"}) {
