@@ -131,8 +131,8 @@ int Run(Args args) {
   InstallInterruptHandlers();
   const RunSummary summary = tadell::Run(*config, options);
   LogRunEnd(summary, options, args.shard);
-  // The finished run's tables (`tadell report DIR` prints them again).
-  if (options.shard_count == 1) std::cout << tadell::Report({options.out_dir}, ReportFormat::kText);
+  // The finished run's headline (`tadell report DIR` prints every table).
+  if (options.shard_count == 1) std::cout << config->Headline(options.out_dir);
   return 0;
 }
 

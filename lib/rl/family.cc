@@ -7,6 +7,7 @@
 #include "core/files.h"
 #include "results/summary.h"
 #include "rl/experiment.h"
+#include "rl/headline.h"
 #include "rl/models.h"
 #include "rl/rows.h"
 #include "rl/runtime.h"
@@ -219,6 +220,10 @@ WrittenResults RlRunConfig::WriteResults(const fs::path& dir,
 std::vector<std::pair<std::string, double>> RlRunConfig::HeadlineNumbers(
     const json& summary) const {
   return tadell::HeadlineNumbers(summary, config_);
+}
+
+std::string RlRunConfig::Headline(const fs::path& dir) const {
+  return HeadlineReport(dir.string());
 }
 
 TuneScore RlRunConfig::Score(const json& summary) const { return ScoreSummary(summary, config_); }

@@ -39,6 +39,7 @@ class RlRunConfig : public RunConfig {
   std::vector<std::string> ResultDirs() const override { return {"models"}; }
   WrittenResults WriteResults(const std::filesystem::path& dir,
                               const std::vector<nlohmann::json>& units) const override;
+  std::string Headline(const std::filesystem::path& dir) const override;
   std::vector<std::pair<std::string, double>> HeadlineNumbers(
       const nlohmann::json& summary) const override;
   TuneScore Score(const nlohmann::json& summary) const override;

@@ -13,7 +13,7 @@
 #include "rl/descriptors.h"
 #include "rl/protocol.h"
 #include "rl/simulate.h"
-#include "runs/tune.h"
+#include "rl/tune.h"
 #include "learners/dictionary.h"
 
 namespace tadell {

@@ -78,6 +78,10 @@ class RunConfig {
   virtual WrittenResults WriteResults(const std::filesystem::path& dir,
                                       const std::vector<nlohmann::json>& units) const = 0;
 
+  // What a finished run prints at its end: a one-screen table of the run in
+  // `dir` (the family's headline), ending with the line that names
+  // `tadell report DIR` for the full report.
+  virtual std::string Headline(const std::filesystem::path& dir) const = 0;
   // The headline numbers of a run's summary.json for sweep.csv, in order
   // (a missing or null number is NaN).
   virtual std::vector<std::pair<std::string, double>> HeadlineNumbers(

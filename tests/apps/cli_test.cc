@@ -26,6 +26,7 @@
 #include "core/files.h"
 #include "core/version.h"
 #include "rl/config.h"
+#include "rl/headline.h"
 #include "learners/learner.h"
 
 namespace tadell {
@@ -215,6 +216,36 @@ TEST_F(CliTest, SummaryJsonHasFirstAndLastMeanAndSe) {
   }
 }
 
+// `tadell run` ends with the headline of its run (rl/headline.h):
+// a line per method, one screen, then the command that prints the rest.
+TEST_F(CliTest, RunEndsWithTheHeadline) {
+  const Result& r = SmokeResult(1);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, HeadlineReport(SmokeDir(1).string()));
+  const std::vector<std::string> lines = Lines(r.out);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_LE(lines.size(), 40u) << r.out;
+  EXPECT_EQ(lines.back(), "full report: tadell report " + SmokeDir(1).string());
+  for (const auto& m : SmokeConfig().methods)
+    EXPECT_TRUE(std::any_of(lines.begin(), lines.end(),
+                            [&m](const std::string& l) { return l.starts_with("  " + m + "  "); }))
+        << m << " has no line in:\n"
+        << r.out;
+}
+
+TEST_F(CliTest, ARunOfOnlyPgEndsWithoutZeroShotOrWarmStart) {
+  const fs::path out = *scratch_ / "pg";
+  const Result r =
+      Tadell({"run", kSmoke, "methods=[pg]", "experiments=[learning]", "--out", out.string()},
+             scratch_->path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "learning auc"));
+  EXPECT_TRUE(Contains(r.out, "\n  pg  "));
+  EXPECT_FALSE(Contains(r.out, "zero-shot")) << r.out;
+  EXPECT_FALSE(Contains(r.out, "warm-start")) << r.out;
+  EXPECT_TRUE(r.out.ends_with("\nfull report: tadell report " + out.string() + "\n")) << r.out;
+}
+
 TEST_F(CliTest, ResultsDoNotDependOnThreadCount) {
   ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
   ASSERT_EQ(SmokeResult(2).status, 0) << SmokeResult(2).err;
@@ -237,7 +268,7 @@ TEST_F(CliTest, SavedConfigReproducesTheRun) {
 
 // A rerun of another config into a finished run's directory is refused and
 // changes nothing; --force moves the old run aside and then replaces it
-// (tests/experiment/run_dir_e2e_test.cc has the other directory rules).
+// (tests/runs/run_dir_e2e_test.cc has the other directory rules).
 TEST_F(CliTest, RerunOfAnotherConfigIsRefusedUnlessForced) {
   ASSERT_EQ(SmokeResult(1).status, 0) << SmokeResult(1).err;
   const fs::path out = *scratch_ / "out";
