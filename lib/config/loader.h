@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -168,6 +169,16 @@ class Reader {
     value = parsed;
   }
 
+  // An enum read as one of its names: the checks and messages of OneOf.
+  template <NamedEnum E>
+  void operator()(const char* key, E& value, const char* doc, const Choice&) {
+    std::string name = ToString(value);
+    (*this)(key, name, doc, OneOf{EnumNameList<E>()});
+    const std::optional<E> parsed = ParseEnum<E>(name);
+    TADELL_CHECK(parsed.has_value());  // OneOf kept `name` or took an allowed one
+    value = *parsed;
+  }
+
   void operator()(const char* key, std::string& value, const char* /*doc*/, const AnyString&) {
     const YAML::Node child = Child(key);
     if (!child) return;
@@ -248,6 +259,10 @@ class Writer {
   void Emit(int v) { out_ << v; }
   void Emit(std::uint64_t v) { out_ << v; }
   void Emit(const std::string& v) { out_ << YAML::DoubleQuoted << v; }
+  template <NamedEnum E>
+  void Emit(E v) {
+    Emit(ToString(v));  // as the string it was before it became an enum
+  }
   void Emit(const std::vector<double>& v) {
     out_ << YAML::Flow << YAML::BeginSeq;
     for (double x : v) out_ << FormatDouble(x);

@@ -6,6 +6,7 @@
 //   template <class V> void Visit(V& v) {
 //     v("sigma", sigma, "policy noise standard deviation", Positive());
 //     v("learner", learner, "base learner", OneOf({"enac", "reinforce"}));
+//     v("hessian", hessian, "Hessian form", Choice());  // an enum, core/enum_names.h
 //     v("pg", pg, "policy-gradient settings");  // nested options struct
 //   }
 //
@@ -21,6 +22,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "core/enum_names.h"
 
 namespace tadell::config {
 
@@ -74,6 +77,12 @@ struct OneOf {
     return out;
   }
 };
+
+// A closed set of choices: the field is an enum with an EnumNames table
+// (core/enum_names.h), written and read as its names, with the same checks
+// and messages as OneOf of those names. Open sets (registry names, which
+// grow with every registration) stay strings with OneOf.
+struct Choice {};
 
 // A string with no constraint beyond being a string (names, paths).
 struct AnyString {};
