@@ -32,7 +32,7 @@ RolloutOptions ExperimentConfig::Rollout() const {
   o.start_noise = domain.start_noise;
   o.reward.action_cost = domain.action_cost;
   o.reward.fail_reward = domain.fail_reward;
-  if (domain.start == "box") o.start_box = StartBox();
+  if (domain.start == EpisodeStart::kBox) o.start_box = StartBox();
   return o;
 }
 
@@ -123,7 +123,7 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
     // number of features + 1, for the subset of every feature. (The limit
     // is in the policy dimension d, so the constant feature, a descriptor
     // dimension, does not enter it.)
-    if (Selected(c, "feature_subsets") && c.studies.subset_k == "auto") {
+    if (Selected(c, "feature_subsets") && c.studies.subset_k == SubsetKRule::kAuto) {
       const int features = c.descriptor.features.empty()
                                ? static_cast<int>(spec.params.size())
                                : static_cast<int>(c.descriptor.features.size());

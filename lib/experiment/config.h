@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "config/schema.h"
+#include "core/enum_names.h"
 #include "domains/domain.h"
 #include "experiment/descriptors.h"
 #include "experiment/tune_options.h"
@@ -16,12 +17,34 @@
 
 namespace tadell {
 
+// domain.start: where the episodes of a task start (DomainOptions::start).
+enum class EpisodeStart { kPerTask, kBox };
+template <>
+struct EnumNames<EpisodeStart> {
+  static constexpr NameTable<EpisodeStart, 2> kNames = {{
+      {EpisodeStart::kPerTask, "per_task"},
+      {EpisodeStart::kBox, "box"},
+  }};
+};
+
+// studies.subset_k: the basis size of each feature subset's learner
+// (StudyOptions::subset_k).
+enum class SubsetKRule { kAuto, kKeep };
+template <>
+struct EnumNames<SubsetKRule> {
+  static constexpr NameTable<SubsetKRule, 2> kNames = {{
+      {SubsetKRule::kAuto, "auto"},
+      {SubsetKRule::kKeep, "keep"},
+  }};
+};
+
 struct DomainOptions {
   std::string name = "sm";
   int horizon = 100;               // steps per episode (H)
   double action_cost = 0.1;        // c_u in r = -||x'|| - c_u ||a||
   double fail_reward = -10.0;      // r_fail, for the failing step and every later one
-  std::string start = "per_task";  // per_task: x0 + noise; box: a fresh draw from the box
+  // per_task: x0 + noise; box: a fresh draw from the box
+  EpisodeStart start = EpisodeStart::kPerTask;
   double start_noise = 0.01;       // std of the per-episode perturbation of x0
   std::vector<std::vector<double>> start_box;  // [[lo, hi], ...]; [] = the domain's box
 
@@ -33,7 +56,7 @@ struct DomainOptions {
     v("fail_reward", fail_reward, "reward of the failing step and every later step",
       config::AnyNumber());
     v("start", start, "per_task: episodes start at the task's x0 plus noise; box: fresh draw",
-      config::OneOf{{"per_task", "box"}});
+      config::Choice{});
     v("start_noise", start_noise, "std of the per-episode perturbation of x0",
       config::NonNegative());
     v("start_box", start_box, "start-state box [[lo, hi], ...] per state; [] = the domain's",
@@ -92,7 +115,7 @@ struct StudyOptions {
   // The basis size of each feature subset's learner: auto = |subset| + 1 (as
   // many codes as descriptor dimensions plus one, so that D s ~ phi
   // determines s; SPEC section 8), keep = each method's own k.
-  std::string subset_k = "auto";
+  SubsetKRule subset_k = SubsetKRule::kAuto;
 
   template <class V>
   void Visit(V& v) {
@@ -103,13 +126,13 @@ struct StudyOptions {
       config::AtLeast(1));
     v("subset_k", subset_k,
       "basis size k of each feature_subsets learner: auto = |subset| + 1, keep = the method's k",
-      config::OneOf{{"auto", "keep"}});
+      config::Choice{});
   }
 
   // The k of the feature-subset learner of a subset of `features` task
   // parameters: |subset| + 1 (auto), or `method_k` (keep).
   int SubsetK(int features, int method_k) const {
-    return subset_k == "auto" ? features + 1 : method_k;
+    return subset_k == SubsetKRule::kAuto ? features + 1 : method_k;
   }
 };
 

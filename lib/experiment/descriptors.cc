@@ -22,14 +22,14 @@ DescriptorMap::DescriptorMap(const DomainSpec& spec, const DescriptorOptions& op
   }
   for (int i : index_) {
     const ParamRange& p = spec.params[i];
-    if (options.transform == "range") {
+    if (options.transform == DescriptorTransform::kRange) {
       offset_.push_back(p.lo);
       scale_.push_back(p.hi - p.lo);
-    } else if (options.transform == "raw") {
+    } else if (options.transform == DescriptorTransform::kRaw) {
       offset_.push_back(0.0);
       scale_.push_back(1.0);
     } else {
-      TADELL_CHECK_MSG(options.transform == "standardize", options.transform);
+      TADELL_CHECK(options.transform == DescriptorTransform::kStandardize);
       TADELL_CHECK(!train.empty());
       double mean = 0;
       for (const Task& t : train) mean += t.params[i];

@@ -17,19 +17,30 @@
 #include <Eigen/Core>
 
 #include "config/schema.h"
+#include "core/enum_names.h"
 #include "domains/domain.h"
 
 namespace tadell {
 
+// descriptor.transform: the feature transform (range, raw, standardize above).
+enum class DescriptorTransform { kRange, kRaw, kStandardize };
+template <>
+struct EnumNames<DescriptorTransform> {
+  static constexpr NameTable<DescriptorTransform, 3> kNames = {{
+      {DescriptorTransform::kRange, "range"},
+      {DescriptorTransform::kRaw, "raw"},
+      {DescriptorTransform::kStandardize, "standardize"},
+  }};
+};
+
 struct DescriptorOptions {
-  std::string transform = "range";
+  DescriptorTransform transform = DescriptorTransform::kRange;
   std::vector<std::string> features;  // parameter names; [] = all
   double constant = 0.0;              // c of the appended constant feature; 0 = none
 
   template <class V>
   void Visit(V& v) {
-    v("transform", transform, "feature transform of the task parameters",
-      config::OneOf{{"range", "raw", "standardize"}});
+    v("transform", transform, "feature transform of the task parameters", config::Choice{});
     v("features", features, "task parameters used as descriptor features; [] = all",
       config::AnyString{});
     v("constant", constant, "constant feature c appended to phi (an intercept for D); 0 = none",

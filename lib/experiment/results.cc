@@ -497,7 +497,7 @@ nlohmann::json ModelJson(const std::string& method, int trial, const LearnedMode
                       {"lambda", model.lambda},
                       {"L", MatrixJson(model.l)},
                       {"train", train},
-                      {"gamma_weight", config.pg.gamma_weight},
+                      {"gamma_weight", ToString(config.pg.gamma_weight)},
                       {"hessian_horizon", config.pg.hessian_horizon > 0 ? config.pg.hessian_horizon
                                                                         : config.domain.horizon}};
   if (model.d.size() > 0) {

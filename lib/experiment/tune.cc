@@ -89,7 +89,7 @@ SweepPlan TunePlan(const std::string& config_file, const std::vector<std::string
         throw InputError("'" + k + "' cannot be swept by tadell tune, which sets it itself (" +
                          "docs/tuning.md); the grid of k, mu, lambda is tune.k, tune.mu, "
                          "tune.lambda");
-  const bool pg = tune.score == "pg";
+  const bool pg = tune.score == TuneScoreKind::kPg;
   if (pg && !(tune.k.empty() && tune.mu.empty() && tune.lambda.empty()))
     throw InputError(
         "tune.score pg scores single-task PG, which has no k, mu, lambda: set 'tune.k=[]' "
@@ -156,7 +156,7 @@ double CurveMean(const nlohmann::json& summary, const std::string& phase,
 
 TuneScore ScoreSummary(const nlohmann::json& summary, const ExperimentConfig& config) {
   TuneScore s;
-  if (config.tune.score == "pg") {
+  if (config.tune.score == TuneScoreKind::kPg) {
     s.parts.emplace_back("pg_learning", CurveMean(summary, "learning", "pg"));
     s.score = s.parts.front().second;
     return s;
@@ -208,21 +208,22 @@ bool IsDictionaryAxis(const SweepAxis& a) {
 // The names and values of a row's columns before the score.
 std::vector<std::string> PointHeader(const TuneRow& row, const SweepPlan& plan) {
   std::vector<std::string> h;
-  if (row.config.tune.score == "combined") h = {"k", "mu", "lambda"};
+  if (row.config.tune.score == TuneScoreKind::kCombined) h = {"k", "mu", "lambda"};
   for (const auto& a : plan.axes)
-    if (!IsDictionaryAxis(a) || row.config.tune.score != "combined") h.push_back(a.name);
+    if (!IsDictionaryAxis(a) || row.config.tune.score != TuneScoreKind::kCombined)
+      h.push_back(a.name);
   return h;
 }
 
 std::vector<std::string> PointColumns(const TuneRow& row, const SweepPlan& plan) {
   std::vector<std::string> c;
-  if (row.config.tune.score == "combined") {
+  if (row.config.tune.score == TuneScoreKind::kCombined) {
     c.push_back(Shared(row.config, [](const DictionaryOptions& o) { return o.k; }));
     c.push_back(Shared(row.config, [](const DictionaryOptions& o) { return o.mu; }));
     c.push_back(Shared(row.config, [](const DictionaryOptions& o) { return o.lambda; }));
   }
   for (std::size_t a = 0; a < plan.axes.size(); ++a)
-    if (!IsDictionaryAxis(plan.axes[a]) || row.config.tune.score != "combined")
+    if (!IsDictionaryAxis(plan.axes[a]) || row.config.tune.score != TuneScoreKind::kCombined)
       c.push_back(row.point.values[a]);
   return c;
 }

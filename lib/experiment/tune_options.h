@@ -7,9 +7,20 @@
 #include <vector>
 
 #include "config/schema.h"
+#include "core/enum_names.h"
 #include "learners/learner.h"
 
 namespace tadell {
+
+// tune.score: what a grid point is scored by (TuneOptions::score).
+enum class TuneScoreKind { kCombined, kPg };
+template <>
+struct EnumNames<TuneScoreKind> {
+  static constexpr NameTable<TuneScoreKind, 2> kNames = {{
+      {TuneScoreKind::kCombined, "combined"},
+      {TuneScoreKind::kPg, "pg"},
+  }};
+};
 
 // The config section `tune:`. An empty list keeps each method's own value.
 struct TuneOptions {
@@ -21,7 +32,7 @@ struct TuneOptions {
   // What a point is scored by (docs/tuning.md): `combined`, every method's
   // performance (the learners' k, mu, lambda); `pg`, single-task PG's
   // learning curve (the base learner's settings, swept as key=v1,v2).
-  std::string score = "combined";
+  TuneScoreKind score = TuneScoreKind::kCombined;
 
   template <class V>
   void Visit(V& v) {
@@ -36,7 +47,7 @@ struct TuneOptions {
     v("score", score,
       "combined: the mean of every method's learning, zero-shot and warm-start numbers; pg: "
       "single-task PG's mean learning curve (tuning the base learner)",
-      config::OneOf{{"combined", "pg"}});
+      config::Choice{});
   }
 
   // Checks what the schema cannot: whole-number k, no repeated values, at

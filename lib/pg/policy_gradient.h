@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "config/schema.h"
+#include "core/enum_names.h"
 #include "domains/domain.h"
 #include "pg/estimators.h"
 
@@ -21,6 +22,26 @@ namespace tadell {
 // nothing to learn from anyway.
 inline constexpr double kMinPgSigma = 1e-6;
 
+// pg.hessian: the Hessian Gamma as the full matrix or its diagonal.
+enum class HessianForm { kFull, kDiagonal };
+template <>
+struct EnumNames<HessianForm> {
+  static constexpr NameTable<HessianForm, 2> kNames = {{
+      {HessianForm::kFull, "full"},
+      {HessianForm::kDiagonal, "diagonal"},
+  }};
+};
+
+// pg.gamma_weight: how Gamma(t) weights task t in the learners (PgOptions).
+enum class GammaWeight { kCost, kNormalized };
+template <>
+struct EnumNames<GammaWeight> {
+  static constexpr NameTable<GammaWeight, 2> kNames = {{
+      {GammaWeight::kCost, "cost"},
+      {GammaWeight::kNormalized, "normalized"},
+  }};
+};
+
 struct PgOptions {
   std::string learner = "enac";    // registered base learner
   double sigma = 0.5;              // policy noise standard deviation
@@ -29,13 +50,13 @@ struct PgOptions {
   int trajectories = 20;           // episodes per iteration (N)
   double gamma = 0.99;             // discount inside the estimators
   std::vector<double> theta_init;  // initial policy, empty = zeros (shared by every method)
-  std::string hessian = "full";    // full | diagonal
+  HessianForm hessian = HessianForm::kFull;  // full | diagonal
   double hessian_ridge = 1e-6;     // relative ridge on Gamma
   // How Gamma(t) weights task t in the learners (SPEC section 8): cost = the
   // PG lower bound's Hessian as is (its scale is the task's cost -sum r, so
   // the worst policies weigh most); normalized = Gamma(t) / mean(diag(Gamma(t))),
   // unit mean diagonal, so every task counts equally in L, D and rho(t).
-  std::string gamma_weight = "cost";
+  GammaWeight gamma_weight = GammaWeight::kCost;
   // Steps of each episode of the Gamma batch; 0 = domain.horizon. The PG-ELLA
   // authors' code used 5 (with 100 rollouts).
   int hessian_horizon = 0;
@@ -50,14 +71,13 @@ struct PgOptions {
     v("gamma", gamma, "discount inside the estimators", config::Between(0.0, 1.0));
     v("theta_init", theta_init, "initial policy for every method, action-major; [] means zeros",
       config::AnyNumber());
-    v("hessian", hessian, "Hessian Gamma: full matrix or its diagonal",
-      config::OneOf{{"full", "diagonal"}});
+    v("hessian", hessian, "Hessian Gamma: full matrix or its diagonal", config::Choice{});
     v("hessian_ridge", hessian_ridge, "ridge added to Gamma, times mean(diag(Gamma))",
       config::NonNegative());
     v("gamma_weight", gamma_weight,
       "task weighting of Gamma: cost = as estimated (scale -sum r); normalized = unit mean "
       "diagonal per task",
-      config::OneOf{{"cost", "normalized"}});
+      config::Choice{});
     v("hessian_horizon", hessian_horizon,
       "steps of each episode of the Gamma batch; 0 = domain.horizon", config::AtLeast(0));
   }
@@ -68,7 +88,8 @@ struct PgOptions {
   bool IsValid(std::string* error) const;
 
   HessianOptions Hessian() const {
-    return {hessian == "diagonal", hessian_ridge, gamma_weight == "normalized"};
+    return {hessian == HessianForm::kDiagonal, hessian_ridge,
+            gamma_weight == GammaWeight::kNormalized};
   }
   Eigen::VectorXd ThetaInit(int d) const;  // zeros when theta_init is empty
 };

@@ -1,14 +1,16 @@
 // The schema kind config::Choice (lib/config/schema.h): an enum with an
 // EnumNames table (core/enum_names.h), read from YAML and written back as
-// its names, on a small enum whose messages can be checked exactly: each
-// name makes the round trip through the loader and the writer, and an
-// unknown name is refused as OneOf refuses it, listing the allowed names.
-// (Beside loader_test.cc, which is over 800 lines already.)
+// its names. A small enum whose messages can be checked exactly, then every
+// choice of the real ExperimentConfig: each name makes the round trip
+// through the loader and the writer, and an unknown name is refused as
+// OneOf refuses it, listing the allowed names. (Beside loader_test.cc, which
+// is over 800 lines already.)
 #include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@
 
 #include "config/loader.h"
 #include "core/enum_names.h"
+#include "experiment/config.h"
 
 namespace tadell {
 namespace {
@@ -121,6 +124,68 @@ TEST_F(ChoiceTest, UnknownNameIsRefusedWithTheAllowedNames) {
             (std::vector<std::string>{(dir_ / "list.yaml").string() +
                                       ":1:1: 'speed' must be a string, got a list"}));
   EXPECT_EQ(o.speed, Speed::kFast);
+}
+
+// One choice of ExperimentConfig: its key, and its value's name in a config.
+struct ConfigChoice {
+  std::string key;
+  std::vector<std::string> names;
+  std::function<std::string(const ExperimentConfig&)> name_of;
+};
+
+template <class E>
+ConfigChoice ChoiceOf(const std::string& key, std::function<E(const ExperimentConfig&)> get) {
+  return {key, EnumNameList<E>(), [get](const ExperimentConfig& c) { return ToString(get(c)); }};
+}
+
+std::vector<ConfigChoice> EveryConfigChoice() {
+  using C = ExperimentConfig;
+  return {
+      ChoiceOf<HessianForm>("pg.hessian", [](const C& c) { return c.pg.hessian; }),
+      ChoiceOf<GammaWeight>("pg.gamma_weight", [](const C& c) { return c.pg.gamma_weight; }),
+      ChoiceOf<TuneScoreKind>("tune.score", [](const C& c) { return c.tune.score; }),
+      ChoiceOf<DescriptorTransform>("descriptor.transform",
+                                    [](const C& c) { return c.descriptor.transform; }),
+      ChoiceOf<EpisodeStart>("domain.start", [](const C& c) { return c.domain.start; }),
+      ChoiceOf<SubsetKRule>("studies.subset_k", [](const C& c) { return c.studies.subset_k; }),
+  };
+}
+
+TEST_F(ChoiceTest, EveryConfigChoiceRoundTripsThroughLoadAndWrite) {
+  const std::string empty = Write("empty.yaml", "");
+  for (const ConfigChoice& choice : EveryConfigChoice()) {
+    ASSERT_GE(choice.names.size(), 2u) << choice.key;
+    const std::string leaf = choice.key.substr(choice.key.find('.') + 1);
+    for (const std::string& name : choice.names) {
+      SCOPED_TRACE(choice.key + "=" + name);
+      const ExperimentConfig c = LoadExperimentConfig(empty, {choice.key + "=" + name});
+      EXPECT_EQ(choice.name_of(c), name);
+      const std::string yaml = ResolvedYaml(c);
+      EXPECT_NE(yaml.find("\n  " + leaf + ": \"" + name + "\""), std::string::npos) << yaml;
+      // The written config reads back as the same config, byte for byte.
+      const ExperimentConfig back = LoadExperimentConfig(Write("back.yaml", yaml), {});
+      EXPECT_EQ(choice.name_of(back), name);
+      EXPECT_EQ(ResolvedYaml(back), yaml);
+    }
+  }
+}
+
+TEST_F(ChoiceTest, EveryConfigChoiceRefusesAnUnknownNameListingTheAllowedOnes) {
+  const std::string empty = Write("empty.yaml", "");
+  for (const ConfigChoice& choice : EveryConfigChoice()) {
+    std::string allowed;
+    for (const std::string& n : choice.names) allowed += (allowed.empty() ? "" : ", ") + n;
+    const std::string override_text = choice.key + "=zzzzzzzzzz";
+    std::vector<std::string> errors;
+    try {
+      LoadExperimentConfig(empty, {override_text});
+    } catch (const ConfigError& e) {
+      errors = e.errors();
+    }
+    EXPECT_EQ(errors,
+              (std::vector<std::string>{"command-line override '" + override_text + "': '" +
+                                        choice.key + "' is 'zzzzzzzzzz'; allowed: " + allowed}));
+  }
 }
 
 }  // namespace

@@ -709,9 +709,9 @@ TEST_F(LoaderTest, DescriptorAndGammaWeightingOptions) {
   EXPECT_EQ(defaults.descriptor.constant, 0.0);
   EXPECT_EQ(defaults.method_options.tadell.rho_scale, 1.0);
   EXPECT_EQ(defaults.method_options.tademtl.rho_scale, 1.0);
-  EXPECT_EQ(defaults.pg.gamma_weight, "cost");
+  EXPECT_EQ(defaults.pg.gamma_weight, GammaWeight::kCost);
   EXPECT_EQ(defaults.pg.hessian_horizon, 0);
-  EXPECT_EQ(defaults.studies.subset_k, "auto");
+  EXPECT_EQ(defaults.studies.subset_k, SubsetKRule::kAuto);
 
   const std::string file = Write("faithful.yaml",
                                  "descriptor: {constant: 30}\n"
@@ -723,9 +723,9 @@ TEST_F(LoaderTest, DescriptorAndGammaWeightingOptions) {
   EXPECT_EQ(c.descriptor.constant, 30.0);
   EXPECT_EQ(c.method_options.tadell.rho_scale, 900.0);
   EXPECT_EQ(c.method_options.tademtl.rho_scale, 0.5);
-  EXPECT_EQ(c.pg.gamma_weight, "normalized");
+  EXPECT_EQ(c.pg.gamma_weight, GammaWeight::kNormalized);
   EXPECT_EQ(c.pg.hessian_horizon, 5);
-  EXPECT_EQ(c.studies.subset_k, "keep");
+  EXPECT_EQ(c.studies.subset_k, SubsetKRule::kKeep);
   EXPECT_EQ(c.studies.SubsetK(2, 4), 4);
   EXPECT_EQ(defaults.studies.SubsetK(2, 4), 3);
 

@@ -42,10 +42,12 @@ TEST(DescriptorMap, RangeScalesEachParameterByItsSamplingRange) {
 TEST(DescriptorMap, ConstantIsAppendedLastAndLeavesTheOtherFeatures) {
   const DomainSpec& spec = GetDomain("sm").spec();
   const std::vector<Task> tasks = SmDescriptorTasks(5);
-  for (const std::string transform : {"range", "raw", "standardize"}) {
+  for (const DescriptorTransform transform :
+       {DescriptorTransform::kRange, DescriptorTransform::kRaw,
+        DescriptorTransform::kStandardize}) {
     for (const std::vector<std::string>& features :
          {std::vector<std::string>{}, std::vector<std::string>{"k", "m"}}) {
-      SCOPED_TRACE(transform + " with " + std::to_string(features.size()) + " features");
+      SCOPED_TRACE(ToString(transform) + " with " + std::to_string(features.size()) + " features");
       DescriptorOptions plain;
       plain.transform = transform;
       plain.features = features;

@@ -52,16 +52,16 @@ int SubsetSize(const std::string& variant) {
 
 TEST(FeatureSubsetStudy, AutoKIsTheSubsetSizePlusOne) {
   const ExperimentConfig auto_k = SubsetStudyConfig();
-  ASSERT_EQ(auto_k.studies.subset_k, "auto");
+  ASSERT_EQ(auto_k.studies.subset_k, SubsetKRule::kAuto);
   const SubsetRewards with_auto = RunSubsetStudy(auto_k);
   ASSERT_EQ(with_auto.size(), 7u * 2u * 3u);  // 7 subsets of {m, d, k}, 2 methods, 3 test tasks
   int checked = 0, differ_from_k4 = 0;
   ExperimentConfig keep4 = auto_k;
-  keep4.studies.subset_k = "keep";
+  keep4.studies.subset_k = SubsetKRule::kKeep;
   const SubsetRewards with_k4 = RunSubsetStudy(keep4);
   for (int size = 1; size <= 3; ++size) {
     ExperimentConfig keep = auto_k;
-    keep.studies.subset_k = "keep";
+    keep.studies.subset_k = SubsetKRule::kKeep;
     keep.method_options.tadell.k = size + 1;
     keep.method_options.tademtl.k = size + 1;
     const SubsetRewards with_keep = RunSubsetStudy(keep);

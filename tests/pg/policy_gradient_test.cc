@@ -129,7 +129,7 @@ TEST(PolicyGradientTest, HessianIsGammaOfAFreshBatch) {
   const Domain& sm = GetDomain("sm");
   const Task task = SmTask(3);
   PgOptions pg = SmOptions("enac");
-  pg.hessian = "diagonal";
+  pg.hessian = HessianForm::kDiagonal;
   pg.hessian_ridge = 1e-3;
   const PolicyGradient pgl(sm, task, pg, Horizon100());
   const Eigen::VectorXd theta = Eigen::Vector2d(-1.0, -1.0);
@@ -192,7 +192,7 @@ TEST(PolicyGradientTest, NormalizedGammaIsTheCostFormOverItsMeanDiagonal) {
   const Task task = SmTask(5);
   const Eigen::VectorXd theta = Eigen::Vector2d(-1.0, 0.2);
   PgOptions cost = SmOptions("enac"), normalized = SmOptions("enac");
-  normalized.gamma_weight = "normalized";
+  normalized.gamma_weight = GammaWeight::kNormalized;
   Rng rng_a(4), rng_b(4);
   const Eigen::MatrixXd g_cost = PolicyGradient(sm, task, cost, Horizon100()).Hessian(theta, rng_a);
   const Eigen::MatrixXd g_norm =
