@@ -11,6 +11,7 @@
 #include <cstring>
 #include <ctime>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -453,11 +454,12 @@ PreparedDir PrepareOutputDir(const fs::path& dir_arg, const std::string& yaml,
                                            d + ".old-<UTC time> (nothing is deleted)"
                                      : "use another --out, or " + force_hint));
 
-  const std::string status = c.status();
-  if (status == "completed" && c.meta.value("end_time", json()).is_string())
+  const std::string status = c.status();  // as recorded, for the messages
+  const std::optional<RunStatus> state = ParseEnum<RunStatus>(status);
+  if (state == RunStatus::kCompleted && c.meta.value("end_time", json()).is_string())
     p.end_time = c.meta["end_time"].get<std::string>();
   // `running` in a directory whose lock nobody held: the process was killed.
-  const std::string what_status = status == "running"
+  const std::string what_status = state == RunStatus::kRunning
                                       ? "running, but no process holds it: it was killed"
                                   : !status.empty() ? status
                                   : c.has_meta ? std::string("unknown: meta.json does not parse")
@@ -465,10 +467,10 @@ PreparedDir PrepareOutputDir(const fs::path& dir_arg, const std::string& yaml,
   switch (request.kind) {
     case Kind::kMerge:
       // A merge writes only what the units say: merging again is continuing.
-      return go(status == "completed" ? DirAction::kComplete : DirAction::kContinue);
+      return go(state == RunStatus::kCompleted ? DirAction::kComplete : DirAction::kContinue);
     case Kind::kRun:
       if (request.resume) return go(DirAction::kContinue);
-      if (status == "completed") return go(DirAction::kComplete);
+      if (state == RunStatus::kCompleted) return go(DirAction::kComplete);
       if (!c.has_meta)
         throw InputError(d + " holds shards of this config that were never merged: `tadell merge " +
                          d + "` merges them, --resume " + d +
@@ -483,16 +485,19 @@ PreparedDir PrepareOutputDir(const fs::path& dir_arg, const std::string& yaml,
             mine->second.is_object() && mine->second.value("status", json()).is_string()
                 ? mine->second["status"].get<std::string>()
                 : "unreadable";
-        if (s == "completed") {
+        const std::optional<RunStatus> shard_state = ParseEnum<RunStatus>(s);
+        if (shard_state == RunStatus::kCompleted) {
           if (mine->second.value("end_time", json()).is_string())
             p.end_time = mine->second["end_time"].get<std::string>();
           return go(DirAction::kComplete);
         }
         throw InputError("shard " + request.shard + " of " + d + " is unfinished (status " +
-                         (s == "running" ? "running, but no process holds it: it was killed" : s) +
+                         (shard_state == RunStatus::kRunning
+                              ? "running, but no process holds it: it was killed"
+                              : s) +
                          "): continue it with --resume " + d + ", or " + force_hint);
       }
-      if (status == "completed") return go(DirAction::kComplete);
+      if (state == RunStatus::kCompleted) return go(DirAction::kComplete);
       if (c.has_meta)
         throw InputError(d + " holds an unfinished run of this config (status " + what_status +
                          "): continue this shard of it with --resume " + d + ", or " + force_hint);

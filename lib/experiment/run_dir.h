@@ -11,7 +11,23 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+
 namespace tadell {
+
+// The "status" of a run's meta.json, and of a shard's record
+// shards/<I>-of-<N>.json (runner.h): running while it works, then
+// completed, interrupted or failed.
+enum class RunStatus { kRunning, kCompleted, kInterrupted, kFailed };
+template <>
+struct EnumNames<RunStatus> {
+  static constexpr NameTable<RunStatus, 4> kNames = {{
+      {RunStatus::kRunning, "running"},
+      {RunStatus::kCompleted, "completed"},
+      {RunStatus::kInterrupted, "interrupted"},
+      {RunStatus::kFailed, "failed"},
+  }};
+};
 
 // Checks a config's `name`, which names results/<name>/: not empty, no '/',
 // not "." or "..", no control character, at most 255 bytes. Throws

@@ -89,15 +89,17 @@ void RemoveStaleResults(const fs::path& dir) {
 struct Meta {
   json j;
   fs::path path;
+  RunStatus recorded = RunStatus::kRunning;  // the status last written
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
   // In place if a temporary file cannot be written (a full disk), so the
   // status is recorded whenever the disk allows (WriteStatusFile).
-  void Write(const std::string& status) {
-    j["status"] = status;
+  void Write(RunStatus status) {
+    recorded = status;
+    j["status"] = ToString(status);
     WriteStatusFile(path, DumpJson(j));
   }
-  void Finish(const std::string& status) {
+  void Finish(RunStatus status) {
     j["end_time"] = IsoTime(std::chrono::system_clock::now());
     j["wall_seconds"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -126,23 +128,24 @@ json NewMeta(const ExperimentConfig& config, const RunOptions& options) {
 // Runs `body`; records completed, interrupted or failed in `meta`.
 template <class F>
 void WithMeta(Meta& meta, F&& body) {
-  meta.Write("running");
-  auto record = [&](const std::string& status, const std::string& what) {
+  meta.Write(RunStatus::kRunning);
+  auto record = [&](RunStatus status, const std::string& what) {
     meta.j["error"] = what;
     try {
       meta.Finish(status);
     } catch (const std::exception& e2) {
-      spdlog::error("could not record the {} run in {}: {}", status, meta.path.string(), e2.what());
+      spdlog::error("could not record the {} run in {}: {}", ToString(status), meta.path.string(),
+                    e2.what());
     }
   };
   try {
     body();
-    meta.Finish("completed");
+    meta.Finish(RunStatus::kCompleted);
   } catch (const Interrupted& e) {
-    record("interrupted", e.what());
+    record(RunStatus::kInterrupted, e.what());
     throw;
   } catch (const std::exception& e) {
-    record("failed", ErrorText(e));
+    record(RunStatus::kFailed, ErrorText(e));
     throw;
   }
 }
@@ -275,7 +278,7 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   PreparedDir prepared = PrepareOutputDir(dir, yaml, hash, request);
   run.moved_aside = prepared.moved_aside;
   if (prepared.action == DirAction::kComplete) {
-    run.status = "completed";
+    run.status = RunStatus::kCompleted;
     run.unchanged = true;
     run.completed_at = prepared.end_time;
     if (!sharded) {
@@ -360,7 +363,7 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
         WriteUnit(dir, result, hash);
         meta.j["units_computed"].push_back(u);
         run.units_computed.push_back(u);
-        meta.Write("running");
+        meta.Write(RunStatus::kRunning);
       }
       progress.Finish();
     }
@@ -386,7 +389,7 @@ RunSummary RunExperiment(const ExperimentConfig& config, const RunOptions& optio
   });
   run.timings = meta.j.value("timings", json::object());
   run.wall_seconds = meta.j.value("wall_seconds", 0.0);
-  run.status = meta.j.value("status", "");
+  run.status = meta.recorded;
   return run;
 }
 
@@ -430,7 +433,7 @@ RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& ou
   run.out_dir = out.string();
   run.moved_aside = prepared.moved_aside;
   if (prepared.action == DirAction::kComplete) {
-    run.status = "completed";
+    run.status = RunStatus::kCompleted;
     run.unchanged = true;
     run.completed_at = prepared.end_time;
     return run;
@@ -484,7 +487,7 @@ RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& ou
     WriteFileAtomic(out / "config.yaml", yaml);
     run.summary = WriteResults(out, EffectiveConfig(config), units, meta, &run.files);
   });
-  run.status = meta.j.value("status", "");
+  run.status = meta.recorded;
   run.wall_seconds = meta.j.value("wall_seconds", 0.0);
   return run;
 }

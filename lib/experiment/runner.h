@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/config.h"
+#include "experiment/run_dir.h"
 
 namespace tadell {
 
@@ -40,7 +41,7 @@ struct RunOptions {
 // What a run returns (Ceres' Summary): how it ended, where its files are,
 // and what it measured.
 struct RunSummary {
-  std::string status;  // completed (a failed or interrupted run throws)
+  RunStatus status = RunStatus::kCompleted;  // a failed or interrupted run throws
   std::string out_dir;
   // out_dir already held this config's completed run (finished at
   // `completed_at`): nothing was run or written, `summary` is its summary.json.

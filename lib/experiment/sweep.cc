@@ -240,8 +240,9 @@ PointState InspectPoint(const fs::path& dir, const std::string& hash) {
       return PointState::kUnfinished;
     }
     if (meta.value("config_hash", std::string()) != hash) return PointState::kOther;
-    return meta.value("status", std::string()) == "completed" ? PointState::kComplete
-                                                               : PointState::kUnfinished;
+    return ParseEnum<RunStatus>(meta.value("status", std::string())) == RunStatus::kCompleted
+               ? PointState::kComplete
+               : PointState::kUnfinished;
   }
   if (fs::exists(dir / "units", ec) || fs::exists(dir / "shards", ec) ||
       fs::exists(dir / "config.yaml", ec))
