@@ -385,7 +385,7 @@ int main(int argc, char** argv) {
               "merge of a sweep: name its one directory (its shards share it), without --out "
               "or --force");
         const tadell::SweepResult result = tadell::MergeSweep(merge_dirs[0], options);
-        if (result.kind == "tune") {
+        if (result.kind == tadell::SweepKind::kTune) {
           const tadell::TuneResult tuned = tadell::FinishTune(result);
           std::cout << tadell::TuneReport(tuned.rows, tuned.plan);
         } else {
@@ -411,7 +411,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*sweep || *tune) {
-      const std::string command = *sweep ? "sweep" : "tune";
+      const tadell::SweepKind kind = *sweep ? tadell::SweepKind::kSweep : tadell::SweepKind::kTune;
+      const std::string command = tadell::ToString(kind);
       const int threads = ParseThreads(threads_arg);
       if (!out_dir.empty()) tadell::CheckDirArgument("--out", out_dir);
       if (!resume_dir.empty()) {
@@ -430,10 +431,10 @@ int main(int argc, char** argv) {
                                    " without CONFIG continues its own plan: give CONFIG with "
                                    "the arguments to check them against it");
         const tadell::StoredSweep stored = tadell::ReadStoredSweep(resume_dir);
-        if (stored.kind != command)
-          throw tadell::InputError(resume_dir + " was made by `tadell " + stored.kind +
-                                   "`: continue it with tadell " + stored.kind + " --resume " +
-                                   resume_dir);
+        if (stored.kind != kind)
+          throw tadell::InputError(resume_dir + " was made by `tadell " +
+                                   tadell::ToString(stored.kind) + "`: continue it with tadell " +
+                                   tadell::ToString(stored.kind) + " --resume " + resume_dir);
         config_file = stored.config_file;
         plan = stored.plan;
       } else {
@@ -490,7 +491,8 @@ int main(int argc, char** argv) {
         spdlog::info("done: {}/tune.csv, {}/best.yaml", options.out_dir, options.out_dir);
         return 0;
       }
-      const tadell::SweepResult result = tadell::RunSweep(config_file, plan, options, "sweep");
+      const tadell::SweepResult result =
+          tadell::RunSweep(config_file, plan, options, tadell::SweepKind::kSweep);
       if (options.shard_count > 1) {
         spdlog::info("shard done: {} (merge with `tadell merge {}`)", options.out_dir,
                      options.out_dir);

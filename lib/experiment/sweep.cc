@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <spdlog/spdlog.h>
@@ -160,11 +161,11 @@ const json* Find(const json& j, const std::vector<std::string>& path) {
   return cur;
 }
 
-json PlanJson(const SweepPlan& plan, const std::vector<ExperimentConfig>& configs,
-              const std::string& kind, const std::string& config_file) {
+json PlanJson(const SweepPlan& plan, const std::vector<ExperimentConfig>& configs, SweepKind kind,
+              const std::string& config_file) {
   json j;
   j["format"] = kSweepFormat;
-  j["kind"] = kind;
+  j["kind"] = ToString(kind);
   j["tadell_version"] = Version();
   // No command line or time: every shard writes the same plan (meta.json of
   // each point records how it was run).
@@ -187,6 +188,11 @@ json PlanJson(const SweepPlan& plan, const std::vector<ExperimentConfig>& config
                            {"units", CountUnits(configs[i])}});
   }
   return j;
+}
+
+// The kind of a plan JSON; nullopt when it names none or an unknown one.
+std::optional<SweepKind> KindOf(const json& plan) {
+  return plan.is_object() ? ParseEnum<SweepKind>(plan.value("kind", "")) : std::nullopt;
 }
 
 // The points of a plan JSON as (label, config hash), for comparing sweeps.
@@ -213,7 +219,7 @@ std::string PlanDifference(const json& old_plan, const json& new_plan) {
   }
   for (const auto& [label, hash] : a)
     if (!new_hash.count(label)) notes.push_back("point " + label + " is not in this sweep");
-  if (notes.empty() && old_plan.value("kind", "") != new_plan.value("kind", ""))
+  if (notes.empty() && KindOf(old_plan) != KindOf(new_plan))
     notes.push_back("it was made by `tadell " + old_plan.value("kind", std::string("?")) + "`");
   if (notes.empty()) notes.push_back("the order of its points differs");
   std::string out;
@@ -303,8 +309,7 @@ DirLock PrepareSweepDir(const fs::path& dir, const json& plan, const std::string
       }
     }
     const bool same = has_plan && old.is_object() && old.value("format", "") == kSweepFormat &&
-                      old.value("kind", "") == plan.value("kind", "") &&
-                      PointIds(old) == PointIds(plan);
+                      KindOf(old) == KindOf(plan) && PointIds(old) == PointIds(plan);
     if (options.force) {
       const fs::path aside = AsidePath(dir);
       fs::rename(dir, aside);
@@ -694,7 +699,7 @@ int CountSweepUnits(const std::vector<ExperimentConfig>& configs) {
 }
 
 SweepResult RunSweep(const std::string& config_file, const SweepPlan& plan,
-                     const RunOptions& options, const std::string& kind) {
+                     const RunOptions& options, SweepKind kind) {
   if (plan.points.empty()) throw InputError("the sweep has no points");
   SweepResult result;
   result.out_dir = options.out_dir;
@@ -778,7 +783,12 @@ StoredSweep ReadStoredSweep(const std::string& dir) {
                      std::string(kSweepFormat) + ")");
   StoredSweep s;
   s.config_file = (d / "base.yaml").string();
-  s.kind = j.value("kind", std::string("sweep"));
+  const std::string kind = j.value("kind", std::string("sweep"));
+  const std::optional<SweepKind> parsed_kind = ParseEnum<SweepKind>(kind);
+  if (!parsed_kind)
+    throw InputError((d / "sweep.json").string() + ": unknown kind '" + kind +
+                     "' (a sweep or a tune)");
+  s.kind = *parsed_kind;
   std::vector<SweepAxis> axes;
   try {
     for (const auto& a : j.at("axes")) {

@@ -21,11 +21,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/enum_names.h"
 #include "experiment/config.h"
 
 namespace tadell {
 
 struct RunOptions;  // runner.h
+
+// Who made a sweep directory (sweep.json's "kind"): `tadell sweep` or
+// `tadell tune`; each continues only its own.
+enum class SweepKind { kSweep, kTune };
+template <>
+struct EnumNames<SweepKind> {
+  static constexpr NameTable<SweepKind, 2> kNames = {{
+      {SweepKind::kSweep, "sweep"},
+      {SweepKind::kTune, "tune"},
+  }};
+};
 
 // One dimension of the grid: the config keys it sets (several keys are set
 // together, e.g. tadell.k and pg_ella.k) and the values it takes, each a
@@ -108,7 +120,7 @@ struct SweepRow {
 
 struct SweepResult {
   std::string out_dir;
-  std::string kind;  // "sweep" or "tune" (who made the directory)
+  SweepKind kind = SweepKind::kSweep;  // who made the directory
   SweepPlan plan;
   std::vector<ExperimentConfig> configs;  // per point
   bool complete = false;                  // every point completed (rows filled)
@@ -133,7 +145,7 @@ int CountSweepUnits(const std::vector<ExperimentConfig>& configs);
 // runs. A whole sweep then writes sweep.csv; a shard leaves that to
 // MergeSweep. `kind` is recorded in sweep.json.
 SweepResult RunSweep(const std::string& config_file, const SweepPlan& plan,
-                     const RunOptions& options, const std::string& kind = "sweep");
+                     const RunOptions& options, SweepKind kind = SweepKind::kSweep);
 
 // True when `dir` holds a sweep (its sweep.json).
 bool IsSweepDir(const std::string& dir);
@@ -142,7 +154,7 @@ bool IsSweepDir(const std::string& dir);
 // without CONFIG: the plan from sweep.json, the config DIR/base.yaml.
 struct StoredSweep {
   std::string config_file;  // DIR/base.yaml
-  std::string kind;
+  SweepKind kind = SweepKind::kSweep;
   SweepPlan plan;
 };
 StoredSweep ReadStoredSweep(const std::string& dir);

@@ -371,7 +371,7 @@ TuneResult RunTune(const std::string& config_file, const SweepPlan& plan,
                    const RunOptions& options) {
   RunOptions o = options;
   o.progress = false;  // one log line per point instead
-  const SweepResult sweep = RunSweep(config_file, plan, o, "tune");
+  const SweepResult sweep = RunSweep(config_file, plan, o, SweepKind::kTune);
   if (!sweep.complete) {
     TuneResult shard;
     shard.out_dir = sweep.out_dir;

@@ -16,7 +16,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/check.h"
+#include "core/enum_names.h"
 #include "experiment/config.h"
+#include "experiment/run_dir.h"
 
 namespace tadell {
 namespace {
@@ -239,6 +241,30 @@ TEST(SweepCsv, QuotesListValuesAndLeavesMissingNumbersEmpty) {
             "point,label,pg.theta_init,pg_learning,tadell_learning\n"
             "0,pg.theta_init=0_1,\"[0,1]\",-1.5,-0.25\n"
             "1,pg.theta_init=2_3,\"[2,3]\",-2.5,\n");
+}
+
+// sweep.json's kind and meta.json's status are enums whose names are the
+// strings the files have always held; a sweep.json of another kind is
+// refused.
+TEST(StoredNames, SweepKindAndRunStatusKeepTheFilesStrings) {
+  EXPECT_EQ(EnumNameList<SweepKind>(), (std::vector<std::string>{"sweep", "tune"}));
+  EXPECT_EQ(EnumNameList<RunStatus>(),
+            (std::vector<std::string>{"running", "completed", "interrupted", "failed"}));
+  for (const SweepKind k : {SweepKind::kSweep, SweepKind::kTune})
+    EXPECT_EQ(ParseEnum<SweepKind>(ToString(k)), k);
+  for (const RunStatus s :
+       {RunStatus::kRunning, RunStatus::kCompleted, RunStatus::kInterrupted, RunStatus::kFailed})
+    EXPECT_EQ(ParseEnum<RunStatus>(ToString(s)), s);
+  EXPECT_EQ(ParseEnum<RunStatus>("done"), std::nullopt);
+
+  const fs::path dir =
+      fs::temp_directory_path() / ("tadell_sweep_kind_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "sweep.json") << R"({"format": "tadell-sweep-1", "kind": "frobnicate"})";
+  const std::string e = ErrorOf([&] { ReadStoredSweep(dir.string()); });
+  fs::remove_all(dir);
+  EXPECT_NE(e.find("sweep.json: unknown kind 'frobnicate' (a sweep or a tune)"), std::string::npos)
+      << e;
 }
 
 }  // namespace
