@@ -15,21 +15,8 @@ namespace tadell {
 
 using json = nlohmann::json;
 
-const char* ToString(RunStatus status) {
-  switch (status) {
-    case RunStatus::kRunning:
-      return "running";
-    case RunStatus::kCompleted:
-      return "completed";
-    case RunStatus::kInterrupted:
-      return "interrupted";
-    case RunStatus::kFailed:
-      return "failed";
-  }
-  return "failed";
-}
-
 void Meta::Write(RunStatus status) {
+  recorded = status;
   j["status"] = ToString(status);
   WriteStatusFile(path, DumpJson(j));
 }

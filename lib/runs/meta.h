@@ -12,20 +12,18 @@
 #include <nlohmann/json.hpp>
 
 #include "runs/family.h"
+#include "runs/run_dir.h"
 
 namespace tadell {
 
 struct RunOptions;  // runs/runner.h
-
-// The status of a run in meta.json.
-enum class RunStatus { kRunning, kCompleted, kInterrupted, kFailed };
-const char* ToString(RunStatus status);
 
 // meta.json being written: the object and its file.
 struct Meta {
   nlohmann::json j;
   std::filesystem::path path;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  RunStatus recorded = RunStatus::kRunning;  // the status last written
 
   // Writes `status`, in place if a temporary file cannot be written (a full
   // disk), so the status is recorded whenever the disk allows.

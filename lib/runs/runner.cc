@@ -100,7 +100,7 @@ std::string ShardName(const RunOptions& options) {
 RunSummary CompletedRun(const RunOptions& options, const PreparedDir& prepared, bool sharded) {
   RunSummary run;
   run.out_dir = options.out_dir;
-  run.status = ToString(RunStatus::kCompleted);
+  run.status = RunStatus::kCompleted;
   run.unchanged = true;
   run.completed_at = prepared.end_time;
   if (sharded) return run;
@@ -275,7 +275,7 @@ RunSummary Run(const RunConfig& config, const RunOptions& options) {
     if (sharded) return;
     run.summary = WriteRunResults(config, dir, ReadBackUnits(config, dir, hash), meta);
   });
-  run.status = meta.j.value("status", "");
+  run.status = meta.recorded;
   return run;
 }
 
@@ -365,7 +365,7 @@ RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& ou
   RunSummary run;
   run.out_dir = out.string();
   if (prepared.action == DirAction::kComplete) {
-    run.status = ToString(RunStatus::kCompleted);
+    run.status = RunStatus::kCompleted;
     run.unchanged = true;
     run.completed_at = prepared.end_time;
     return run;
@@ -393,7 +393,7 @@ RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& ou
     WriteFileAtomic(out / "config.yaml", config->ResolvedYaml());
     run.summary = WriteRunResults(*config, out, units, meta);
   });
-  run.status = meta.j.value("status", "");
+  run.status = meta.recorded;
   return run;
 }
 

@@ -1,6 +1,7 @@
 #include "runs/sweep_dir.h"
 
 #include <map>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -16,6 +17,15 @@ namespace tadell {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+namespace {
+
+// The kind of a plan JSON; nullopt when it names none or an unknown one.
+std::optional<SweepKind> KindOf(const json& plan) {
+  return plan.is_object() ? ParseEnum<SweepKind>(plan.value("kind", "")) : std::nullopt;
+}
+
+}  // namespace
 
 json PlanJson(const SweepPlan& plan, const std::vector<std::shared_ptr<const RunConfig>>& configs,
               SweepKind kind, const std::string& config_file) {
@@ -68,7 +78,7 @@ std::string PlanDifference(const json& old_plan, const json& new_plan) {
   }
   for (const auto& [label, hash] : a)
     if (!new_hash.count(label)) notes.push_back("point " + label + " is not in this sweep");
-  if (notes.empty() && old_plan.value("kind", "") != new_plan.value("kind", ""))
+  if (notes.empty() && KindOf(old_plan) != KindOf(new_plan))
     notes.push_back("it was made by `tadell " + old_plan.value("kind", std::string("?")) + "`");
   if (notes.empty()) notes.push_back("the order of its points differs");
   std::string out;
@@ -92,8 +102,9 @@ PointState InspectPoint(const fs::path& dir, const std::string& hash) {
       return PointState::kUnfinished;
     }
     if (meta.value("config_hash", std::string()) != hash) return PointState::kOther;
-    return meta.value("status", std::string()) == "completed" ? PointState::kComplete
-                                                               : PointState::kUnfinished;
+    return ParseEnum<RunStatus>(meta.value("status", std::string())) == RunStatus::kCompleted
+               ? PointState::kComplete
+               : PointState::kUnfinished;
   }
   if (fs::exists(dir / "units", ec) || fs::exists(dir / "shards", ec) ||
       fs::exists(dir / "config.yaml", ec))
@@ -145,8 +156,7 @@ DirLock PrepareSweepDir(const fs::path& dir, const json& plan, const std::string
       }
     }
     const bool same = has_plan && old.is_object() && old.value("format", "") == kSweepFormat &&
-                      old.value("kind", "") == plan.value("kind", "") &&
-                      PointIds(old) == PointIds(plan);
+                      KindOf(old) == KindOf(plan) && PointIds(old) == PointIds(plan);
     if (options.force) {
       const fs::path aside = AsidePath(dir);
       fs::rename(dir, aside);
@@ -196,7 +206,12 @@ StoredSweep ReadStoredSweep(const std::string& dir) {
                      std::string(kSweepFormat) + ")");
   StoredSweep s;
   s.config_file = (d / "base.yaml").string();
-  s.kind = ParseSweepKind(j.value("kind", std::string("sweep")));
+  const std::string kind = j.value("kind", std::string("sweep"));
+  const std::optional<SweepKind> parsed_kind = ParseEnum<SweepKind>(kind);
+  if (!parsed_kind)
+    throw InputError((d / "sweep.json").string() + ": unknown kind '" + kind +
+                     "' (a sweep or a tune)");
+  s.kind = *parsed_kind;
   std::vector<SweepAxis> axes;
   try {
     for (const auto& a : j.at("axes")) {

@@ -117,14 +117,6 @@ bool Covers(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-const char* ToString(SweepKind kind) { return kind == SweepKind::kTune ? "tune" : "sweep"; }
-
-SweepKind ParseSweepKind(const std::string& name) {
-  if (name == "sweep") return SweepKind::kSweep;
-  if (name == "tune") return SweepKind::kTune;
-  throw InputError("unknown sweep kind '" + name + "' (sweep or tune)");
-}
-
 std::vector<std::string> SplitSweepValues(const std::string& text) {
   if (Trim(text).empty()) return {text};
   bool bars = false, commas = false;

@@ -8,14 +8,21 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+
 namespace tadell {
 
-// Who made a sweep directory: `tadell sweep`, or `tadell tune` (a sweep
-// with a score, runs/tune.h).
+// Who made a sweep directory (sweep.json's "kind"): `tadell sweep` or
+// `tadell tune` (a sweep with a score, runs/tune.h); each continues only its
+// own.
 enum class SweepKind { kSweep, kTune };
-const char* ToString(SweepKind kind);
-// "sweep" or "tune"; throws InputError for anything else.
-SweepKind ParseSweepKind(const std::string& name);
+template <>
+struct EnumNames<SweepKind> {
+  static constexpr NameTable<SweepKind, 2> kNames = {{
+      {SweepKind::kSweep, "sweep"},
+      {SweepKind::kTune, "tune"},
+  }};
+};
 
 // One dimension of the grid: the config keys it sets (several keys are set
 // together, e.g. tadell.k and pg_ella.k) and the values it takes, each a
