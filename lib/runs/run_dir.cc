@@ -246,7 +246,8 @@ std::vector<std::string> DifferingKeys(const std::string& old_yaml, const std::s
 
 fs::path AsidePath(const fs::path& dir) {
   const fs::path d = Normalized(dir);
-  const std::string base = d.string() + ".old-" + UtcTime(std::chrono::system_clock::now(), "%Y%m%dT%H%M%SZ");
+  const std::string base =
+      d.string() + ".old-" + UtcTime(std::chrono::system_clock::now(), "%Y%m%dT%H%M%SZ");
   fs::path aside = base;
   std::error_code ec;
   for (int i = 2; fs::exists(fs::symlink_status(aside, ec)); ++i)
@@ -254,74 +255,49 @@ fs::path AsidePath(const fs::path& dir) {
   return aside;
 }
 
-PreparedDir PrepareOutputDir(const fs::path& dir_arg, const std::string& yaml,
-                             const std::string& hash, const OutputDirRequest& request) {
-  using Kind = OutputDirRequest::Kind;
-  const fs::path dir = Normalized(dir_arg);
-  const std::string d = dir_arg.string();
+namespace {
+
+// The directory of `request`: refused when it cannot hold a run, created
+// when missing (not with --resume).
+bool OpenOutputDir(const fs::path& dir, const std::string& d, const OutputDirRequest& request) {
   if (request.resume && request.force)
     throw InputError("--resume and --force exclude each other: --resume continues the run in " + d +
                      ", --force moves it aside and starts over");
   std::error_code ec;
-  bool created = false;
   const fs::file_status st = fs::status(dir, ec);
   if (fs::exists(st) && !fs::is_directory(st))
     throw InputError(d + " exists and is not a directory");
-  if (!fs::exists(st)) {
-    if (request.resume)
-      throw InputError("--resume " + d + ": no such directory, so there is no run to resume");
-    fs::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create " + d + ": " + ec.message());
-    created = true;
-  }
-  const bool shard = request.kind == Kind::kShard;
-  PreparedDir p;
-  p.created = created;
-  // Runs and merges own the directory; shards share it (each owns its own
-  // record, below). Moving it aside needs it whole.
-  p.lock = DirLock::Take(dir / kLockFile, !shard || request.force, d);
-  const DirContents c = InspectDir(dir);
-  const std::string force_hint =
-      "--force to move the old run aside to " + d + ".old-<UTC time> (nothing is deleted)";
+  if (fs::exists(st)) return false;
+  if (request.resume)
+    throw InputError("--resume " + d + ": no such directory, so there is no run to resume");
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + d + ": " + ec.message());
+  return true;
+}
 
-  auto take_shard_lock = [&] {
-    if (!shard) return;
-    fs::create_directories(dir / "shards", ec);
-    if (ec)
-      throw std::runtime_error("cannot create " + (dir / "shards").string() + ": " + ec.message());
-    p.shard_lock = DirLock::Take(dir / "shards" / (request.shard + ".lock"), true,
-                                 "shard " + request.shard + " of " + d);
-    p.shard_lock.Used();
-  };
-  auto go = [&](DirAction action) {
-    p.action = action;
-    if (action != DirAction::kComplete) {
-      p.lock.Used();
-      take_shard_lock();
-    }
-    return std::move(p);
-  };
+// --force: the directory's contents moved aside, the lock taken on the new
+// empty directory.
+void MoveContentsAside(const fs::path& dir, const std::string& d, const OutputDirRequest& request,
+                       PreparedDir& p) {
+  if (request.merge_reads_dir)
+    throw InputError("merge --force: " + d +
+                     " is also one of the directories merged from; give another --out");
+  const fs::path aside = MoveAside(dir);
+  // The lock file moved with the directory (removed there if it is ours).
+  p.lock.Moved(aside / kLockFile);
+  p.lock = DirLock();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + d + ": " + ec.message());
+  p.lock = DirLock::Take(dir / kLockFile, request.kind != OutputDirRequest::Kind::kShard, d);
+  p.moved_aside = aside.string();
+  spdlog::info("--force: moved the old contents of {} aside to {}", d, p.moved_aside);
+}
 
-  if (c.empty()) {
-    if (request.resume)
-      throw InputError("--resume " + d + ": the directory is empty, no run to resume");
-    return go(DirAction::kFresh);
-  }
-  if (request.force) {
-    if (request.merge_reads_dir)
-      throw InputError("merge --force: " + d +
-                       " is also one of the directories merged from; give another --out");
-    const fs::path aside = MoveAside(dir);
-    // The lock file moved with the directory (removed there if it is ours).
-    p.lock.Moved(aside / kLockFile);
-    p.lock = DirLock();
-    fs::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create " + d + ": " + ec.message());
-    p.lock = DirLock::Take(dir / kLockFile, !shard, d);
-    p.moved_aside = aside.string();
-    spdlog::info("--force: moved the old contents of {} aside to {}", d, p.moved_aside);
-    return go(DirAction::kFresh);
-  }
+// Refuses a directory that holds no run, or a run of another config.
+void RefuseOtherContents(const DirContents& c, const std::string& yaml, const std::string& hash,
+                         const std::string& d, const OutputDirRequest& request,
+                         const std::string& force_hint) {
   if (!c.holds_run()) {
     if (request.resume)
       throw InputError("--resume " + d +
@@ -338,59 +314,127 @@ PreparedDir PrepareOutputDir(const fs::path& dir_arg, const std::string& yaml,
                                        "to " +
                                            d + ".old-<UTC time> (nothing is deleted)"
                                      : "use another --out, or " + force_hint));
+}
 
-  const std::string status = c.status();  // as recorded, for the messages
-  const std::optional<RunStatus> state = ParseEnum<RunStatus>(status);
-  if (state == RunStatus::kCompleted && c.meta.value("end_time", json()).is_string())
-    p.end_time = c.meta["end_time"].get<std::string>();
+// What a directory holding this config's run says to a process.
+struct RunState {
+  std::string status;  // as recorded, for the messages
+  std::optional<RunStatus> state;
+  std::string what;  // the status in words
+};
+
+RunState StateOf(const DirContents& c) {
+  RunState r;
+  r.status = c.status();
+  r.state = ParseEnum<RunStatus>(r.status);
   // `running` in a directory whose lock nobody held: the process was killed.
-  const std::string what_status = state == RunStatus::kRunning
-                                      ? "running, but no process holds it: it was killed"
-                                  : !status.empty() ? status
-                                  : c.has_meta ? std::string("unknown: meta.json does not parse")
-                                               : std::string("no meta.json");
+  r.what = r.state == RunStatus::kRunning ? "running, but no process holds it: it was killed"
+           : !r.status.empty()            ? r.status
+           : c.has_meta                   ? std::string("unknown: meta.json does not parse")
+                                          : std::string("no meta.json");
+  return r;
+}
+
+// A shard's action in a directory holding this config's run or shards.
+DirAction ShardAction(const DirContents& c, const RunState& run, const std::string& d,
+                      const OutputDirRequest& request, const std::string& force_hint,
+                      std::string* end_time) {
+  if (request.resume) return DirAction::kContinue;
+  const auto mine = c.shard_records.find(request.shard);
+  if (mine != c.shard_records.end()) {
+    const std::string s = mine->second.is_object() && mine->second.value("status", json()).is_string()
+                              ? mine->second["status"].get<std::string>()
+                              : "unreadable";
+    const std::optional<RunStatus> shard_state = ParseEnum<RunStatus>(s);
+    if (shard_state == RunStatus::kCompleted) {
+      if (mine->second.value("end_time", json()).is_string())
+        *end_time = mine->second["end_time"].get<std::string>();
+      return DirAction::kComplete;
+    }
+    throw InputError("shard " + request.shard + " of " + d + " is unfinished (status " +
+                     (shard_state == RunStatus::kRunning
+                          ? "running, but no process holds it: it was killed"
+                          : s) +
+                     "): continue it with --resume " + d + ", or " + force_hint);
+  }
+  if (run.state == RunStatus::kCompleted) return DirAction::kComplete;
+  if (c.has_meta)
+    throw InputError(d + " holds an unfinished run of this config (status " + run.what +
+                     "): continue this shard of it with --resume " + d + ", or " + force_hint);
+  // Another shard's directory: this shard adds its units.
+  return DirAction::kContinue;
+}
+
+// The action of `request` in a directory holding this config's run.
+DirAction ActionOnRun(const DirContents& c, const std::string& d, const OutputDirRequest& request,
+                      const std::string& force_hint, std::string* end_time) {
+  using Kind = OutputDirRequest::Kind;
+  const RunState run = StateOf(c);
+  if (run.state == RunStatus::kCompleted && c.meta.value("end_time", json()).is_string())
+    *end_time = c.meta["end_time"].get<std::string>();
   switch (request.kind) {
     case Kind::kMerge:
       // A merge writes only what the units say: merging again is continuing.
-      return go(state == RunStatus::kCompleted ? DirAction::kComplete : DirAction::kContinue);
+      return run.state == RunStatus::kCompleted ? DirAction::kComplete : DirAction::kContinue;
     case Kind::kRun:
-      if (request.resume) return go(DirAction::kContinue);
-      if (state == RunStatus::kCompleted) return go(DirAction::kComplete);
+      if (request.resume) return DirAction::kContinue;
+      if (run.state == RunStatus::kCompleted) return DirAction::kComplete;
       if (!c.has_meta)
         throw InputError(d + " holds shards of this config that were never merged: `tadell merge " +
                          d + "` merges them, --resume " + d +
                          " computes what is missing and merges, or " + force_hint);
-      throw InputError(d + " holds an unfinished run of this config (status " + what_status +
+      throw InputError(d + " holds an unfinished run of this config (status " + run.what +
                        "): continue it with --resume " + d + ", or " + force_hint);
-    case Kind::kShard: {
-      if (request.resume) return go(DirAction::kContinue);
-      const auto mine = c.shard_records.find(request.shard);
-      if (mine != c.shard_records.end()) {
-        const std::string s =
-            mine->second.is_object() && mine->second.value("status", json()).is_string()
-                ? mine->second["status"].get<std::string>()
-                : "unreadable";
-        const std::optional<RunStatus> shard_state = ParseEnum<RunStatus>(s);
-        if (shard_state == RunStatus::kCompleted) {
-          if (mine->second.value("end_time", json()).is_string())
-            p.end_time = mine->second["end_time"].get<std::string>();
-          return go(DirAction::kComplete);
-        }
-        throw InputError("shard " + request.shard + " of " + d + " is unfinished (status " +
-                         (shard_state == RunStatus::kRunning
-                              ? "running, but no process holds it: it was killed"
-                              : s) +
-                         "): continue it with --resume " + d + ", or " + force_hint);
-      }
-      if (state == RunStatus::kCompleted) return go(DirAction::kComplete);
-      if (c.has_meta)
-        throw InputError(d + " holds an unfinished run of this config (status " + what_status +
-                         "): continue this shard of it with --resume " + d + ", or " + force_hint);
-      // Another shard's directory: this shard adds its units.
-      return go(DirAction::kContinue);
-    }
+    case Kind::kShard:
+      return ShardAction(c, run, d, request, force_hint, end_time);
   }
-  return go(DirAction::kContinue);
+  return DirAction::kContinue;
+}
+
+}  // namespace
+
+PreparedDir PrepareOutputDir(const fs::path& dir_arg, const std::string& yaml,
+                             const std::string& hash, const OutputDirRequest& request) {
+  const fs::path dir = Normalized(dir_arg);
+  const std::string d = dir_arg.string();
+  const bool shard = request.kind == OutputDirRequest::Kind::kShard;
+  PreparedDir p;
+  p.created = OpenOutputDir(dir, d, request);
+  // Runs and merges own the directory; shards share it (each owns its own
+  // record, below). Moving it aside needs it whole.
+  p.lock = DirLock::Take(dir / kLockFile, !shard || request.force, d);
+  const DirContents c = InspectDir(dir);
+  const std::string force_hint =
+      "--force to move the old run aside to " + d + ".old-<UTC time> (nothing is deleted)";
+
+  auto go = [&](DirAction action) {
+    p.action = action;
+    if (action == DirAction::kComplete) return std::move(p);
+    p.lock.Used();
+    if (shard) {
+      std::error_code ec;
+      fs::create_directories(dir / "shards", ec);
+      if (ec)
+        throw std::runtime_error("cannot create " + (dir / "shards").string() + ": " +
+                                 ec.message());
+      p.shard_lock = DirLock::Take(dir / "shards" / (request.shard + ".lock"), true,
+                                   "shard " + request.shard + " of " + d);
+      p.shard_lock.Used();
+    }
+    return std::move(p);
+  };
+
+  if (c.empty()) {
+    if (request.resume)
+      throw InputError("--resume " + d + ": the directory is empty, no run to resume");
+    return go(DirAction::kFresh);
+  }
+  if (request.force) {
+    MoveContentsAside(dir, d, request, p);
+    return go(DirAction::kFresh);
+  }
+  RefuseOtherContents(c, yaml, hash, d, request, force_hint);
+  return go(ActionOnRun(c, d, request, force_hint, &p.end_time));
 }
 
 }  // namespace tadell
