@@ -84,6 +84,14 @@ add_test(NAME layering_catches_upward_include
 set_tests_properties(layering layering_catches_upward_include PROPERTIES LABELS unit TIMEOUT 60)
 set_tests_properties(layering_catches_upward_include PROPERTIES
   PASS_REGULAR_EXPRESSION "lib/core/upward.h: #include \"runs/runner.h\"")
+# ... and an include of the RL protocol (or of a domain) from the generic
+# layers runs/ and results/ (tests/layering/rl_from_runs/): both reported.
+add_test(NAME layering_catches_rl_include_from_runs
+  COMMAND ${CMAKE_COMMAND} -DLIB_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/rl_from_runs
+    -DLAYERING=${TADELL_LAYERING} -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering_catches_rl_include_from_runs PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION
+  "lib/runs/uses_rl.h: #include \"rl/config.h\".*lib/results/uses_domain.h: #include \"domains/domain.h\"|lib/results/uses_domain.h: #include \"domains/domain.h\".*lib/runs/uses_rl.h: #include \"rl/config.h\"")
 
 # No file of lib/ or apps/ over 500 lines, no function over 80 (the lines
 # clang-tidy's readability-function-size counts; scripts/check_size.py) ...
