@@ -4,7 +4,7 @@
 From curves.csv, zero_shot.csv and studies.csv of RESULTS_DIR (each also
 read from X.csv.gz), with its own copy of the random streams (xoshiro256**,
 SplitMix64, Rng::ForStream, StreamLabel and UniformInt of lib/core/rng.h)
-and of the rules of lib/experiment/statistics.h, results.h and studies.h,
+and of the rules of lib/results/statistics.h, lib/results/summary.h and lib/rl/studies.h,
 it recomputes:
   * per phase, method and iteration: the across-trial mean and standard
     error (ddof = 1) of the per-trial task-mean reward (to 1e-12 relative)
@@ -116,7 +116,7 @@ class Rng:
         return x % n
 
 
-# --- lib/experiment/statistics.h -------------------------------------------
+# --- lib/results/statistics.h -------------------------------------------
 
 
 def fsum_seq(xs):

@@ -183,7 +183,7 @@ COMPARISON_LISTS = ("comparisons", "zero_shot_vs_trained", "study_comparisons")
 
 
 class Summary:
-    """summary.json of a run (layout: docs/results.md, lib/experiment/results.h).
+    """summary.json of a run (layout: docs/results.md, lib/results/summary.h).
     `source` names it in the message of SummaryFieldMissing."""
 
     def __init__(self, data: dict[str, Any], source: str = "summary.json"):
