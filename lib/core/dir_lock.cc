@@ -28,6 +28,7 @@ DirLock& DirLock::operator=(DirLock&& other) noexcept {
     exclusive_ = other.exclusive_;
     created_ = other.created_;
     used_ = other.used_;
+    previous_ = std::move(other.previous_);
   }
   return *this;
 }
@@ -67,6 +68,14 @@ DirLock DirLock::Take(const fs::path& file, bool exclusive, const std::string& w
       ::close(fd);
       continue;
     }
+    // What a killed process left in the file, put back if this process
+    // leaves without using the directory (a refused command changes no byte).
+    std::string previous;
+    if (!created) {
+      char old[512] = {};
+      const ssize_t n = ::pread(fd, old, sizeof(old), 0);
+      if (n > 0) previous.assign(old, static_cast<std::size_t>(n));
+    }
     // Who holds it, for the message of the next process (best effort: a full
     // disk may refuse even these few bytes).
     const std::string holder = "pid " + std::to_string(::getpid()) + " on " + HostName() + "\n";
@@ -78,6 +87,7 @@ DirLock DirLock::Take(const fs::path& file, bool exclusive, const std::string& w
     lock.file_ = file;
     lock.exclusive_ = exclusive;
     lock.created_ = created;
+    lock.previous_ = std::move(previous);
     return lock;
   }
   throw std::runtime_error("cannot lock " + file.string() + ": it keeps being replaced");
@@ -93,6 +103,11 @@ void DirLock::Release() {
     if (::fstat(fd_, &held) == 0 && ::stat(file_.c_str(), &now) == 0 && held.st_ino == now.st_ino &&
         held.st_dev == now.st_dev)
       ::unlink(file_.c_str());
+  } else if (!created_ && !used_ && exclusive_) {
+    // Best effort, as the holder's line was.
+    if (::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, previous_.data(), previous_.size(), 0) < 0) {
+      // ignored: the lock is what matters
+    }
   }
   ::close(fd_);
   fd_ = -1;

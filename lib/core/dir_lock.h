@@ -39,6 +39,7 @@ class DirLock {
   bool exclusive_ = false;
   bool created_ = false;
   bool used_ = false;
+  std::string previous_;  // the file's contents before Take wrote its holder line
 };
 
 }  // namespace tadell

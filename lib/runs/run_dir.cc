@@ -374,8 +374,17 @@ DirAction ActionOnRun(const DirContents& c, const std::string& d, const OutputDi
     *end_time = c.meta["end_time"].get<std::string>();
   switch (request.kind) {
     case Kind::kMerge:
+      if (run.state == RunStatus::kCompleted) return DirAction::kComplete;
+      // A run that `tadell run` started and did not finish (killed,
+      // interrupted, failed) is the resume's, not the merge's: a merge would
+      // overwrite its meta.json and leave its units beside the merged ones.
+      if (c.has_meta && !c.meta.contains("merged_from"))
+        throw InputError(d + " holds an unfinished run of this config (status " + run.what +
+                         "), which is not the merge's to finish: continue it with `tadell run "
+                         "CONFIG --resume " +
+                         d + "`, merge into another --out, or " + force_hint);
       // A merge writes only what the units say: merging again is continuing.
-      return run.state == RunStatus::kCompleted ? DirAction::kComplete : DirAction::kContinue;
+      return DirAction::kContinue;
     case Kind::kRun:
       if (request.resume) return DirAction::kContinue;
       if (run.state == RunStatus::kCompleted) return DirAction::kComplete;

@@ -346,8 +346,12 @@ std::vector<json> CollectUnits(const RunConfig& config, const std::vector<std::s
 
 }  // namespace
 
-RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
-                     const RunOptions& options, const ConfigLoader& load) {
+namespace {
+
+// MergeRuns, or with `write` false only its checks: everything a merge
+// refuses is refused before anything is written, and nothing is written.
+RunSummary Merge(const std::vector<std::string>& dirs, const std::string& out_dir,
+                 const RunOptions& options, const ConfigLoader& load, bool write) {
   if (dirs.empty()) throw InputError("merge: name at least one run directory");
   const std::unique_ptr<RunConfig> config = MergedConfig(dirs, load);
   CheckRunName(config->Name());
@@ -371,13 +375,18 @@ RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& ou
     return run;
   }
   json sources = json::array();
-  const std::vector<json> units = CollectUnits(*config, dirs, &sources, [&] {
+  auto leave_no_trace = [&] {
     // Nothing was written: leave no trace, not even a new empty `out`.
     if (!prepared.created) return;
     prepared = PreparedDir();
     std::error_code ec;
     fs::remove(out, ec);
-  });
+  };
+  const std::vector<json> units = CollectUnits(*config, dirs, &sources, leave_no_trace);
+  if (!write) {
+    leave_no_trace();
+    return run;
+  }
   RunOptions o = options;
   o.out_dir = out.string();
   Meta meta;
@@ -395,6 +404,18 @@ RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& ou
   });
   run.status = meta.recorded;
   return run;
+}
+
+}  // namespace
+
+RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
+                     const RunOptions& options, const ConfigLoader& load) {
+  return Merge(dirs, out_dir, options, load, /*write=*/true);
+}
+
+void CheckMerge(const std::vector<std::string>& dirs, const std::string& out_dir,
+                const RunOptions& options, const ConfigLoader& load) {
+  Merge(dirs, out_dir, options, load, /*write=*/false);
 }
 
 }  // namespace tadell

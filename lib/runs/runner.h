@@ -68,4 +68,9 @@ RunSummary Run(const RunConfig& config, const RunOptions& options);
 RunSummary MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir,
                      const RunOptions& options, const ConfigLoader& load);
 
+// Every check of MergeRuns (the configs, the output directory's rules, every
+// unit present and whole), writing nothing: throws what MergeRuns would.
+void CheckMerge(const std::vector<std::string>& dirs, const std::string& out_dir,
+                const RunOptions& options, const ConfigLoader& load);
+
 }  // namespace tadell

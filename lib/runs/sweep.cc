@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 
 #include <spdlog/spdlog.h>
 
@@ -47,6 +48,16 @@ std::vector<std::shared_ptr<const RunConfig>> LoadPointConfigs(const std::string
       throw InputError("sweep point " + p.label + ": " + e.what());
     }
     CheckRunName(configs.back()->Name());
+  }
+  // Two points of one config (e.g. pg.sigma=0.1,1e-1: different texts, one
+  // value) would be one run twice under two labels.
+  std::map<std::string, std::size_t> seen;  // config hash -> first point
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    const auto [it, added] = seen.emplace(ConfigHash(*configs[i]), i);
+    if (!added)
+      throw InputError("sweep points " + plan.points[it->second].label + " and " +
+                       plan.points[i].label + " are the same config (hash " + it->first +
+                       "): their values differ only as text; give each value once");
   }
   return configs;
 }
@@ -160,6 +171,20 @@ SweepResult MergeSweep(const std::string& dir_arg, const RunOptions& options,
                      std::to_string(stored.plan.points.size()) + " points of the sweep " +
                      dir_arg + " lack units: " + JoinList(missing) +
                      "; run them with the missing --shard, or tadell sweep --resume " + dir_arg);
+  // Every point's merge checked whole (its units read, its directory's
+  // rules) before any point is written.
+  RunOptions check = options;
+  check.force = false;
+  for (std::size_t i = 0; i < stored.plan.points.size(); ++i) {
+    if (states[i] == PointState::kComplete) continue;
+    const std::string pdir = PointDir(dir, stored.plan.points[i]).string();
+    try {
+      CheckMerge({pdir}, "", check, load);
+    } catch (const InputError& e) {
+      throw InputError("merge: point " + stored.plan.points[i].label + " of the sweep " + dir_arg +
+                       " cannot be merged, so no point was: " + e.what());
+    }
+  }
   for (std::size_t i = 0; i < stored.plan.points.size(); ++i) {
     const SweepPoint& p = stored.plan.points[i];
     const fs::path pdir = PointDir(dir, p);

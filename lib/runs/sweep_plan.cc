@@ -309,6 +309,15 @@ SweepPlan PlanFromArguments(const std::vector<std::string>& args, const std::str
     else
       axes.push_back(std::move(axis));
   }
+  // A key set twice among the fixed overrides is refused like a key of two
+  // axes: which value won would depend on their order.
+  for (std::size_t i = 0; i < fixed.size(); ++i)
+    for (std::size_t j = i + 1; j < fixed.size(); ++j) {
+      const std::string a = OverrideKey(fixed[i]), b = OverrideKey(fixed[j]);
+      if (Covers(a, b) || Covers(b, a))
+        throw InputError("'" + b + "' is set twice ('" + fixed[i] + "' and '" + fixed[j] +
+                         "'); give each key once");
+    }
   if (!grid_file.empty())
     for (auto& axis : ReadSweepFile(grid_file)) axes.push_back(std::move(axis));
   return MakeSweepPlan(std::move(fixed), axes);

@@ -417,6 +417,38 @@ TEST_F(RunDirTest, MergeWritesOnlyIntoANewDirectoryOrARunOfItsConfig) {
   EXPECT_FALSE(fs::exists(never));
 }
 
+// A directory holding a run that `tadell run` started and did not finish
+// (killed: `running`; SIGINT: `interrupted`; `failed`) is the resume's: a
+// merge into it is refused and leaves every byte, even of the same config.
+TEST_F(RunDirTest, MergeNeverAdoptsAnUnfinishedRunsDirectory) {
+  const fs::path src = Path("src");
+  for (const char* shard : {"0/2", "1/2"})
+    ASSERT_EQ(Run(src, {"trials=2"}, {"--shard", shard}).status, 0);
+  for (const char* status : {"running", "interrupted", "failed"}) {
+    const fs::path out = Path(std::string("out_") + status);
+    ASSERT_EQ(Run(out, {"trials=2"}).status, 0);
+    json meta = ReadMeta(out);
+    meta["status"] = status;
+    testing_cli::Write(out / "meta.json", meta.dump(2) + "\n");
+    fs::remove(out / "summary.json");
+    const auto before = TreeSnapshot(out, true);
+    const Result r = Cli({"merge", src.string(), "--out", out.string()});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(Contains(r.err, "not the merge's")) << r.err;
+    EXPECT_TRUE(Contains(r.err, "--resume " + out.string())) << r.err;
+    EXPECT_EQ(TreeSnapshot(out, true), before) << status;
+  }
+  // An earlier merge that did not finish is the merge's to redo.
+  const fs::path merged = Path("merged");
+  ASSERT_EQ(Cli({"merge", src.string(), "--out", merged.string()}).status, 0);
+  json meta = ReadMeta(merged);
+  meta["status"] = "failed";
+  testing_cli::Write(merged / "meta.json", meta.dump(2) + "\n");
+  const Result again = Cli({"merge", src.string(), "--out", merged.string()});
+  EXPECT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(ReadMeta(merged)["status"], "completed");
+}
+
 TEST_F(RunDirTest, BadNamesAndOutputPathsAreInputErrors) {
   const std::string long_name(256, 'n');
   for (const std::string& name : std::vector<std::string>{"..", ".", "a\tb", long_name}) {

@@ -4,6 +4,7 @@
 // the same bytes; a point equals the plain `tadell run` of its overrides;
 // and a directory holding something else is refused with nothing changed;
 // `tadell report` of a sweep labels its points by their labels.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,47 @@ TEST(SweepE2e, ShardedInTwoAndMergedEqualsThePlainSweep) {
   run.push_back((dir / "run").string());
   ASSERT_EQ(Tadell(run, dir.path()).status, 0);
   EXPECT_TRUE(SameResults(dir / "plain" / "points" / kLabels[3], dir / "run"));
+}
+
+// Every file below `dir` (relative path -> bytes).
+std::map<std::string, std::string> SweepTreeBytes(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = ReadFile(e.path());
+  return out;
+}
+
+// A sweep merge checks every point before it writes any: one corrupt unit
+// refuses the whole merge and leaves every byte of every point.
+TEST(SweepE2e, AMergeWithOneCorruptPointWritesNoPoint) {
+  TempDir dir("sweep_corrupt");
+  const std::string shared = (dir / "sharded").string();
+  for (const char* s : {"0/2", "1/2"})
+    ASSERT_EQ(Tadell(Sweep({"--out", shared, "--shard", s}), dir.path()).status, 0) << s;
+  Write(dir / "sharded" / "points" / kLabels[2] / "units" / "trial1.json", "{\"format\": 1");
+  const auto before = SweepTreeBytes(dir / "sharded");
+  const Result r = Tadell({"merge", shared}, dir.path());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "point " + kLabels[2])) << r.err;
+  EXPECT_TRUE(Contains(r.err, "no point was")) << r.err;
+  EXPECT_EQ(SweepTreeBytes(dir / "sharded"), before);
+}
+
+// Points that are one config under two texts, and a fixed key given twice,
+// are refused before anything runs, as a repeated literal value is.
+TEST(SweepE2e, EqualPointsAndAKeySetTwiceAreRefused) {
+  TempDir dir("sweep_equal");
+  for (const char* axis : {"pg.sigma=0.5,\"0.5\"", "pg.sigma=0.1,0.10", "pg.sigma=1,1.0",
+                                  "pg.sigma=0.1,1e-1", "seed=1,01", "pg.theta_init=[1,2]|[1, 2]"}) {
+    const Result r = Tadell({"sweep", kSmoke, axis, "--dry-run"}, dir.path());
+    EXPECT_EQ(r.status, 2) << axis << ": " << r.out;
+    EXPECT_TRUE(Contains(r.err, "are the same config")) << axis;
+  }
+  const Result twice =
+      Tadell({"sweep", kSmoke, "pg.sigma=0.1", "pg.sigma=0.2", "tadell.mu=1,2", "--dry-run"},
+             dir.path());
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_TRUE(Contains(twice.err, "'pg.sigma' is set twice")) << twice.err;
 }
 
 TEST(SweepE2e, AShardAloneResumesToThePlainSweepAndOtherDirectoriesAreRefused) {

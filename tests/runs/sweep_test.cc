@@ -124,8 +124,13 @@ TEST(MakeSweepPlan, AKeySetTwiceIsRefused) {
   EXPECT_NE(ErrorOf([] { PlanFromArguments({"pg.sigma=0.1,0.5", "pg.sigma,tadell.mu=1,2"}, ""); })
                 .find("both swept"),
             std::string::npos);
-  // Fixed overrides may repeat (the last wins, as for tadell run).
-  EXPECT_EQ(ErrorOf([] { PlanFromArguments({"trials=1", "trials=2", "seed=1,2"}, ""); }), "");
+  // A fixed override given twice too: which won would depend on the order.
+  EXPECT_NE(ErrorOf([] { PlanFromArguments({"trials=1", "trials=2", "seed=1,2"}, ""); })
+                .find("'trials' is set twice"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { PlanFromArguments({"pg={sigma: 1}", "pg.sigma=0.2", "seed=1,2"}, ""); })
+                .find("set twice"),
+            std::string::npos);
 }
 
 class GridFile {
