@@ -188,11 +188,13 @@ int Sweep(Args args, bool tune) {
   if (!tune && plan.axes.empty())
     throw InputError(
         "sweep: nothing varies; give an axis key=v1,v2 (or --grid FILE), or use tadell run");
+  // Every check of the real run, before --units and --dry-run answer.
+  RunOptions options;
+  if (!args.shard.empty()) ParseShard(args.shard, &options);
   if (args.count_units) {
     std::printf("%d\n", CountSweepUnits(configs));
     return 0;
   }
-  RunOptions options;
   options.out_dir = !args.resume_dir.empty() ? args.resume_dir
                     : !args.out_dir.empty()  ? args.out_dir
                                              : "results/" +
@@ -206,7 +208,6 @@ int Sweep(Args args, bool tune) {
   options.threads = threads;
   options.force = args.force;
   options.command_line = args.command_line;
-  if (!args.shard.empty()) ParseShard(args.shard, &options);
   for (const auto& w : configs.front()->Warnings()) spdlog::warn("{}", w);
   spdlog::info("{} {} points ({} units) into {}", tune ? "tuning" : "sweeping",
                plan.points.size(), CountSweepUnits(configs), options.out_dir);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <string>
 
 namespace tadell {
@@ -15,5 +16,7 @@ inline std::string IsoUtcTime(std::chrono::system_clock::time_point t) {
 }
 // This machine's host name, or "unknown".
 std::string HostName();
+// This machine's physical memory in bytes, or 0 when it cannot be read.
+std::uint64_t PhysicalMemoryBytes();
 
 }  // namespace tadell

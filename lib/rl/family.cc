@@ -5,10 +5,12 @@
 #include <stdexcept>
 
 #include "core/files.h"
+#include "core/host.h"
 #include "results/summary.h"
 #include "rl/experiment.h"
 #include "rl/headline.h"
 #include "rl/models.h"
+#include "rl/resources.h"
 #include "rl/rows.h"
 #include "rl/runtime.h"
 #include "rl/selection.h"
@@ -235,7 +237,9 @@ std::vector<std::pair<std::string, std::string>> RlRunConfig::TuneColumns(
 
 std::unique_ptr<RunConfig> LoadRlConfig(const std::string& file,
                                         const std::vector<std::string>& overrides) {
-  return std::make_unique<RlRunConfig>(LoadExperimentConfig(file, overrides));
+  ExperimentConfig config = LoadExperimentConfig(file, overrides);
+  CheckRunMemory(config, PhysicalMemoryBytes());
+  return std::make_unique<RlRunConfig>(std::move(config));
 }
 
 int CountUnits(const ExperimentConfig& config) { return config.trials; }
