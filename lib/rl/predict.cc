@@ -57,73 +57,83 @@ json PredictArray(const Eigen::VectorXd& v) {
   return a;
 }
 
-}  // namespace
-
-json Predict(const PredictRequest& request) {
-  const fs::path model_path(request.model);
+// The run config.yaml of a model file RUN/models/<file>, or InputError when
+// the file is missing or lies outside the models/ directory of a run.
+fs::path RunConfigOf(const std::string& model_file) {
+  const fs::path model_path(model_file);
   std::error_code ec;
   if (!fs::is_regular_file(model_path, ec))
-    throw InputError("--model " + request.model + ": no such file");
+    throw InputError("--model " + model_file + ": no such file");
   const fs::path run_dir = model_path.parent_path().parent_path();
   const fs::path config_path = run_dir / "config.yaml";
   if (model_path.parent_path().filename() != "models" || !fs::is_regular_file(config_path, ec))
-    throw InputError("--model " + request.model +
+    throw InputError("--model " + model_file +
                      ": not in the models/ directory of a tadell run (no " +
                      config_path.string() + ")");
-  json model;
+  return config_path;
+}
+
+json ReadModelJson(const std::string& model_file) {
   try {
-    model = json::parse(ReadFile(model_path));
+    return json::parse(ReadFile(fs::path(model_file)));
   } catch (const json::exception& e) {
-    throw InputError("--model " + request.model + ": not JSON (" + e.what() + ")");
+    throw InputError("--model " + model_file + ": not JSON (" + e.what() + ")");
   }
-  const std::string file = request.model;
+}
+
+// What Alg. 2's zero-shot step needs of a saved model: the bases L and D
+// and the LASSO weight mu0.
+struct SavedBases {
+  std::string method;
+  int trial = 0;
+  Eigen::MatrixXd l, d;
+  double mu0 = 0;
+};
+
+// `model`'s bases, or InputError naming what is missing or malformed.
+SavedBases ReadSavedBases(const json& model, const std::string& file) {
   if (!model.is_object() || !model.contains("method") || !model.contains("trial") ||
       !model.contains("L"))
     throw InputError(file + ": not a saved model of a dictionary method (no method, trial, L)");
-  const std::string method = model["method"].is_string() ? model["method"].get<std::string>() : "";
+  SavedBases b;
+  b.method = model["method"].is_string() ? model["method"].get<std::string>() : "";
   if (!model.contains("D") || !model.contains("zero_shot_mu"))
-    throw InputError(file + ": the " + method +
+    throw InputError(file + ": the " + b.method +
                      " model has no descriptor basis D; zero-shot needs tadell or tademtl");
   if (!model["trial"].is_number_integer() || !model["zero_shot_mu"].is_number())
     throw InputError(file + ": 'trial' or 'zero_shot_mu' is not a number");
-  const int trial = model["trial"].get<int>();
-  const Eigen::MatrixXd l = PredictMatrix(model["L"], "L", file);
-  const Eigen::MatrixXd d = PredictMatrix(model["D"], "D", file);
-  const double mu0 = model["zero_shot_mu"].get<double>();
+  b.trial = model["trial"].get<int>();
+  b.l = PredictMatrix(model["L"], "L", file);
+  b.d = PredictMatrix(model["D"], "D", file);
+  b.mu0 = model["zero_shot_mu"].get<double>();
+  return b;
+}
 
-  // The run's own config and descriptor map (fitted on the trial's training
-  // tasks, exactly as the trial did).
-  const ExperimentConfig config = EffectiveConfig(LoadExperimentConfig(config_path.string(), {}));
-  if (trial < 0 || trial >= config.trials)
-    throw InputError(file + ": trial " + std::to_string(trial) + " is not a trial of " +
-                     config_path.string());
-  const DictionaryOptions* options = TunedOptions(config.method_options, method);
-  if (options == nullptr)
-    throw InputError(file + ": method '" + method + "' has no dictionary options");
-  const Domain& domain = GetDomain(config.domain.name);
-  const DomainSpec& spec = domain.spec();
-  if (l.rows() != spec.policy_dim() || l.cols() != d.cols())
-    throw InputError(file + ": L is " + std::to_string(l.rows()) + " x " +
-                     std::to_string(l.cols()) + ", D has " + std::to_string(d.cols()) +
+// L must be d x k for the run's domain, D must have L's k columns.
+void CheckBasesShape(const SavedBases& b, const DomainSpec& spec, const std::string& file) {
+  if (b.l.rows() != spec.policy_dim() || b.l.cols() != b.d.cols())
+    throw InputError(file + ": L is " + std::to_string(b.l.rows()) + " x " +
+                     std::to_string(b.l.cols()) + ", D has " + std::to_string(b.d.cols()) +
                      " columns; the run's domain " + spec.name + " has d = " +
                      std::to_string(spec.policy_dim()));
-  const TrialTasks tasks = SampleTrialTasks(config, trial);
-  const DescriptorMap descriptors(spec, config.descriptor, tasks.train);
-  if (descriptors.dim() != d.rows())
-    throw InputError(file + ": D has " + std::to_string(d.rows()) +
-                     " rows, the run's descriptor " + std::to_string(descriptors.dim()));
-  // The constant feature the model was trained with (models record it since
-  // version 0.3.0): a config.yaml edited since would give another phi.
+}
+
+// The constant feature the model was trained with (models record it since
+// version 0.3.0): a config.yaml edited since would give another phi.
+void CheckDescriptorConstant(const json& model, const ExperimentConfig& config,
+                             const fs::path& config_path, const std::string& file) {
   if (model.contains("descriptor_constant") &&
       (!model["descriptor_constant"].is_number() ||
        model["descriptor_constant"].get<double>() != config.descriptor.constant))
     throw InputError(file + ": the model was trained with descriptor_constant " +
                      model["descriptor_constant"].dump() + ", the run's " + config_path.string() +
                      " has descriptor.constant " + PredictNumber(config.descriptor.constant));
+}
 
-  // The task: every parameter of the domain, each once, finite and (with a
-  // warning-free contract) inside its sampling range.
-  const auto named = ParseNamedNumbers(request.task, "--task");
+// `--task name=value,...` as name -> value: every name a parameter of the
+// domain, each given once.
+std::map<std::string, double> NamedTaskParams(const std::string& text, const DomainSpec& spec) {
+  const auto named = ParseNamedNumbers(text, "--task");
   std::map<std::string, double> given;
   for (const auto& [name, value] : named) {
     bool known = false;
@@ -137,9 +147,16 @@ json Predict(const PredictRequest& request) {
     if (!given.emplace(name, value).second)
       throw InputError("--task: parameter '" + name + "' is given twice");
   }
+  return given;
+}
+
+// The task: every parameter of the domain, each once, finite and (with a
+// warning-free contract) inside its sampling range. `task_json` gets the
+// parameters by name.
+Task PredictTask(const std::string& text, const DomainSpec& spec, json* task_json) {
+  const std::map<std::string, double> given = NamedTaskParams(text, spec);
   Task task;
   std::string missing;
-  json task_json = json::object();
   for (const auto& p : spec.params) {
     const auto it = given.find(p.name);
     if (it == given.end()) {
@@ -151,35 +168,39 @@ json Predict(const PredictRequest& request) {
                        " is outside the domain's range [" + PredictNumber(p.lo) + ", " +
                        PredictNumber(p.hi) + "]");
     task.params.push_back(it->second);
-    task_json[p.name] = it->second;
+    (*task_json)[p.name] = it->second;
   }
   if (!missing.empty())
     throw InputError("--task: missing parameter(s) of domain '" + spec.name + "': " + missing);
+  return task;
+}
 
-  const Eigen::VectorXd phi = descriptors.Phi(task);
-  const ZeroShotPolicy z = ZeroShotFromBases(l, d, phi, mu0, options->lasso);
-  json out = {{"model", request.model},      {"method", method}, {"trial", trial},
-              {"domain", spec.name},         {"task", task_json}, {"phi", PredictArray(phi)},
-              {"code", PredictArray(z.code)}, {"theta", PredictArray(z.theta)}};
-  if (!request.simulate) return out;
-
-  // The rollout, as `tadell simulate` would do it with the run's reward.
+// --x0 for --simulate: ds finite numbers, or the start box's centre.
+Eigen::VectorXd PredictStartState(const std::string& text, const DomainSpec& spec) {
   Eigen::VectorXd x0(spec.state_dim());
-  if (request.x0.empty()) {
+  if (text.empty()) {
     for (int i = 0; i < spec.state_dim(); ++i)
       x0[i] = 0.5 * (spec.start_box[static_cast<std::size_t>(i)].lo +
                      spec.start_box[static_cast<std::size_t>(i)].hi);
-  } else {
-    const std::vector<double> v = ParseNumbers(request.x0, "--x0");
-    if (static_cast<int>(v.size()) != spec.state_dim())
-      throw InputError("--x0: " + std::to_string(v.size()) + " numbers, domain '" + spec.name +
-                       "' has " + std::to_string(spec.state_dim()) + " state coordinates");
-    for (int i = 0; i < spec.state_dim(); ++i) {
-      if (!std::isfinite(v[static_cast<std::size_t>(i)]))
-        throw InputError("--x0: entry " + std::to_string(i) + " is not finite");
-      x0[i] = v[static_cast<std::size_t>(i)];
-    }
+    return x0;
   }
+  const std::vector<double> v = ParseNumbers(text, "--x0");
+  if (static_cast<int>(v.size()) != spec.state_dim())
+    throw InputError("--x0: " + std::to_string(v.size()) + " numbers, domain '" + spec.name +
+                     "' has " + std::to_string(spec.state_dim()) + " state coordinates");
+  for (int i = 0; i < spec.state_dim(); ++i) {
+    if (!std::isfinite(v[static_cast<std::size_t>(i)]))
+      throw InputError("--x0: entry " + std::to_string(i) + " is not finite");
+    x0[i] = v[static_cast<std::size_t>(i)];
+  }
+  return x0;
+}
+
+// The rollout of theta on `task`, as `tadell simulate` would do it with the
+// run's reward: predict's "simulate" object.
+json SimulatePrediction(const PredictRequest& request, const Domain& domain,
+                        const ExperimentConfig& config, Task task, const Eigen::VectorXd& theta) {
+  const Eigen::VectorXd x0 = PredictStartState(request.x0, domain.spec());
   if (request.steps < 0) throw InputError("--steps must be a positive integer");
   if (!std::isfinite(request.sigma) || request.sigma < 0)
     throw InputError("--sigma must be a finite number >= 0");
@@ -189,13 +210,53 @@ json Predict(const PredictRequest& request) {
   reward.action_cost = config.domain.action_cost;
   reward.fail_reward = config.domain.fail_reward;
   Rng rng(request.seed);
-  const Trajectory t = domain.SimulatePolicy(task, x0, z.theta, request.sigma, steps, reward, rng);
-  out["simulate"] = {{"x0", PredictArray(x0)},
-                     {"steps", steps},
-                     {"sigma", request.sigma},
-                     {"seed", request.seed},
-                     {"average_reward", t.rewards.mean()},
-                     {"failed_at", t.failed_at >= 0 ? json(t.failed_at) : json()}};
+  const Trajectory t = domain.SimulatePolicy(task, x0, theta, request.sigma, steps, reward, rng);
+  return {{"x0", PredictArray(x0)},
+          {"steps", steps},
+          {"sigma", request.sigma},
+          {"seed", request.seed},
+          {"average_reward", t.rewards.mean()},
+          {"failed_at", t.failed_at >= 0 ? json(t.failed_at) : json()}};
+}
+
+}  // namespace
+
+json Predict(const PredictRequest& request) {
+  const fs::path config_path = RunConfigOf(request.model);
+  const json model = ReadModelJson(request.model);
+  const std::string file = request.model;
+  const SavedBases bases = ReadSavedBases(model, file);
+
+  // The run's own config and descriptor map (fitted on the trial's training
+  // tasks, exactly as the trial did).
+  const ExperimentConfig config = EffectiveConfig(LoadExperimentConfig(config_path.string(), {}));
+  if (bases.trial < 0 || bases.trial >= config.trials)
+    throw InputError(file + ": trial " + std::to_string(bases.trial) + " is not a trial of " +
+                     config_path.string());
+  const DictionaryOptions* options = TunedOptions(config.method_options, bases.method);
+  if (options == nullptr)
+    throw InputError(file + ": method '" + bases.method + "' has no dictionary options");
+  const Domain& domain = GetDomain(config.domain.name);
+  const DomainSpec& spec = domain.spec();
+  CheckBasesShape(bases, spec, file);
+  const TrialTasks tasks = SampleTrialTasks(config, bases.trial);
+  const DescriptorMap descriptors(spec, config.descriptor, tasks.train);
+  if (descriptors.dim() != bases.d.rows())
+    throw InputError(file + ": D has " + std::to_string(bases.d.rows()) +
+                     " rows, the run's descriptor " + std::to_string(descriptors.dim()));
+  CheckDescriptorConstant(model, config, config_path, file);
+
+  json task_json = json::object();
+  const Task task = PredictTask(request.task, spec, &task_json);
+  // Eq. 10 (docs/method.md, section 5.1): s~ = argmin ||phi - D s||^2 + mu0 ||s||_1,
+  // theta~ = L s~.
+  const Eigen::VectorXd phi = descriptors.Phi(task);
+  const ZeroShotPolicy z = ZeroShotFromBases(bases.l, bases.d, phi, bases.mu0, options->lasso);
+  json out = {{"model", request.model},      {"method", bases.method}, {"trial", bases.trial},
+              {"domain", spec.name},         {"task", task_json},      {"phi", PredictArray(phi)},
+              {"code", PredictArray(z.code)}, {"theta", PredictArray(z.theta)}};
+  if (!request.simulate) return out;
+  out["simulate"] = SimulatePrediction(request, domain, config, task, z.theta);
   return out;
 }
 
