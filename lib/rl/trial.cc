@@ -292,39 +292,30 @@ std::uint64_t TrialWork(const ExperimentConfig& config, int trial) {
 
 namespace {
 
-TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, const Tick& tick,
-                         Progress& progress) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds_since = [](Clock::time_point t) {
-    return std::chrono::duration<double>(Clock::now() - t).count();
-  };
-  const std::string trial_label = "trial " + std::to_string(r) + ": ";
-  TrialResult out;
-  out.trial = r;
-
-  // Steps 1-2: tasks and schedule (cheap, each from its own stream).
-  TrialContext ctx(config, r, threads, tick);
+// Steps 1-2's rows: every task of every split, in split order.
+void AppendTaskRows(const TrialContext& ctx, int r, std::vector<TaskRow>* rows) {
   for (std::size_t s = 0; s < kSplitNames.size(); ++s) {
     const std::vector<Task>& tasks = ctx.tasks.Get(static_cast<Split>(s));
     for (std::size_t i = 0; i < tasks.size(); ++i)
-      out.tables.tasks.push_back(
+      rows->push_back(
           {r, kSplitNames[s], static_cast<int>(i), tasks[i].params,
            std::vector<double>(tasks[i].x0.data(), tasks[i].x0.data() + tasks[i].x0.size())});
   }
+}
 
-  // Step 3: the lifelong sessions; the stream is the same for every method.
-  auto t0 = Clock::now();
-  progress.SetStage(trial_label + "sessions");
-  ctx.stream = RunSessions(config, r, ctx.tasks.train, ctx.schedule, threads, tick);
-  for (std::size_t p = 0; p < ctx.stream.size(); ++p) {
-    const Presentation& s = ctx.stream[p];
-    out.tables.sessions.push_back(
-        {r, static_cast<int>(p), s.task, s.visit, s.reward_first, s.reward_last});
+// Step 3's rows: one per presentation of the lifelong stream.
+void AppendSessionRows(const std::vector<Presentation>& stream, int r,
+                       std::vector<SessionRow>* rows) {
+  for (std::size_t p = 0; p < stream.size(); ++p) {
+    const Presentation& s = stream[p];
+    rows->push_back({r, static_cast<int>(p), s.task, s.visit, s.reward_first, s.reward_last});
   }
-  out.timings["sessions_seconds"] = seconds_since(t0);
+}
 
-  // The learners consume the stream in schedule order.
-  t0 = Clock::now();
+// What trial r's learners are built with. The closures keep references to
+// `config`, `ctx` and `tick`, which outlive the learners.
+LearnerSetup TrialLearnerSetup(const ExperimentConfig& config, int r, int threads,
+                               const Tick& tick, const TrialContext& ctx) {
   LearnerSetup setup;
   setup.policy_dim = ctx.domain.spec().policy_dim();
   setup.descriptor_dim = ctx.descriptors.dim();
@@ -342,23 +333,22 @@ TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, con
                                                    int iterations) {
     return ProbeTask(config, r, target, ctx.tasks.train[target], theta, iterations, tick);
   };
-  ctx.learners =
-      MakeLearners(config.methods, setup, config.method_options, ctx.stream, ctx.train_phi);
-  for (std::size_t m = 0; m < config.methods.size(); ++m)
-    if (const auto model = ctx.learners[m]->Model())
-      out.coherence[config.methods[m]] = Coherence(*model, r);
-  out.timings["learners_seconds"] = seconds_since(t0);
+  return setup;
+}
 
-  // The model-based reference (docs/method.md, section 4.7): each task's LQR controller.
-  if (config.lqr) {
-    for (const Task& t : ctx.tasks.train)
-      ctx.lqr_train.push_back(LqrPolicy(ctx.domain, t, config.domain.action_cost));
-    for (const Task& t : ctx.tasks.test)
-      ctx.lqr_test.push_back(LqrPolicy(ctx.domain, t, config.domain.action_cost));
-  }
+// The model-based reference (docs/method.md, section 4.7): each task's LQR
+// controller, when `lqr` is set.
+void ComputeLqrPolicies(const ExperimentConfig& config, TrialContext& ctx) {
+  if (!config.lqr) return;
+  for (const Task& t : ctx.tasks.train)
+    ctx.lqr_train.push_back(LqrPolicy(ctx.domain, t, config.domain.action_cost));
+  for (const Task& t : ctx.tasks.test)
+    ctx.lqr_test.push_back(LqrPolicy(ctx.domain, t, config.domain.action_cost));
+}
 
-  // Step 5's policies (Alg. 2): zero-shot policies of the test tasks; pg:
-  // theta_init.
+// Step 5's policies (Alg. 2): zero-shot policies of the test tasks; pg:
+// theta_init.
+void ComputeZeroShotPolicies(const ExperimentConfig& config, TrialContext& ctx) {
   ctx.zero_shot.resize(config.methods.size());
   for (std::size_t m : ctx.warm_methods)
     for (std::size_t t = 0; t < ctx.test_phi.size(); ++t) {
@@ -372,6 +362,68 @@ TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, con
       }
       ctx.zero_shot[m].push_back(z ? *z : ZeroShotPolicy{Eigen::VectorXd(), ctx.theta_init});
     }
+}
+
+// Saved models of the dictionary learners, reports of the others, as
+// (file name, JSON) in method order.
+void AppendModels(const ExperimentConfig& config, int r, const TrialContext& ctx,
+                  std::vector<std::pair<std::string, nlohmann::json>>* models) {
+  for (std::size_t m = 0; m < config.methods.size(); ++m) {
+    const std::string& method = config.methods[m];
+    const std::string file = method + "_trial" + std::to_string(r) + ".json";
+    const std::vector<ZeroShotPolicy>& zs = ctx.zero_shot[m];
+    if (const auto model = ctx.learners[m]->Model()) {
+      models->emplace_back(file, ModelJson(method, r, *model, config, ctx.stream, ctx.train_phi,
+                                           ctx.test_phi, zs.empty() ? nullptr : &zs));
+    } else if (nlohmann::json report = ctx.learners[m]->Report(); !report.is_null()) {
+      report["method"] = method;
+      report["trial"] = r;
+      if (!zs.empty()) {
+        nlohmann::json test = nlohmann::json::array();
+        for (std::size_t t = 0; t < zs.size(); ++t)
+          test.push_back({{"task", t}, {"source", zs[t].source}});
+        report["test"] = test;
+      }
+      models->emplace_back(file, report);
+    }
+  }
+}
+
+// The steps of rl/trial.h, in the protocol's order (docs/method.md, section
+// 6); the results depend on that order, so keep it.
+TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, const Tick& tick,
+                         Progress& progress) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
+  const std::string trial_label = "trial " + std::to_string(r) + ": ";
+  TrialResult out;
+  out.trial = r;
+
+  // Steps 1-2: tasks and schedule (cheap, each from its own stream).
+  TrialContext ctx(config, r, threads, tick);
+  AppendTaskRows(ctx, r, &out.tables.tasks);
+
+  // Step 3: the lifelong sessions; the stream is the same for every method.
+  auto t0 = Clock::now();
+  progress.SetStage(trial_label + "sessions");
+  ctx.stream = RunSessions(config, r, ctx.tasks.train, ctx.schedule, threads, tick);
+  AppendSessionRows(ctx.stream, r, &out.tables.sessions);
+  out.timings["sessions_seconds"] = seconds_since(t0);
+
+  // The learners consume the stream in schedule order.
+  t0 = Clock::now();
+  const LearnerSetup setup = TrialLearnerSetup(config, r, threads, tick, ctx);
+  ctx.learners =
+      MakeLearners(config.methods, setup, config.method_options, ctx.stream, ctx.train_phi);
+  for (std::size_t m = 0; m < config.methods.size(); ++m)
+    if (const auto model = ctx.learners[m]->Model())
+      out.coherence[config.methods[m]] = Coherence(*model, r);
+  out.timings["learners_seconds"] = seconds_since(t0);
+
+  ComputeLqrPolicies(config, ctx);
+  ComputeZeroShotPolicies(config, ctx);
 
   // Steps 4-8: the selected experiments, in run order.
   for (const auto* e : ExperimentsInRunOrder()) {
@@ -382,26 +434,7 @@ TrialResult ComputeTrial(const ExperimentConfig& config, int r, int threads, con
     out.timings[e->name + "_seconds"] = seconds_since(t0);
   }
 
-  // Saved models of the dictionary learners, reports of the others.
-  for (std::size_t m = 0; m < config.methods.size(); ++m) {
-    const std::string& method = config.methods[m];
-    const std::string file = method + "_trial" + std::to_string(r) + ".json";
-    const std::vector<ZeroShotPolicy>& zs = ctx.zero_shot[m];
-    if (const auto model = ctx.learners[m]->Model()) {
-      out.models.emplace_back(file, ModelJson(method, r, *model, config, ctx.stream, ctx.train_phi,
-                                              ctx.test_phi, zs.empty() ? nullptr : &zs));
-    } else if (nlohmann::json report = ctx.learners[m]->Report(); !report.is_null()) {
-      report["method"] = method;
-      report["trial"] = r;
-      if (!zs.empty()) {
-        nlohmann::json test = nlohmann::json::array();
-        for (std::size_t t = 0; t < zs.size(); ++t)
-          test.push_back({{"task", t}, {"source", zs[t].source}});
-        report["test"] = test;
-      }
-      out.models.emplace_back(file, report);
-    }
-  }
+  AppendModels(config, r, ctx, &out.models);
   return out;
 }
 
