@@ -50,8 +50,11 @@ std::string QuotedKeyOf(const std::string& message, const std::string& section) 
   return end == std::string::npos ? section : message.substr(1, end - 1);
 }
 
-void Validate(const ExperimentConfig& c, config::Context& ctx) {
-  const DomainSpec& spec = GetDomain(c.domain.name).spec();
+// The keys whose sizes or names the domain fixes: pg.theta_init (d
+// entries), domain.start_box (ds rows), descriptor.features (task
+// parameters); and pg.sigma's floor.
+void ValidateAgainstDomain(const ExperimentConfig& c, const DomainSpec& spec,
+                           config::Context& ctx) {
   // pg.sigma below kMinPgSigma overflows Gamma (~1/sigma^2): refused at load
   // time, not only when the first PG iteration runs. (sigma <= 0 the schema
   // reports already.)
@@ -78,6 +81,11 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
                                            "' is not a task parameter of '" + spec.name +
                                            "'; allowed: " + names);
   }
+}
+
+// runtime.tasks and studies.train_tasks: whole numbers, and at most the
+// run's training tasks when their experiment runs.
+void ValidateStudyTaskCounts(const ExperimentConfig& c, config::Context& ctx) {
   // An experiment's keys are checked against the rest of the config only
   // when it runs (their types and ranges always are): a config that does not
   // select `runtime` may keep runtime.tasks beyond its tasks.train. The
@@ -98,52 +106,73 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
       ctx.Error("studies.train_tasks",
                 "'studies.train_tasks' entries must be whole numbers <= " + bound + ", got " +
                     FormatDouble(n));
-  // The basis size limit k <= 4 d (learners/dictionary.h), at load time for
-  // every tunable method the run will build (the trial checks it again), and
-  // for the tune grid's k.
-  {
-    const int d = spec.policy_dim();
-    std::vector<std::string> built = c.methods;
-    if (Selected(c, "feature_subsets") || Selected(c, "train_tasks"))
-      built.insert(built.end(), c.studies.methods.begin(), c.studies.methods.end());
-    if (Selected(c, "runtime")) built.push_back("tadell");
-    std::sort(built.begin(), built.end());
-    built.erase(std::unique(built.begin(), built.end()), built.end());
-    MethodOptions options = c.method_options;
-    for (const std::string& name : built) {
-      if (!Methods().Contains(name)) continue;  // reported above with a did-you-mean
-      const MethodInfo& info = Methods().Get(name);
-      if (!info.tunable()) continue;
-      const std::string key = info.options_section + ".k";
-      if (const std::string e = BasisSizeError(key, info.tuned_options(options)->k, d, spec.name);
-          !e.empty())
-        ctx.Error(key, e);
-    }
-    // The feature-subset study's own k (studies.subset_k: auto): at most the
-    // number of features + 1, for the subset of every feature. (The limit
-    // is in the policy dimension d, so the constant feature, a descriptor
-    // dimension, does not enter it.)
-    if (Selected(c, "feature_subsets") && c.studies.subset_k == SubsetKRule::kAuto) {
-      const int features = c.descriptor.features.empty()
-                               ? static_cast<int>(spec.params.size())
-                               : static_cast<int>(c.descriptor.features.size());
-      if (features + 1 > kMaxBasisPerPolicyDim * d)
-        ctx.Error("studies.subset_k",
-                  "'studies.subset_k: auto' gives the subset of all " + std::to_string(features) +
-                      " descriptor features k = " + std::to_string(features + 1) +
-                      ", above the limit " + std::to_string(kMaxBasisPerPolicyDim) +
-                      " d = " + std::to_string(kMaxBasisPerPolicyDim * d) +
-                      " for the policy dimension d = " + std::to_string(d) + " of domain " +
-                      spec.name + "; use 'keep' (each method's k) or fewer descriptor.features");
-    }
-    const double limit = static_cast<double>(kMaxBasisPerPolicyDim) * d;
-    for (double k : c.tune.k)
-      if (k > limit)
-        ctx.Error("tune.k", "'tune.k' entry " + FormatDouble(k) + " exceeds the limit " +
-                                std::to_string(kMaxBasisPerPolicyDim) + " d = " +
-                                FormatDouble(limit) + " for the policy dimension d = " +
-                                std::to_string(d) + " of domain " + spec.name);
+}
+
+// The basis size limit k <= 4 d (learners/dictionary.h), at load time for
+// every tunable method the run will build (the trial checks it again).
+void ValidateMethodBasisSizes(const ExperimentConfig& c, const DomainSpec& spec,
+                              config::Context& ctx) {
+  const int d = spec.policy_dim();
+  std::vector<std::string> built = c.methods;
+  if (Selected(c, "feature_subsets") || Selected(c, "train_tasks"))
+    built.insert(built.end(), c.studies.methods.begin(), c.studies.methods.end());
+  if (Selected(c, "runtime")) built.push_back("tadell");
+  std::sort(built.begin(), built.end());
+  built.erase(std::unique(built.begin(), built.end()), built.end());
+  MethodOptions options = c.method_options;
+  for (const std::string& name : built) {
+    if (!Methods().Contains(name)) continue;  // reported above with a did-you-mean
+    const MethodInfo& info = Methods().Get(name);
+    if (!info.tunable()) continue;
+    const std::string key = info.options_section + ".k";
+    if (const std::string e = BasisSizeError(key, info.tuned_options(options)->k, d, spec.name);
+        !e.empty())
+      ctx.Error(key, e);
   }
+}
+
+// The feature-subset study's own k (studies.subset_k: auto): at most the
+// number of features + 1, for the subset of every feature. (The limit is in
+// the policy dimension d, so the constant feature, a descriptor dimension,
+// does not enter it.)
+void ValidateSubsetK(const ExperimentConfig& c, const DomainSpec& spec, config::Context& ctx) {
+  const int d = spec.policy_dim();
+  if (Selected(c, "feature_subsets") && c.studies.subset_k == SubsetKRule::kAuto) {
+    const int features = c.descriptor.features.empty()
+                             ? static_cast<int>(spec.params.size())
+                             : static_cast<int>(c.descriptor.features.size());
+    if (features + 1 > kMaxBasisPerPolicyDim * d)
+      ctx.Error("studies.subset_k",
+                "'studies.subset_k: auto' gives the subset of all " + std::to_string(features) +
+                    " descriptor features k = " + std::to_string(features + 1) +
+                    ", above the limit " + std::to_string(kMaxBasisPerPolicyDim) +
+                    " d = " + std::to_string(kMaxBasisPerPolicyDim * d) +
+                    " for the policy dimension d = " + std::to_string(d) + " of domain " +
+                    spec.name + "; use 'keep' (each method's k) or fewer descriptor.features");
+  }
+}
+
+// The tune grid's k, against the same limit k <= 4 d.
+void ValidateTuneK(const ExperimentConfig& c, const DomainSpec& spec, config::Context& ctx) {
+  const int d = spec.policy_dim();
+  const double limit = static_cast<double>(kMaxBasisPerPolicyDim) * d;
+  for (double k : c.tune.k)
+    if (k > limit)
+      ctx.Error("tune.k", "'tune.k' entry " + FormatDouble(k) + " exceeds the limit " +
+                              std::to_string(kMaxBasisPerPolicyDim) + " d = " +
+                              FormatDouble(limit) + " for the policy dimension d = " +
+                              std::to_string(d) + " of domain " + spec.name);
+}
+
+// The cross-field checks the schema cannot express, each error in this
+// order (config::Load reports them all).
+void Validate(const ExperimentConfig& c, config::Context& ctx) {
+  const DomainSpec& spec = GetDomain(c.domain.name).spec();
+  ValidateAgainstDomain(c, spec, ctx);
+  ValidateStudyTaskCounts(c, ctx);
+  ValidateMethodBasisSizes(c, spec, ctx);
+  ValidateSubsetK(c, spec, ctx);
+  ValidateTuneK(c, spec, ctx);
   // TuneOptions::IsValid names the key it rejects first ("'tune.k' ..."):
   // blame that key, so that an override `tune.k=[1,1]` is named, not the
   // file's `tune:` line.
