@@ -174,8 +174,11 @@ std::vector<double> ParseNumbers(const std::string& text, const std::string& wha
   return out;
 }
 
-std::string SimulateCsv(const SimulateRequest& req) {
-  const Domain& domain = GetDomain(req.domain);
+namespace {
+
+// The task of --task and --x0: every parameter inside the range tasks are
+// drawn from, and a start state inside the failure bounds.
+Task SimulateTask(const Domain& domain, const SimulateRequest& req) {
   const DomainSpec& spec = domain.spec();
   Task task;
   try {
@@ -202,6 +205,12 @@ std::string SimulateCsv(const SimulateRequest& req) {
   if (domain.Failed(task.x0))
     throw InputError("--x0 is outside the bounds of domain '" + spec.name + "' (" + spec.failure +
                      ")");
+  return task;
+}
+
+// The options besides the task: one policy source, finite reward and noise
+// options, --steps in range.
+void CheckSimulateOptions(const SimulateRequest& req) {
   if (req.theta.empty() == req.actions_file.empty())
     throw InputError("give exactly one of --theta and --actions");
   RequireFiniteOption("--sigma", req.sigma, /*non_negative=*/true);
@@ -210,9 +219,13 @@ std::string SimulateCsv(const SimulateRequest& req) {
   if (req.steps && (*req.steps < 1 || *req.steps > kMaxSimulateSteps))
     throw InputError("--steps must be a whole number in [1, " + std::to_string(kMaxSimulateSteps) +
                      "], got " + std::to_string(*req.steps));
-  RewardOptions reward{req.action_cost, req.fail_reward};
+}
 
-  Trajectory traj;
+// The trajectory of the linear policy --theta (with noise --sigma), or of
+// the actions of the --actions file.
+Trajectory SimulateTrajectory(const Domain& domain, const Task& task, const SimulateRequest& req,
+                              const RewardOptions& reward) {
+  const DomainSpec& spec = domain.spec();
   if (!req.theta.empty()) {
     const std::vector<double> theta = ParseNumbers(req.theta, "--theta");
     if (static_cast<int>(theta.size()) != spec.policy_dim())
@@ -221,28 +234,21 @@ std::string SimulateCsv(const SimulateRequest& req) {
                        " (action-major: theta[j*ds+i] = Theta(j,i))");
     const int steps = req.steps.value_or(100);
     Rng rng = Rng::ForStream(req.seed, {StreamLabel("simulate")});
-    traj = domain.SimulatePolicy(task, task.x0, ToVector(theta), req.sigma, steps, reward, rng);
-  } else {
-    if (req.sigma != 0) throw InputError("--sigma applies to --theta policies, not to --actions");
-    Eigen::MatrixXd actions = ReadActions(req.actions_file, spec.action_dim(), spec.action_names);
-    if (req.steps) {
-      if (*req.steps > actions.rows())
-        throw InputError("--steps " + std::to_string(*req.steps) + " but " + req.actions_file +
-                         " has only " + std::to_string(actions.rows()) + " action rows");
-      actions.conservativeResize(*req.steps, Eigen::NoChange);
-    }
-    traj = domain.SimulateActions(task, task.x0, actions, reward);
+    return domain.SimulatePolicy(task, task.x0, ToVector(theta), req.sigma, steps, reward, rng);
   }
+  if (req.sigma != 0) throw InputError("--sigma applies to --theta policies, not to --actions");
+  Eigen::MatrixXd actions = ReadActions(req.actions_file, spec.action_dim(), spec.action_names);
+  if (req.steps) {
+    if (*req.steps > actions.rows())
+      throw InputError("--steps " + std::to_string(*req.steps) + " but " + req.actions_file +
+                       " has only " + std::to_string(actions.rows()) + " action rows");
+    actions.conservativeResize(*req.steps, Eigen::NoChange);
+  }
+  return domain.SimulateActions(task, task.x0, actions, reward);
+}
 
-  // A finite but huge --action-cost (or action) can overflow c_u ||a|| to
-  // inf; the failure reward is finite and the state in bounds is too, so a
-  // non-finite reward can only come from there.
-  for (Eigen::Index h = 0; h < traj.rewards.size(); ++h)
-    if (!std::isfinite(traj.rewards[h]))
-      throw InputError("--action-cost " + FormatDouble(req.action_cost) +
-                       " times the action's norm overflows at step " + std::to_string(h) +
-                       ": the reward is not finite");
-
+// The CSV of SimulateCsv's contract (rl/simulate.h).
+std::string TrajectoryCsv(const DomainSpec& spec, const Trajectory& traj) {
   std::string out = "t";
   for (const auto& n : spec.state_names) out += "," + n;
   for (const auto& n : spec.action_names) out += "," + n;
@@ -262,6 +268,26 @@ std::string SimulateCsv(const SimulateRequest& req) {
     out += "\n";
   }
   return out;
+}
+
+}  // namespace
+
+std::string SimulateCsv(const SimulateRequest& req) {
+  const Domain& domain = GetDomain(req.domain);
+  const Task task = SimulateTask(domain, req);
+  CheckSimulateOptions(req);
+  RewardOptions reward{req.action_cost, req.fail_reward};
+  const Trajectory traj = SimulateTrajectory(domain, task, req, reward);
+
+  // A finite but huge --action-cost (or action) can overflow c_u ||a|| to
+  // inf; the failure reward is finite and the state in bounds is too, so a
+  // non-finite reward can only come from there.
+  for (Eigen::Index h = 0; h < traj.rewards.size(); ++h)
+    if (!std::isfinite(traj.rewards[h]))
+      throw InputError("--action-cost " + FormatDouble(req.action_cost) +
+                       " times the action's norm overflows at step " + std::to_string(h) +
+                       ": the reward is not finite");
+  return TrajectoryCsv(domain.spec(), traj);
 }
 
 }  // namespace tadell
