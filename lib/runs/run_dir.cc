@@ -174,14 +174,6 @@ std::string ConfigDifference(const DirContents& c, const std::string& yaml,
 }
 
 // Renames `dir` to AsidePath(dir); returns the new name.
-fs::path MoveAside(const fs::path& dir) {
-  const fs::path aside = AsidePath(dir);
-  if (::rename(dir.c_str(), aside.c_str()) != 0)
-    throw std::runtime_error("cannot move " + dir.string() + " aside to " + aside.string() + ": " +
-                             std::strerror(errno));
-  return aside;
-}
-
 // The directory without a trailing separator, so that "out/" moves aside to
 // "out.old-...", not "out/.old-...".
 fs::path Normalized(const fs::path& dir) {
@@ -242,6 +234,15 @@ std::vector<std::string> DifferingKeys(const std::string& old_yaml, const std::s
       out.push_back(k + " (" + old_label + ": " + va + ", " + new_label + ": " + vb + ")");
   }
   return out;
+}
+
+fs::path MoveAside(const fs::path& dir_arg) {
+  const fs::path dir = Normalized(dir_arg);
+  const fs::path aside = AsidePath(dir);
+  if (::rename(dir.c_str(), aside.c_str()) != 0)
+    throw std::runtime_error("cannot move " + dir.string() + " aside to " + aside.string() + ": " +
+                             std::strerror(errno));
+  return aside;
 }
 
 fs::path AsidePath(const fs::path& dir) {
@@ -400,6 +401,19 @@ DirAction ActionOnRun(const DirContents& c, const std::string& d, const OutputDi
   return DirAction::kContinue;
 }
 
+// The directory holds this config's completed run, and `request` (a run or
+// a merge, neither --resume nor --force) would write nothing there.
+bool CompletedWithoutLock(const fs::path& dir, const std::string& yaml, const std::string& hash,
+                          const OutputDirRequest& request, std::string* end_time) {
+  if (request.resume || request.force || request.kind == OutputDirRequest::Kind::kShard)
+    return false;
+  const DirContents c = InspectDir(dir);
+  if (!c.holds_run() || !SameConfig(c, yaml, hash) || StateOf(c).state != RunStatus::kCompleted)
+    return false;
+  if (c.meta.value("end_time", json()).is_string()) *end_time = c.meta["end_time"].get<std::string>();
+  return true;
+}
+
 }  // namespace
 
 PreparedDir PrepareOutputDir(const fs::path& dir_arg, const std::string& yaml,
@@ -411,7 +425,17 @@ PreparedDir PrepareOutputDir(const fs::path& dir_arg, const std::string& yaml,
   p.created = OpenOutputDir(dir, d, request);
   // Runs and merges own the directory; shards share it (each owns its own
   // record, below). Moving it aside needs it whole.
-  p.lock = DirLock::Take(dir / kLockFile, !shard || request.force, d);
+  try {
+    p.lock = DirLock::Take(dir / kLockFile, !shard || request.force, d);
+  } catch (const InputError&) {
+    throw;  // another process holds it
+  } catch (const std::runtime_error&) {
+    // No lock file can be made (a read-only filesystem): a completed run of
+    // this config is still reported complete, as nothing would be written.
+    if (!CompletedWithoutLock(dir, yaml, hash, request, &p.end_time)) throw;
+    p.action = DirAction::kComplete;
+    return p;
+  }
   const DirContents c = InspectDir(dir);
   const std::string force_hint =
       "--force to move the old run aside to " + d + ".old-<UTC time> (nothing is deleted)";

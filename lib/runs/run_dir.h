@@ -88,4 +88,8 @@ PreparedDir PrepareOutputDir(const std::filesystem::path& dir, const std::string
 // "DIR.old-<UTC time>" (with "-2", "-3", ... if taken): where --force moves DIR.
 std::filesystem::path AsidePath(const std::filesystem::path& dir);
 
+// Renames DIR (a trailing separator ignored; a symbolic link is moved as
+// the link) to AsidePath(DIR) and returns it; throws std::runtime_error.
+std::filesystem::path MoveAside(const std::filesystem::path& dir);
+
 }  // namespace tadell

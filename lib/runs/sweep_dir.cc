@@ -158,8 +158,7 @@ DirLock PrepareSweepDir(const fs::path& dir, const json& plan, const std::string
     const bool same = has_plan && old.is_object() && old.value("format", "") == kSweepFormat &&
                       KindOf(old) == KindOf(plan) && PointIds(old) == PointIds(plan);
     if (options.force) {
-      const fs::path aside = AsidePath(dir);
-      fs::rename(dir, aside);
+      const fs::path aside = MoveAside(dir);
       lock.Moved(aside / kSweepLock);
       lock.Used();
       lock = DirLock();

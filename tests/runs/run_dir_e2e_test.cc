@@ -449,6 +449,22 @@ TEST_F(RunDirTest, MergeNeverAdoptsAnUnfinishedRunsDirectory) {
   EXPECT_EQ(ReadMeta(merged)["status"], "completed");
 }
 
+// Where no lock file can be made (a read-only filesystem; here its lock file
+// is a directory), a completed run of this config is still reported
+// complete, exit 0, and anything else still fails.
+TEST_F(RunDirTest, ACompletedRunIsReportedCompleteWhereNoLockCanBeTaken) {
+  const fs::path done = Path("done");
+  ASSERT_EQ(Run(done).status, 0);
+  fs::create_directories(done / ".tadell.lock");
+  const auto before = TreeSnapshot(done, true);
+  const Result r = Run(done);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "already holds the completed run")) << r.err;
+  EXPECT_EQ(TreeSnapshot(done, true), before);
+  EXPECT_NE(Run(done, {"trials=2"}).status, 0);  // another config: not complete
+  EXPECT_NE(Run(done, kOneTrial, {"--resume", done.string()}).status, 0);
+}
+
 TEST_F(RunDirTest, BadNamesAndOutputPathsAreInputErrors) {
   const std::string long_name(256, 'n');
   for (const std::string& name : std::vector<std::string>{"..", ".", "a\tb", long_name}) {

@@ -116,6 +116,25 @@ TEST(SweepE2e, AMergeWithOneCorruptPointWritesNoPoint) {
   EXPECT_EQ(SweepTreeBytes(dir / "sharded"), before);
 }
 
+// `sweep --out LINK/ --force`, LINK a symbolic link to the old sweep, moves
+// the link aside and starts afresh in a new directory, as `run` does.
+TEST(SweepE2e, ForceMovesASymlinkedSweepAsideAsRunDoes) {
+  TempDir dir("sweep_link");
+  fs::create_directories(dir / "real");
+  fs::create_symlink("real", dir / "LINK");
+  const std::string link = (dir / "LINK").string() + "/";
+  ASSERT_EQ(Tadell(Sweep({"--out", link}), dir.path()).status, 0);
+  const Result r = Tadell(Sweep({"--out", link, "--force"}), dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_directory(fs::symlink_status(dir / "LINK")));
+  EXPECT_TRUE(fs::exists(dir / "LINK" / "sweep.csv"));
+  EXPECT_TRUE(fs::exists(dir / "real" / "sweep.csv"));  // the old sweep, untouched
+  int links = 0;
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    links += e.path().filename().string().rfind("LINK.old-", 0) == 0 && e.is_symlink();
+  EXPECT_EQ(links, 1);
+}
+
 // Points that are one config under two texts, and a fixed key given twice,
 // are refused before anything runs, as a repeated literal value is.
 TEST(SweepE2e, EqualPointsAndAKeySetTwiceAreRefused) {
