@@ -1,6 +1,8 @@
 // tadell: the command line. Argument parsing only: each subcommand's
 // options are declared here and its work is one function of commands.h.
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -22,6 +24,29 @@ namespace {
 using tadell::cli::Args;
 
 constexpr int kInputErrorStatus = 2;
+
+// A path option given an empty value (`--out ''`) is an error, not the
+// default.
+const CLI::Validator kNonEmpty(
+    [](std::string& value) {
+      return value.empty() ? std::string("is empty; name a file or directory") : std::string();
+    },
+    "", "NonEmpty");
+
+// --seed: a whole number 0..2^64-1 (CLI11 would wrap -1 to 2^64-1, and its
+// range check prints the whole range of a double).
+const CLI::Validator kSeed(
+    [](std::string& value) {
+      const bool digits = !value.empty() && value.size() <= 20 &&
+                          std::all_of(value.begin(), value.end(),
+                                      [](char c) { return c >= '0' && c <= '9'; });
+      errno = 0;
+      if (digits) (void)std::strtoull(value.c_str(), nullptr, 10);
+      return digits && errno == 0 ? std::string()
+                                  : "must be a whole number from 0 to 18446744073709551615, got '" +
+                                        value + "'";
+    },
+    "SEED", "Seed");
 
 const char* const kForceHelp =
     "move whatever the output directory holds aside to <dir>.old-<UTC time> first (a "
@@ -60,14 +85,16 @@ CLI::App* AddRun(CLI::App& app, Args& a) {
   run->add_option("overrides", a.overrides, "key.path=value overrides (e.g. trials=2)");
   run->add_option("--out", a.out_dir,
                   "results directory (default results/<name>/): new, empty, or holding a run of "
-                  "this config");
+                  "this config")
+      ->check(kNonEmpty);
   AddThreads(run, a);
   run->add_option("--shard", a.shard,
                   "I/N: run only the units (trials) whose index modulo N is I; combine the shards "
                   "with `tadell merge`");
   run->add_option("--resume", a.resume_dir,
                   "results directory of an interrupted run of this config: keep its complete "
-                  "units, run the rest");
+                  "units, run the rest")
+      ->check(kNonEmpty);
   run->add_flag("--force", a.force, kForceHelp);
   return run;
 }
@@ -77,7 +104,8 @@ CLI::App* AddMerge(CLI::App& app, Args& a) {
       app.add_subcommand("merge", "combine the units of sharded runs into the result files");
   merge->add_option("dirs", a.dirs, "run directories holding units/ (the same config)")
       ->required();
-  merge->add_option("--out", a.out_dir, "results directory (default: the first DIR)");
+  merge->add_option("--out", a.out_dir, "results directory (default: the first DIR)")
+      ->check(kNonEmpty);
   merge->add_flag("--force", a.force, std::string(kForceHelp) + " (not one of the DIRs)");
   return merge;
 }
@@ -97,17 +125,21 @@ CLI::App* AddSweep(CLI::App& app, Args& a) {
   sweep->add_option("overrides", a.overrides,
                     "key=v1,v2,... (an axis; 'key=[0,1]|[1,0]' for list values; k1,k2=... sets "
                     "keys together) or key=value (every point)");
-  sweep->add_option("--grid", a.grid_file, "YAML file of axes, key: [values to try]");
+  sweep->add_option("--grid", a.grid_file, "YAML file of axes, key: [values to try]")
+      ->type_name("FILE")
+      ->check(kNonEmpty);
   sweep->add_option("--out", a.out_dir,
                     "sweep directory (default results/<name>-sweep/): new, empty, or holding "
-                    "this sweep");
+                    "this sweep")
+      ->check(kNonEmpty);
   AddThreads(sweep, a);
   sweep->add_option("--shard", a.shard,
                     "I/N: run only the units whose index modulo N is I, numbering the units of "
                     "all points in a row; combine with `tadell merge DIR`");
   sweep->add_option("--resume", a.resume_dir,
                     "sweep directory of an interrupted sweep: keep its complete units, run the "
-                    "rest");
+                    "rest")
+      ->check(kNonEmpty);
   sweep->add_flag("--force", a.force, kForceHelp);
   sweep->add_flag("--units", a.count_units,
                   "print the number of units of the whole sweep and exit (for --shard)");
@@ -124,12 +156,16 @@ CLI::App* AddTune(CLI::App& app, Args& a) {
   tune->add_option("overrides", a.overrides,
                    "key.path=value overrides (e.g. 'tune.k=[1,2]'), or key=v1,v2 axes swept "
                    "beside k, mu, lambda");
-  tune->add_option("--grid", a.grid_file, "YAML file of further axes, key: [values to try]");
-  tune->add_option("--out", a.out_dir, "tuning directory (default results/<name>-tune/)");
+  tune->add_option("--grid", a.grid_file, "YAML file of further axes, key: [values to try]")
+      ->type_name("FILE")
+      ->check(kNonEmpty);
+  tune->add_option("--out", a.out_dir, "tuning directory (default results/<name>-tune/)")
+      ->check(kNonEmpty);
   AddThreads(tune, a);
   tune->add_option("--shard", a.shard, "I/N, as for sweep; `tadell merge DIR` scores the whole");
   tune->add_option("--resume", a.resume_dir,
-                   "tuning directory of an interrupted tune: keep its complete units");
+                   "tuning directory of an interrupted tune: keep its complete units")
+      ->check(kNonEmpty);
   tune->add_flag("--force", a.force, kForceHelp);
   tune->add_flag("--units", a.count_units, "print the number of units of the tune and exit");
   tune->add_flag("--dry-run", a.dry_run, "print the grid points, their units and the directory");
@@ -145,12 +181,14 @@ CLI::App* AddSimulate(CLI::App& app, Args& a) {
   auto* theta_opt =
       simulate->add_option("--theta", sim.theta, "policy gains, action-major, comma-separated");
   auto* actions_opt =
-      simulate->add_option("--actions", sim.actions_file, "file of actions, one row per step");
+      simulate->add_option("--actions", sim.actions_file, "file of actions, one row per step")
+      ->check(kNonEmpty);
   theta_opt->excludes(actions_opt);
   simulate->add_option("--sigma", sim.sigma, "policy noise std (default 0: deterministic)");
   simulate->add_option("--steps", sim.steps,
                        "steps (default 100 with --theta, all rows with --actions)");
-  simulate->add_option("--seed", sim.seed, "seed of the policy noise");
+  simulate->add_option("--seed", sim.seed, "seed of the policy noise")
+      ->check(kSeed);
   simulate->add_option("--action-cost", sim.action_cost, "c_u of the reward (default 0.1)");
   simulate->add_option("--fail-reward", sim.fail_reward, "r_fail (default -10)");
   return simulate;
@@ -160,14 +198,16 @@ CLI::App* AddPredict(CLI::App& app, Args& a) {
   tadell::PredictRequest& pred = a.predict;
   auto* predict = app.add_subcommand(
       "predict", "zero-shot policy of a saved TaDeLL/TaDeMTL model for a new task, as JSON");
-  predict->add_option("--model", pred.model, "RUN/models/<method>_trial<r>.json")->required();
+  predict->add_option("--model", pred.model, "RUN/models/<method>_trial<r>.json")->required()
+      ->check(kNonEmpty);
   predict->add_option("--task", pred.task, "task parameters, name=value,... (all of them)")
       ->required();
   predict->add_flag("--simulate", pred.simulate, "also roll the policy out (its average reward)");
   predict->add_option("--x0", pred.x0, "start state for --simulate (default: the box's centre)");
   predict->add_option("--steps", pred.steps, "steps for --simulate (default: the run's horizon)");
   predict->add_option("--sigma", pred.sigma, "policy noise for --simulate (default 0)");
-  predict->add_option("--seed", pred.seed, "seed of --simulate's noise");
+  predict->add_option("--seed", pred.seed, "seed of --simulate's noise")
+      ->check(kSeed);
   return predict;
 }
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 
+#include "config/utf8_check.h"
 #include "core/text.h"
 
 namespace tadell::config {
@@ -420,12 +421,17 @@ YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& ove
                     Context& ctx) {
   YAML::Node root = ParseConfigFile(file, ctx);
   if (ctx.HasErrors()) return root;
+  CheckUtf8(root, "", [&ctx](const YAML::Mark& m, const std::string& e) { ctx.ErrorAtMark(m, e); });
   if (!root.IsMap()) {
     ctx.ErrorAtMark(root.Mark(),
                     "a config must be a mapping of keys, got " + internal::Describe(root));
     return root;
   }
   for (const std::string& text : overrides) {
+    if (const std::string why = Utf8Problem(text); !why.empty()) {
+      ctx.OverrideError(Printable(text), why);
+      continue;
+    }
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0) {
       ctx.OverrideError(text, "must look like key.path=value");

@@ -16,16 +16,61 @@ inline bool HasControlCharacter(const std::string& s) {
   return false;
 }
 
-// The text for a message: control characters shown as \xNN.
+// The length (1 to 4) of the well-formed UTF-8 sequence that starts at
+// s[i], or 0 (overlong forms, surrogates and code points above U+10FFFF
+// are not well formed).
+inline std::size_t Utf8SequenceAt(const std::string& s, std::size_t i) {
+  const unsigned char c = static_cast<unsigned char>(s[i]);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;                   // continuation bytes
+  unsigned char lo = 0x80, hi = 0xbf;  // the range of the first of them
+  if (c >= 0xc2 && c <= 0xdf) {
+    n = 1;
+  } else if (c >= 0xe0 && c <= 0xef) {
+    n = 2;
+    if (c == 0xe0) lo = 0xa0;
+    if (c == 0xed) hi = 0x9f;
+  } else if (c >= 0xf0 && c <= 0xf4) {
+    n = 3;
+    if (c == 0xf0) lo = 0x90;
+    if (c == 0xf4) hi = 0x8f;
+  } else {
+    return 0;
+  }
+  for (std::size_t k = 1; k <= n; ++k) {
+    if (i + k >= s.size()) return 0;
+    const unsigned char b = static_cast<unsigned char>(s[i + k]);
+    if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xbf)) return 0;
+  }
+  return n + 1;
+}
+
+// The offset of the first byte of `s` outside a well-formed UTF-8 sequence,
+// or std::string::npos when `s` is valid UTF-8.
+inline std::size_t InvalidUtf8At(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = Utf8SequenceAt(s, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string::npos;
+}
+
+// The text for a message: control characters, and bytes that are not
+// UTF-8, shown as \xNN.
 inline std::string Printable(const std::string& s) {
   std::string out;
-  for (unsigned char c : s) {
-    if (c < 0x20 || c == 0x7f) {
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const std::size_t n = Utf8SequenceAt(s, i);
+    if (n == 0 || c < 0x20 || c == 0x7f) {
       char buf[8];
       std::snprintf(buf, sizeof(buf), "\\x%02x", c);
       out += buf;
+      ++i;
     } else {
-      out += static_cast<char>(c);
+      out.append(s, i, n);
+      i += n;
     }
   }
   return out;

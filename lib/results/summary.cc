@@ -424,6 +424,10 @@ nlohmann::json ZeroShotSummary(const std::vector<ZeroShotScore>& rows, std::uint
   return out;
 }
 
-std::string DumpJson(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+std::string DumpJson(const nlohmann::json& j) {
+  // A byte that is not UTF-8 (a path given on the command line, say) is
+  // written as U+FFFD rather than failing the run; valid text is unchanged.
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
 
 }  // namespace tadell

@@ -7,6 +7,7 @@
 
 #include "core/check.h"
 #include "core/files.h"
+#include "core/format.h"
 #include "core/rng.h"
 #include "domains/domain.h"
 #include "rl/config.h"
@@ -106,6 +107,10 @@ SavedBases ReadSavedBases(const json& model, const std::string& file) {
   b.l = PredictMatrix(model["L"], "L", file);
   b.d = PredictMatrix(model["D"], "D", file);
   b.mu0 = model["zero_shot_mu"].get<double>();
+  // The LASSO weight of Alg. 2 (docs/method.md, section 5.1).
+  if (!std::isfinite(b.mu0) || b.mu0 < 0)
+    throw InputError(file + ": 'zero_shot_mu' is " + FormatDouble(b.mu0) +
+                     "; it must be a number >= 0");
   return b;
 }
 
@@ -201,10 +206,13 @@ Eigen::VectorXd PredictStartState(const std::string& text, const DomainSpec& spe
 json SimulatePrediction(const PredictRequest& request, const Domain& domain,
                         const ExperimentConfig& config, Task task, const Eigen::VectorXd& theta) {
   const Eigen::VectorXd x0 = PredictStartState(request.x0, domain.spec());
-  if (request.steps < 0) throw InputError("--steps must be a positive integer");
+  if (request.steps && (*request.steps < 1 || *request.steps > kMaxSimulateSteps))
+    throw InputError("--steps must be a whole number from 1 to " +
+                     std::to_string(kMaxSimulateSteps) + ", got " +
+                     std::to_string(*request.steps));
   if (!std::isfinite(request.sigma) || request.sigma < 0)
     throw InputError("--sigma must be a finite number >= 0");
-  const int steps = request.steps > 0 ? request.steps : config.domain.horizon;
+  const int steps = request.steps ? *request.steps : config.domain.horizon;
   task.x0 = x0;
   RewardOptions reward;
   reward.action_cost = config.domain.action_cost;

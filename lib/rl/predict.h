@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -15,7 +16,7 @@ struct PredictRequest {
   std::string task;      // "m=1,d=0.1,k=2": every task parameter of the run's domain
   bool simulate = false; // also roll the policy out and report its average reward
   std::string x0;        // start state for --simulate (default: the start box's centre)
-  int steps = 0;         // steps for --simulate (0: the run's horizon)
+  std::optional<int> steps;  // steps for --simulate, 1..kMaxSimulateSteps (unset: the run's horizon)
   double sigma = 0;      // policy noise for --simulate (default 0: deterministic)
   std::uint64_t seed = 1;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -149,6 +150,9 @@ SweepAxis ParseSweepArgument(const std::string& text) {
 }
 
 std::vector<SweepAxis> ReadSweepFile(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError("--grid " + file + " is a directory, not a YAML grid file");
   const YAML::Node root = config::LoadStrictYamlFile(file);
   auto where = [&file](const YAML::Mark& m) {
     return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);

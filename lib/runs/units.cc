@@ -93,7 +93,8 @@ void WriteUnit(const fs::path& dir, int unit, const json& body, const std::strin
                   {"unit", unit},
                   {"result", body}};
   // dump(-1): compact; nlohmann writes each double as a text that reads back exactly.
-  WriteFileAtomic(UnitPath(dir, unit), j.dump() + "\n");
+  WriteFileAtomic(UnitPath(dir, unit),
+                  j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
 std::optional<json> ReadUnit(const fs::path& dir, int unit, const std::string& config_hash,

@@ -33,7 +33,8 @@ std::vector<std::string> RunArgs(const fs::path& out, std::vector<std::string> e
                                  const std::vector<std::string>& overrides = kThreeTrials) {
   std::vector<std::string> args = {"run", kSmoke};
   args.insert(args.end(), overrides.begin(), overrides.end());
-  args.insert(args.end(), {"--out", out.string(), "--threads", "2"});
+  if (!out.empty()) args.insert(args.end(), {"--out", out.string()});  // `--out ''` is an error
+  args.insert(args.end(), {"--threads", "2"});
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
