@@ -33,10 +33,16 @@ then:
   * an accepted simulate prints finite states and rewards (the actions after
     a failure are nan by design, docs/configuration.md).
 
+Then the fixed cases of refusals.py, inputs that must be refused with a
+message naming their file, key or flag (a merge into an unfinished run's
+directory, a sweep of equal points, a malformed summary.json, ...): one
+accepted is "wrongly accepted", and a refused command may change no byte of
+the directories it names.
+
 It prints the counts (tried / rejected clearly / rejected without a
-location / accepted / crash / hang / nan / partial) and exits 1 if any case
-broke a rule above ("rejected without a location" is counted, and fails only
-with --strict).
+location / accepted / crash / hang / nan / partial, then the refusals') and
+exits 1 if any case broke a rule above ("rejected without a location" is
+counted, and fails only with --strict).
 
 usage: fuzz_cli.py TADELL REPO [--cases N] [--seed S] [--timeout SEC] [--strict] [--keep DIR]
 """
@@ -50,6 +56,9 @@ import shutil
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import refusals  # noqa: E402  (beside this file)
 
 EXTREME = ["0", "-1", "-0.0", "1e308", "-1e308", "1e-320", "1e100", "1e-100", "nan", ".nan", ".inf",
            "-.inf", "2147483648", "-2147483649", "99999999999999999999", "abc", "''", "[]", "{}",
@@ -474,15 +483,20 @@ def main():
                     problems.append("nan in a completed run: %s\n    %s" % (label, bad))
             if os.path.isdir(case.run_dir) and not args.keep:
                 shutil.rmtree(case.run_dir)
+        refusal_counts, refusal_problems = refusals.run_refusals(args.tadell, args.repo, tmp,
+                                                                  args.timeout)
+        counts.update(refusal_counts)
+        problems += refusal_problems
     finally:
         if not args.keep:
             shutil.rmtree(tmp, ignore_errors=True)
     for p in problems:
         print(p)
     print("fuzz_cli (seed %d): " % args.seed + ", ".join("%s %d" % (k, v) for k, v in counts.items()))
-    hard = sum(counts[k] for k in ["crash", "hang", "nan", "partial", "bad exit"])
+    hard = sum(counts[k] for k in ["crash", "hang", "nan", "partial", "bad exit",
+                                   "wrongly accepted", "changed"])
     if args.strict:
-        hard += counts["rejected without a location"]
+        hard += counts["rejected without a location"] + counts["refused without a location"]
     return 1 if hard else 0
 
 
