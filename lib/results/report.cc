@@ -13,6 +13,7 @@
 
 #include "core/check.h"
 #include "core/files.h"
+#include "results/summary_schema.h"
 
 namespace tadell {
 
@@ -447,6 +448,11 @@ json ReadRunSummary(const std::string& dir) {
     throw InputError("report: " + file.string() + ": not JSON (" + e.what() + ")");
   }
   if (!summary.is_object()) throw InputError("report: " + file.string() + ": not a summary");
+  try {
+    ValidateSummary(summary, file.string());
+  } catch (const InputError& e) {
+    throw InputError(std::string("report: ") + e.what());
+  }
   return summary;
 }
 

@@ -33,12 +33,16 @@ ReportFormat ParseReportFormat(const std::string& name);
 // Runs that would share a label are each labelled by the last names of its
 // path, as few as tell them apart (the full directory as given when none
 // do: the same directory twice). json: per run {label, dir, rows, ...}.
-// Throws InputError naming a directory without a readable summary.json.
+// Throws InputError naming a directory without a readable summary.json,
+// or the file and key of a malformed one (ReadRunSummary).
 std::string Report(const std::vector<std::string>& dirs, ReportFormat format);
 
-// The parsed summary.json of the run directory `dir`. Throws InputError
-// naming `dir` when it is no directory or holds no summary.json, or the
-// file when it is no JSON object.
+// The parsed summary.json of the run directory `dir`, checked whole
+// (ValidateSummary, results/summary_schema.h). Throws InputError naming
+// `dir` when it is no directory or holds no summary.json, the file when it
+// is no JSON object, and the file and key path ("report: RUN/summary.json:
+// phases.learning.tadell.auc.mean is a string, not a number or null") when
+// it lacks a required key or holds a value of the wrong type.
 nlohmann::json ReadRunSummary(const std::string& dir);
 
 }  // namespace tadell

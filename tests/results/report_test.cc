@@ -388,9 +388,9 @@ TEST(ReportTest, RunsAreLabelledByNameAndSharedNamesByTheirPaths) {
   const std::string a = runs.Add("x/a/run", LearningSummary("same", {"pg", "tadell"}));
   const std::string b = runs.Add("x/b/run", LearningSummary("same", {"pg", "tadell"}));
   const std::string other = runs.Add("y/run", LearningSummary("other", {"pg", "tadell"}));
-  json unnamed = LearningSummary("", {"pg"});
-  unnamed.erase("name");
-  const std::string configured = runs.Add("z", unnamed, "name: from_config\ntrials: 3\n");
+  // A run without a name (summary.json's `name` is ""): config.yaml's labels it.
+  const std::string configured =
+      runs.Add("z", LearningSummary("", {"pg"}), "name: from_config\ntrials: 3\n");
   const json j = json::parse(Report({a, b, other, configured}, ReportFormat::kJson));
   ASSERT_EQ(j.size(), 4u);
   EXPECT_EQ(j[0]["label"], "a/run");
