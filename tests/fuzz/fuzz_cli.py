@@ -19,14 +19,21 @@ Cases, each run under a timeout:
             config keys (and bad ones), lists of extreme values, bad
             separators and brackets, tied keys and keys set twice, or a
             malformed --grid file (--sweep-cases of them, from a stream of
-            their own, so the cases above are the same with or without).
+            their own, so the cases above are the same with or without);
+  report    `tadell report DIR` of a hand-edited copy of the smoke run's
+            summary.json (tests/golden/): a number, null or string replaced
+            by a value of another type, a count by a fraction or a negative,
+            an object or list by a scalar, a required key deleted, or `{}`
+            (--report-cases of them, from a stream of their own too).
 
 Every case must exit 0 or 2 (1 only for `run`, an environment failure), and
 then:
   * never a signal, a sanitizer report or a timeout (a hang);
   * a rejection (exit 2) is one message naming the config file with its line
-    (config), the override (override) or the argument or file (simulate),
-    never an internal check with a build path;
+    (config), the override (override), the argument or file (simulate), or
+    the summary.json and the key path of its malformed value (report),
+    never an internal check with a build path; a report case accepted
+    (exit 0) is a bad exit: every one of them is malformed;
   * an accepted run writes no nan or inf into a CSV and no null into a
     model's arrays, and a run that fails leaves no summary.json (no partial
     results directory);
@@ -38,7 +45,8 @@ location / accepted / crash / hang / nan / partial) and exits 1 if any case
 broke a rule above ("rejected without a location" is counted, and fails only
 with --strict).
 
-usage: fuzz_cli.py TADELL REPO [--cases N] [--seed S] [--timeout SEC] [--strict] [--keep DIR]
+usage: fuzz_cli.py TADELL REPO [--cases N] [--sweep-cases N] [--report-cases N] [--seed S]
+                   [--timeout SEC] [--strict] [--keep DIR]
 """
 import argparse
 import csv
@@ -311,6 +319,113 @@ def make_sweep_cases(repo, rng, n, tmp):
     return cases
 
 
+# Keys every summary.json has (lib/results/summary_schema.h): at the top, in
+# a cell (first, last, auc of a phase's method; reward, jumpstart of a
+# zero-shot method), a curve, a phase's method and a zero-shot method; every
+# key of an entry of a list, of bootstrap and of a coherence entry.
+REPORT_TOP = ["name", "domain", "trials", "statistic", "phases", "zero_shot", "bootstrap",
+              "comparisons"]
+REPORT_CELL = {"mean", "se", "n", "ci"}
+
+
+def summary_places(v, path=()):
+    """(path, value) of every value inside V, depth first."""
+    if isinstance(v, dict):
+        for k, x in v.items():
+            yield path + (k,), x
+            yield from summary_places(x, path + (k,))
+    elif isinstance(v, list):
+        for i, x in enumerate(v):
+            yield path + (i,), x
+            yield from summary_places(x, path + (i,))
+
+
+def required_key(path):
+    """Whether every summary.json with intervals has the key at PATH."""
+    if len(path) == 1:
+        return path[0] in REPORT_TOP
+    top, last, parent = path[0], path[-1], path[-2]
+    if isinstance(parent, int) or top == "bootstrap":  # an entry of a list
+        return top in ("comparisons", "zero_shot_vs_trained", "study_comparisons",
+                       "probability_of_improvement", "coherence", "bootstrap")
+    if top == "phases" and len(path) == 4:
+        return last == "iterations"
+    if top == "phases" and len(path) == 5 and parent in ("first", "last", "auc"):
+        return last in REPORT_CELL
+    if top == "phases" and len(path) == 5 and parent == "curve":
+        return last in ("mean", "se", "ci_lo", "ci_hi")
+    if top == "zero_shot" and len(path) == 3:
+        return last in ("reward", "jumpstart")
+    if top == "zero_shot" and len(path) == 4:
+        return last in REPORT_CELL
+    if top == "studies" and len(path) == 5:
+        return last in ("reward", "jumpstart")
+    if top == "studies" and len(path) == 6:
+        return last in ("mean", "se", "n")
+    return False
+
+
+def key_path(path):
+    """PATH as tadell names it: phases.learning.tadell.curve.mean[3], a key
+    that is no plain name quoted (studies.feature_subsets["m+d"])."""
+    out = ""
+    for k in path:
+        if isinstance(k, int):
+            out += "[%d]" % k
+        elif re.fullmatch(r"[A-Za-z0-9_-]+", k):
+            out += ("." if out else "") + k
+        else:
+            out += '[%s]' % json.dumps(k)
+    return out
+
+
+def mutate_summary(rng, base):
+    """A malformed copy of BASE and the key path the rejection must name."""
+    places = list(summary_places(base))
+    op = rng.choice(["type", "type", "type", "count", "object", "missing", "missing", "empty"])
+    if op == "empty":
+        return {}, "name"
+    s = json.loads(json.dumps(base))
+    if op == "missing":
+        path = rng.choice([p for p, _ in places if not isinstance(p[-1], int) and required_key(p)])
+        target = s
+        for k in path[:-1]:
+            target = target[k]
+        del target[path[-1]]
+        return s, key_path(path)
+    if op == "type":
+        path, v = rng.choice([(p, v) for p, v in places
+                              if v is None or isinstance(v, (str, float, int)) and not isinstance(v, bool)])
+        value = rng.choice([1, True, None, [], {}] if isinstance(v, str) else
+                           ["0.5", True, False, [1], [], {"mean": 1}, {}])
+    elif op == "count":
+        path, _ = rng.choice([(p, v) for p, v in places if type(v) is int])
+        # A count is at most 2^31 - 1; the seed, any 64-bit unsigned integer.
+        value = rng.choice([2.5, -1, "3", 1e10] + ([] if path == ("bootstrap", "seed") else [3000000000]))
+    else:
+        path, _ = rng.choice([(p, v) for p, v in places if isinstance(v, (dict, list))])
+        value = rng.choice([3, 0.5, "x", True])
+    target = s
+    for k in path[:-1]:
+        target = target[k]
+    target[path[-1]] = value
+    return s, key_path(path)
+
+
+def make_report_cases(repo, rng, n, tmp):
+    with open(os.path.join(repo, "tests", "golden", "summary.json")) as f:
+        base = json.load(f)
+    cases = []
+    for i in range(n):
+        run_dir = os.path.join(tmp, "report%04d" % i)
+        os.makedirs(run_dir, exist_ok=True)
+        summary, where = mutate_summary(rng, base)
+        path = os.path.join(run_dir, "summary.json")
+        cases.append(Case("report", ["report", run_dir], [path + ": " + where + " "],
+                          {path: json.dumps(summary, indent=2)}))
+    return cases
+
+
 def run(tadell, args, timeout):
     try:
         p = subprocess.run([tadell] + args, capture_output=True, timeout=timeout)
@@ -376,6 +491,7 @@ def main():
     ap.add_argument("repo")
     ap.add_argument("--cases", type=int, default=300)
     ap.add_argument("--sweep-cases", type=int, default=60)
+    ap.add_argument("--report-cases", type=int, default=20)
     ap.add_argument("--seed", type=int, default=14)
     ap.add_argument("--timeout", type=float, default=60.0)
     ap.add_argument("--strict", action="store_true", help="also fail on rejections without a location")
@@ -395,6 +511,7 @@ def main():
             return 1
         cases = make_cases(args.repo, rng, args.cases, tmp, simulate)
         cases += make_sweep_cases(args.repo, random.Random(args.seed + 1), args.sweep_cases, tmp)
+        cases += make_report_cases(args.repo, random.Random(args.seed + 2), args.report_cases, tmp)
         for case in cases:
             for path, content in case.files.items():
                 with open(path, "wb") as f:
@@ -410,9 +527,10 @@ def main():
                 counts["crash"] += 1
                 problems.append("crash (exit %d): %s\n    %s" % (rc, label, err.strip()[-300:]))
                 continue
-            if rc not in (0, 2):
+            if rc not in (0, 2) or (rc == 0 and case.kind == "report"):
                 counts["bad exit"] += 1
-                problems.append("exit %d: %s\n    %s" % (rc, label, err.strip()[-300:]))
+                what = " (a malformed summary.json accepted)" if rc == 0 else ""
+                problems.append("exit %d%s: %s\n    %s" % (rc, what, label, err.strip()[-300:]))
                 continue
             if rc == 2:
                 message = err.strip()
