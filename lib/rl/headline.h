@@ -13,7 +13,7 @@ namespace tadell {
 // The headline of the run directory `dir`: at most about 30 lines of at most
 // 100 columns, whatever the run holds; the phases and methods a run lacks
 // are left out. Throws InputError as Report does (no directory, no readable
-// summary.json).
+// summary.json, or one of the wrong shape: ReadRunSummary).
 std::string HeadlineReport(const std::string& dir);
 
 }  // namespace tadell
