@@ -237,51 +237,68 @@ void AppendImprovements(const std::string& phase, const std::string& score,
     }
 }
 
-nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, int trials,
-                           const std::vector<CurveSet>& curves,
-                           const std::vector<ZeroShotScore>* zero_shot, std::uint64_t seed) {
-  nlohmann::json phases = nlohmann::json::object();
-  // Phases and their methods in the order of `curves` (= curves.csv).
-  std::vector<std::pair<std::string, std::vector<const CurveSet*>>> order;
+// The phases and their curve sets, both in the order of `curves` (=
+// curves.csv), each phase where its first curve set is.
+using PhaseOrder = std::vector<std::pair<std::string, std::vector<const CurveSet*>>>;
+
+PhaseOrder OrderByPhase(const std::vector<CurveSet>& curves) {
+  PhaseOrder order;
   for (const auto& c : curves) {
-    const std::size_t iterations = CurveLength(c);
-    nlohmann::json entry;
-    entry["iterations"] = iterations == 0 ? 0 : iterations - 1;
-    if (iterations > 0) {
-      const auto stream = [&](std::size_t i) {
-        return Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel(c.phase),
-                                     StreamLabel(c.method), static_cast<std::uint64_t>(i)});
-      };
-      entry["first"] = CellJson(TrialMeans(c, 0), stream(0));
-      entry["last"] = CellJson(TrialMeans(c, iterations - 1), stream(iterations - 1));
-      entry["auc"] = CellJson(Values(PerTrial(c, iterations, -1)),
-                              Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel(c.phase),
-                                                    StreamLabel(c.method), StreamLabel("auc")}));
-      AddAggregates(entry["auc"], CurveTaskScores(c, iterations),
-                    IqmStream(seed, c.phase, c.method));
-      nlohmann::json mean = nlohmann::json::array(), se = nlohmann::json::array();
-      nlohmann::json ci_lo = nlohmann::json::array(), ci_hi = nlohmann::json::array();
-      for (std::size_t i = 0; i < iterations; ++i) {
-        const std::vector<double> v = TrialMeans(c, i);
-        const MeanSe s = ComputeMeanSe(v);
-        Rng rng = stream(i);
-        const ConfidenceInterval ci =
-            BootstrapMeanInterval(v, rng, kSummaryBootstrapResamples, kSummaryBootstrapLevel);
-        mean.push_back(Number(s.mean));
-        se.push_back(Number(s.se));
-        ci_lo.push_back(Number(ci.lo));
-        ci_hi.push_back(Number(ci.hi));
-      }
-      entry["curve"] = {{"mean", mean}, {"se", se}, {"ci_lo", ci_lo}, {"ci_hi", ci_hi}};
-    }
-    phases[c.phase][c.method] = entry;
     auto it = std::find_if(order.begin(), order.end(),
                            [&c](const auto& p) { return p.first == c.phase; });
     if (it == order.end()) it = order.insert(order.end(), {c.phase, {}});
     it->second.push_back(&c);
   }
+  return order;
+}
 
-  // Every pair (a before b) of a phase's methods with curves of one length.
+// The bootstrap stream of a curve's iteration i (summary.h).
+Rng CurveStream(std::uint64_t seed, const CurveSet& c, std::size_t i) {
+  return Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel(c.phase),
+                               StreamLabel(c.method), static_cast<std::uint64_t>(i)});
+}
+
+// phases.<phase>.<method>.curve: per iteration 0..iterations-1, the mean,
+// se and bootstrap interval of the per-trial task-means.
+nlohmann::json CurveBands(const CurveSet& c, std::size_t iterations, std::uint64_t seed) {
+  nlohmann::json mean = nlohmann::json::array(), se = nlohmann::json::array();
+  nlohmann::json ci_lo = nlohmann::json::array(), ci_hi = nlohmann::json::array();
+  for (std::size_t i = 0; i < iterations; ++i) {
+    const std::vector<double> v = TrialMeans(c, i);
+    const MeanSe s = ComputeMeanSe(v);
+    Rng rng = CurveStream(seed, c, i);
+    const ConfidenceInterval ci =
+        BootstrapMeanInterval(v, rng, kSummaryBootstrapResamples, kSummaryBootstrapLevel);
+    mean.push_back(Number(s.mean));
+    se.push_back(Number(s.se));
+    ci_lo.push_back(Number(ci.lo));
+    ci_hi.push_back(Number(ci.hi));
+  }
+  return {{"mean", mean}, {"se", se}, {"ci_lo", ci_lo}, {"ci_hi", ci_hi}};
+}
+
+// phases.<phase>.<method>: the last iteration's number and, for a curve
+// with any, the first, last and auc cells (auc with its aggregates) and the
+// curve.
+nlohmann::json PhaseEntry(const CurveSet& c, std::uint64_t seed) {
+  const std::size_t iterations = CurveLength(c);
+  nlohmann::json entry;
+  entry["iterations"] = iterations == 0 ? 0 : iterations - 1;
+  if (iterations == 0) return entry;
+  entry["first"] = CellJson(TrialMeans(c, 0), CurveStream(seed, c, 0));
+  entry["last"] = CellJson(TrialMeans(c, iterations - 1), CurveStream(seed, c, iterations - 1));
+  entry["auc"] = CellJson(Values(PerTrial(c, iterations, -1)),
+                          Rng::ForStream(seed, {StreamLabel("bootstrap"), StreamLabel(c.phase),
+                                                StreamLabel(c.method), StreamLabel("auc")}));
+  AddAggregates(entry["auc"], CurveTaskScores(c, iterations), IqmStream(seed, c.phase, c.method));
+  entry["curve"] = CurveBands(c, iterations, seed);
+  return entry;
+}
+
+// The comparisons of the phases: for every pair (a before b) of a phase's
+// methods with curves of one length, the paired tests at the first and
+// last iteration and on the auc.
+nlohmann::json PhaseComparisons(const PhaseOrder& order, std::uint64_t seed) {
   nlohmann::json comparisons = nlohmann::json::array();
   for (const auto& [phase, sets] : order)
     for (std::size_t i = 0; i < sets.size(); ++i)
@@ -296,9 +313,12 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
               sets[j]->method, PerTrial(*sets[i], length, at), PerTrial(*sets[j], length, at),
               seed));
       }
+  return comparisons;
+}
 
-  // rliable's probability of improvement on the auc scores, between the
-  // methods of a phase with curves of one length (as the comparisons).
+// rliable's probability of improvement on the auc scores, between the
+// methods of a phase with curves of one length (as the comparisons).
+nlohmann::json PhaseImprovements(const PhaseOrder& order, std::uint64_t seed) {
   nlohmann::json improvements = nlohmann::json::array();
   for (const auto& [phase, sets] : order) {
     std::vector<std::string> methods;
@@ -315,38 +335,59 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
         },
         seed, improvements);
   }
+  return improvements;
+}
 
-  nlohmann::json out = {
-      {"name", name},
-      {"domain", domain},
-      {"trials", trials},
-      {"statistic",
-       "per trial, the mean over tasks of the per-step reward; across trials, mean, standard error "
-       "(ddof = 1) and percentile-bootstrap interval of the mean"},
-      {"bootstrap",
-       {{"resamples", kSummaryBootstrapResamples},
-        {"level", kSummaryBootstrapLevel},
-        {"seed", seed},
-        {"rule",
-         "k = floor((B - 1) * (1 - level) / 2 + 1e-9); [m_(k), m_(B-1-k)] of the B sorted resample "
-         "means "
-         "(experiment/statistics.h)"}}},
-      {"phases", phases}};
-  if (zero_shot) {
-    out["zero_shot"] = ZeroShotSummary(*zero_shot, seed);
-    const ZeroShotTrialMeans z = ComputeZeroShotTrialMeans(*zero_shot);
-    for (std::size_t i = 0; i < z.order.size(); ++i)
-      for (std::size_t j = i + 1; j < z.order.size(); ++j)
-        comparisons.push_back(PairedComparisonJson("zero_shot", "reward", nullptr, z.order[i],
-                                                   z.order[j], z.reward.at(z.order[i]),
-                                                   z.reward.at(z.order[j]), seed));
-    AppendImprovements(
-        "zero_shot", "reward", z.order, ZeroShotTaskScores(*zero_shot),
-        [](std::size_t, std::size_t) { return true; }, seed, improvements);
-  }
-  out["comparisons"] = comparisons;
-  out["probability_of_improvement"] = improvements;
-  out["aggregates"] = {
+// Appends the zero-shot tests: the paired comparison of the rewards of
+// every two methods (a before b) and the probability of improvement of
+// every ordered pair.
+void AppendZeroShotTests(const std::vector<ZeroShotScore>& zero_shot, std::uint64_t seed,
+                         nlohmann::json& comparisons, nlohmann::json& improvements) {
+  const ZeroShotTrialMeans z = ComputeZeroShotTrialMeans(zero_shot);
+  for (std::size_t i = 0; i < z.order.size(); ++i)
+    for (std::size_t j = i + 1; j < z.order.size(); ++j)
+      comparisons.push_back(PairedComparisonJson("zero_shot", "reward", nullptr, z.order[i],
+                                                 z.order[j], z.reward.at(z.order[i]),
+                                                 z.reward.at(z.order[j]), seed));
+  AppendImprovements(
+      "zero_shot", "reward", z.order, ZeroShotTaskScores(zero_shot),
+      [](std::size_t, std::size_t) { return true; }, seed, improvements);
+}
+
+// zero_shot_vs_trained: each zero-shot policy against PG trained on the
+// test task (the warm-start pg curve's last iteration): the paper's
+// quadrotor claim (docs/reproduction.md). Empty without such a curve.
+nlohmann::json ZeroShotVsTrained(const std::vector<CurveSet>& curves,
+                                 const std::vector<ZeroShotScore>& zero_shot, std::uint64_t seed) {
+  nlohmann::json trained = nlohmann::json::array();
+  const auto pg = std::find_if(curves.begin(), curves.end(), [](const CurveSet& c) {
+    return c.phase == "warm_start" && c.method == "pg";
+  });
+  if (pg == curves.end() || CurveLength(*pg) == 0) return trained;
+  const std::size_t length = CurveLength(*pg);
+  const std::map<int, double> last = PerTrial(*pg, length, static_cast<int>(length) - 1);
+  const ZeroShotTrialMeans z = ComputeZeroShotTrialMeans(zero_shot);
+  for (const auto& method : z.order)
+    trained.push_back(PairedComparisonJson("zero_shot_vs_trained", "reward-last",
+                                           static_cast<int>(length) - 1, method, "pg",
+                                           z.reward.at(method), last, seed));
+  return trained;
+}
+
+// summary.json's "bootstrap": the settings and rule of every interval.
+nlohmann::json BootstrapDescription(std::uint64_t seed) {
+  return {{"resamples", kSummaryBootstrapResamples},
+          {"level", kSummaryBootstrapLevel},
+          {"seed", seed},
+          {"rule",
+           "k = floor((B - 1) * (1 - level) / 2 + 1e-9); [m_(k), m_(B-1-k)] of the B sorted "
+           "resample means (experiment/statistics.h)"}};
+}
+
+// summary.json's "aggregates": what rliable's aggregates are and how they
+// are drawn (summary.h).
+nlohmann::json AggregatesDescription() {
+  return {
       {"scores",
        "one per (trial, task) of a method: in phases.<phase>, its mean reward over iterations "
        "0..N (the auc cell's); in zero_shot, its reward"},
@@ -369,24 +410,33 @@ nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, i
       {"unstable_fraction",
        "zero_shot.<method>: the share of its zero-shot policies whose closed loop on the task's "
        "sampled linearisation has spectral radius >= 1 (zero_shot.csv spectral_radius)"}};
-  // Each zero-shot policy against PG trained on the test task (the
-  // warm-start pg curve's last iteration): the paper's quadrotor claim (docs/reproduction.md).
+}
+
+nlohmann::json SummaryImpl(const std::string& name, const std::string& domain, int trials,
+                           const std::vector<CurveSet>& curves,
+                           const std::vector<ZeroShotScore>* zero_shot, std::uint64_t seed) {
+  nlohmann::json phases = nlohmann::json::object();
+  for (const auto& c : curves) phases[c.phase][c.method] = PhaseEntry(c, seed);
+  const PhaseOrder order = OrderByPhase(curves);
+  nlohmann::json comparisons = PhaseComparisons(order, seed);
+  nlohmann::json improvements = PhaseImprovements(order, seed);
+  nlohmann::json out = {
+      {"name", name},
+      {"domain", domain},
+      {"trials", trials},
+      {"statistic",
+       "per trial, the mean over tasks of the per-step reward; across trials, mean, standard error "
+       "(ddof = 1) and percentile-bootstrap interval of the mean"},
+      {"bootstrap", BootstrapDescription(seed)},
+      {"phases", phases}};
   if (zero_shot) {
-    nlohmann::json trained = nlohmann::json::array();
-    const auto pg = std::find_if(curves.begin(), curves.end(), [](const CurveSet& c) {
-      return c.phase == "warm_start" && c.method == "pg";
-    });
-    if (pg != curves.end() && CurveLength(*pg) > 0) {
-      const std::size_t length = CurveLength(*pg);
-      const std::map<int, double> last = PerTrial(*pg, length, static_cast<int>(length) - 1);
-      const ZeroShotTrialMeans z = ComputeZeroShotTrialMeans(*zero_shot);
-      for (const auto& method : z.order)
-        trained.push_back(PairedComparisonJson("zero_shot_vs_trained", "reward-last",
-                                               static_cast<int>(length) - 1, method, "pg",
-                                               z.reward.at(method), last, seed));
-    }
-    out["zero_shot_vs_trained"] = trained;
+    out["zero_shot"] = ZeroShotSummary(*zero_shot, seed);
+    AppendZeroShotTests(*zero_shot, seed, comparisons, improvements);
   }
+  out["comparisons"] = comparisons;
+  out["probability_of_improvement"] = improvements;
+  out["aggregates"] = AggregatesDescription();
+  if (zero_shot) out["zero_shot_vs_trained"] = ZeroShotVsTrained(curves, *zero_shot, seed);
   return out;
 }
 
