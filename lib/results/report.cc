@@ -307,9 +307,11 @@ void AppendTable(std::string& out, const std::vector<std::string>& head,
   for (const auto& line : table) emit(line);
 }
 
-std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
-  const std::vector<ReportRow> rows = Rows(runs);
-  std::string out;
+// The report's opening: the run (or runs, side by side) and what a cell,
+// the IQM columns (when `any_iqm`) and unstable_fraction (when a row has
+// it) mean.
+void AppendPreamble(std::string& out, const std::vector<ReportRun>& runs,
+                    const std::vector<ReportRow>& rows, bool any_iqm, bool markdown) {
   if (runs.size() == 1) {
     out += (markdown ? "## " : "== ") + Header(runs[0]) + "\n";
   } else {
@@ -321,12 +323,6 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
   out += std::string(markdown ? "" : "  ") +
          "Each cell: the mean over trials of the per-trial task-mean reward, with its 95% "
          "bootstrap interval (summary.json).\n";
-  // An IQM column per run that has any (summaries before rliable's
-  // aggregates have none).
-  std::vector<bool> iqm(runs.size(), false);
-  for (const auto& row : rows)
-    for (std::size_t i = 0; i < row.cells.size(); ++i) iqm[i] = iqm[i] || HasIqm(row.cells[i]);
-  const bool any_iqm = std::find(iqm.begin(), iqm.end(), true) != iqm.end();
   if (any_iqm)
     out += std::string(markdown ? "" : "  ") +
            "IQM: the interquartile mean of the per-(trial, task) scores (auc: each task's mean "
@@ -338,7 +334,13 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
     out += std::string(markdown ? "" : "  ") +
            "unstable_fraction: the share of the zero-shot policies whose closed loop on the "
            "task's sampled linearisation has spectral radius >= 1.\n";
-  // Columns: phase, method, statistic, one per run (and its IQM).
+}
+
+// The main table. Columns: phase, method, statistic, one per run and its
+// IQM where iqm[run].
+void AppendCellTable(std::string& out, const std::vector<ReportRun>& runs,
+                     const std::vector<ReportRow>& rows, const std::vector<bool>& iqm,
+                     bool markdown) {
   std::vector<std::string> head = {"phase", "method", "statistic"};
   for (std::size_t i = 0; i < runs.size(); ++i) {
     head.push_back(runs.size() == 1 ? "mean [95% interval]" : runs[i].label);
@@ -354,7 +356,11 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
     table.push_back(std::move(line));
   }
   AppendTable(out, head, table, markdown);
-  // Probability of improvement, per run and phase: P(row > column).
+}
+
+// Probability of improvement, per run and phase: a matrix of P(row > column).
+void AppendImprovementMatrices(std::string& out, const std::vector<ReportRun>& runs,
+                               bool markdown) {
   for (const auto& r : runs)
     for (const ImprovementTable& t : ImprovementTables(r.summary)) {
       out += markdown ? "\n### Probability of improvement: " : "\n  probability of improvement: ";
@@ -375,7 +381,11 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
       }
       AppendTable(out, matrix_head, matrix, markdown);
     }
-  // Paired comparisons, per run (they compare methods within one run).
+}
+
+// Paired comparisons, per run (they compare methods within one run): those
+// of the auc, last, reward and jumpstart statistics.
+void AppendComparisons(std::string& out, const std::vector<ReportRun>& runs, bool markdown) {
   for (const auto& r : runs) {
     const json* comps = Find(r.summary, {"comparisons"});
     if (!comps || !comps->is_array() || comps->empty()) continue;
@@ -391,6 +401,21 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
       out += (markdown ? "- " : "    ") + Where(c) + ", " + ComparisonText(c) + "\n";
     }
   }
+}
+
+std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
+  const std::vector<ReportRow> rows = Rows(runs);
+  // An IQM column per run that has any (summaries before rliable's
+  // aggregates have none).
+  std::vector<bool> iqm(runs.size(), false);
+  for (const auto& row : rows)
+    for (std::size_t i = 0; i < row.cells.size(); ++i) iqm[i] = iqm[i] || HasIqm(row.cells[i]);
+  const bool any_iqm = std::find(iqm.begin(), iqm.end(), true) != iqm.end();
+  std::string out;
+  AppendPreamble(out, runs, rows, any_iqm, markdown);
+  AppendCellTable(out, runs, rows, iqm, markdown);
+  AppendImprovementMatrices(out, runs, markdown);
+  AppendComparisons(out, runs, markdown);
   return out;
 }
 
