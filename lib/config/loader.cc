@@ -83,55 +83,6 @@ std::string ClosestMatch(const std::string& word, const std::vector<std::string>
   return best;
 }
 
-namespace internal {
-
-std::string Describe(const YAML::Node& node) {
-  if (!node || node.IsNull()) return "nothing";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a mapping";
-  return "an unknown node";
-}
-
-bool ParseScalar(const YAML::Node& n, bool* out) {
-  const std::string& s = n.Scalar();
-  if (s == "true" || s == "True" || s == "TRUE") {
-    *out = true;
-    return true;
-  }
-  if (s == "false" || s == "False" || s == "FALSE") {
-    *out = false;
-    return true;
-  }
-  return false;
-}
-
-template <class T>
-static bool ParseWhole(const std::string& s, T* out) {
-  if (s.empty()) return false;
-  const char* begin = s.data();
-  if (*begin == '+') ++begin;
-  auto [end, ec] = std::from_chars(begin, s.data() + s.size(), *out);
-  return ec == std::errc() && end == s.data() + s.size();
-}
-
-bool ParseScalar(const YAML::Node& n, int* out) { return ParseWhole(n.Scalar(), out); }
-
-bool ParseScalar(const YAML::Node& n, std::uint64_t* out) {
-  return !n.Scalar().starts_with('-') && ParseWhole(n.Scalar(), out);
-}
-
-bool ParseScalar(const YAML::Node& n, double* out) {
-  return ParseWhole(n.Scalar(), out) && std::isfinite(*out);
-}
-
-bool ParseScalar(const YAML::Node& n, std::string* out) {
-  *out = n.Scalar();
-  return true;
-}
-
-}  // namespace internal
-
 YAML::Node Reader::Child(const char* key) {
   visited_.emplace_back(key);
   if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);

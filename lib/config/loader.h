@@ -3,7 +3,6 @@
 // the resolved config (defaults filled in) written back as YAML.
 #pragma once
 
-#include <charconv>
 #include <map>
 #include <optional>
 #include <set>
@@ -13,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "config/scalars.h"
 #include "config/schema.h"
 #include "core/check.h"
 #include "core/format.h"
@@ -74,29 +74,6 @@ class Context {
 std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates);
 
 namespace internal {
-
-std::string Describe(const YAML::Node& node);  // for "got ..." in messages
-bool ParseScalar(const YAML::Node& n, bool* out);
-bool ParseScalar(const YAML::Node& n, int* out);
-bool ParseScalar(const YAML::Node& n, std::uint64_t* out);
-bool ParseScalar(const YAML::Node& n, double* out);
-bool ParseScalar(const YAML::Node& n, std::string* out);
-
-template <class T>
-constexpr const char* TypeName() {
-  if constexpr (std::is_same_v<T, bool>)
-    return "true or false";
-  else if constexpr (std::is_same_v<T, int>)
-    return "an integer";
-  else if constexpr (std::is_same_v<T, std::uint64_t>)
-    return "a non-negative integer";
-  else if constexpr (std::is_same_v<T, double>)
-    return "a number";
-  else if constexpr (std::is_same_v<T, std::string>)
-    return "a string";
-  else
-    return "a value";
-}
 
 inline std::string Join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
