@@ -266,7 +266,6 @@ class DomainImpl final : public Domain {
     using M = typename Lanes<W>::M;
     const bool score = o.accumulate_score;
     const double inv_var = score ? 1.0 / (o.sigma * o.sigma) : 0.0;
-    const bool whole_box = !o.start_box.empty();
     const double dt = spec_.dt;
     const double fail_reward = o.reward.fail_reward;
     for (int e0 = 0; e0 < episodes; e0 += W) {
@@ -274,20 +273,8 @@ class DomainImpl final : public Domain {
       std::array<std::optional<Rng>, W> rngs;
       std::array<bool, W> alive{};
       M live{};
-      std::array<std::array<double, W>, kS> start{};
-      for (int l = 0; l < W; ++l) {
-        alive[l] = l < n;
-        SetLane(live, l, alive[l]);
-        if (alive[l]) rngs[l].emplace(Rng::ForStream(key, {static_cast<std::uint64_t>(e0 + l)}));
-        for (int i = 0; i < kS; ++i) {
-          start[i][l] = x0[i];  // idle lanes: any finite state
-          if (alive[l])
-            start[i][l] = whole_box ? rngs[l]->Uniform(o.start_box[i].lo, o.start_box[i].hi)
-                                    : x0[i] + o.start_noise * rngs[l]->Normal();
-        }
-      }
       StateOf<V> x;
-      for (int i = 0; i < kS; ++i) x[i] = LoadLanes<V>(start[i].data());
+      StartGroup<W>(o, x0, key, e0, n, rngs, alive, live, x);
       std::array<V, kA * kS> psi{};         // score sums, action-major like theta
       std::array<V, kS*(kS + 1) / 2> xx{};  // sum_h x x', upper triangle
       V disc{}, sum{};
@@ -347,6 +334,46 @@ class DomainImpl final : public Domain {
           }
       }
     }
+  }
+
+  // The start of LockStep's group of episodes e0..e0+W-1, of which the first
+  // n exist (n < W only in a batch's last group): lane l < n is alive, gets
+  // its episode's own stream {key, e0 + l} (domain.h) and draws from it its
+  // start state, uniform in o.start_box (docs/method.md, section 2.2) or
+  // x0 + o.start_noise N(0, I); idle lanes are dead and hold x0, any finite
+  // state.
+  // Always inlined, and early: GCC lets a function grow by inlining only by
+  // a share of its own size (--param large-function-growth), so inlined
+  // late, like an ordinary inline function, StartGroup left LockStep too
+  // small to take the domains' Derivative in some instantiations (up to 35%
+  // fewer steps/s, bench/rollout_bench.cc). The end of the group stays in
+  // LockStep: GCC inlines nothing early into an always-inline function
+  // (Eigen's operator() on xx_total there), which tipped the inliner too (5%
+  // on sm with 8 lanes). As it is, GCC 12 makes the inlining decisions it
+  // made before the split (but for Rng::ForStream, once per episode, in two
+  // instantiations) and the benchmarks do not move.
+  template <int W>
+  [[gnu::always_inline]] static void StartGroup(const RolloutOptions& o, const Eigen::VectorXd& x0,
+                                                std::uint64_t key, int e0, int n,
+                                                std::array<std::optional<Rng>, W>& rngs,
+                                                std::array<bool, W>& alive,
+                                                typename Lanes<W>::M& live,
+                                                StateOf<typename Lanes<W>::V>& x) {
+    using V = typename Lanes<W>::V;
+    const bool whole_box = !o.start_box.empty();
+    std::array<std::array<double, W>, kS> start{};
+    for (int l = 0; l < W; ++l) {
+      alive[l] = l < n;
+      SetLane(live, l, alive[l]);
+      if (alive[l]) rngs[l].emplace(Rng::ForStream(key, {static_cast<std::uint64_t>(e0 + l)}));
+      for (int i = 0; i < kS; ++i) {
+        start[i][l] = x0[i];  // idle lanes: any finite state
+        if (alive[l])
+          start[i][l] = whole_box ? rngs[l]->Uniform(o.start_box[i].lo, o.start_box[i].hi)
+                                  : x0[i] + o.start_noise * rngs[l]->Normal();
+      }
+    }
+    for (int i = 0; i < kS; ++i) x[i] = LoadLanes<V>(start[i].data());
   }
 
   template <class ActFn>
