@@ -37,6 +37,7 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 option(TADELL_NATIVE "Build for this machine's CPU (-march=native): faster rollouts, but results can differ in the last bits from the portable build (FMA contraction) and the binary may not run elsewhere" OFF)
 # Everything (library, apps, tests, bench) is built with -fno-math-errno:

@@ -4,6 +4,7 @@
 #   core <- config <- results <- runs            (generic: tables, statistics, run machinery)
 #   core <- config <- domains <- {pg, sparse, control} <- learners
 #   {learners, runs} <- rl <- families <- apps       (the RL protocol; the problem families)
+#   {learners, runs} <- supervised <- families       (regression and classification tasks)
 #
 # Headers are all included as "<module>/x.h" from this one include root, so
 # the compiler alone cannot stop an upward #include; the CTest test `layering`
@@ -51,7 +52,8 @@ tadell_module(learners DEPS pg sparse control LIBS nlohmann_json::nlohmann_json)
 tadell_module(results DEPS config)
 tadell_module(runs DEPS results)
 tadell_module(rl DEPS learners runs)
-tadell_module(families DEPS rl)
+tadell_module(supervised DEPS learners runs LIBS ZLIB::ZLIB)
+tadell_module(families DEPS rl supervised)
 foreach(module pg learners rl)
   tadell_pch(tadell_${module})
 endforeach()

@@ -9,7 +9,7 @@ PACKAGES=(
   g++ make cmake ninja-build git pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
-  python3 python3-numpy python3-matplotlib
+  python3 python3-numpy python3-matplotlib zlib1g-dev
 )
 TEST_PACKAGES=(slurm-wlm munge)
 if [ "${1:-}" = --test ]; then
