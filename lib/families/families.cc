@@ -5,6 +5,7 @@
 #include "config/loader.h"
 #include "rl/family.h"
 #include "rl/tune.h"
+#include "supervised/family.h"
 
 namespace tadell {
 
@@ -13,6 +14,9 @@ const FamilyRegistry& Families() {
     FamilyRegistry r("problem family");
     r.Add("rl", "lifelong reinforcement learning on the control domains (docs/method.md)",
           {/*load=*/LoadRlConfig, /*tune_plan=*/TunePlan});
+    r.Add("supervised",
+          "lifelong regression and classification with task descriptors (docs/supervised.md)",
+          {/*load=*/LoadSupervisedRunConfig, /*tune_plan=*/SupervisedTunePlan});
     return r;
   }();
   return registry;
