@@ -36,10 +36,14 @@ struct SupervisedTask {
 
 // A whole data set: its tasks in data order, the feature and descriptor
 // names (d and dm entries; the constant feature is not named), the problem,
-// and where it came from (for messages: a file name or "synthetic").
+// and where it came from (for messages: a file name or "synthetic"), with a
+// hash of its content (so results can say which data made them).
 struct SupervisedData {
   Problem problem = Problem::kRegression;
   std::string source;
+  // FNV-1a 64 (hex) of the decompressed file bytes (supervised/csv_data.h);
+  // "" for generated data, which its options and seed identify.
+  std::string source_hash;
   std::vector<std::string> feature_names;
   std::vector<std::string> descriptor_names;
   std::vector<SupervisedTask> tasks;

@@ -1,0 +1,524 @@
+#include "supervised/csv_data.h"
+
+#include <zlib.h>
+
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <string_view>
+#include <unordered_map>
+
+#include "config/loader.h"
+#include "core/check.h"
+#include "core/format.h"
+#include "core/text.h"
+#include "runs/units.h"
+
+namespace tadell {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A CSV file split into cells (text views into its bytes), with the file
+// line of every row for messages. Blank lines are skipped.
+struct CsvTable {
+  std::string file;
+  std::unique_ptr<std::string> bytes;  // on the heap: the cells point into it
+  std::vector<std::string> header;
+  int header_line = 0;
+  std::vector<std::string_view> cells;  // row-major, header.size() per row
+  std::vector<int> lines;               // the file line of each row
+
+  int Rows() const { return static_cast<int>(lines.size()); }
+  int Columns() const { return static_cast<int>(header.size()); }
+  std::string_view Cell(int row, int col) const {
+    return cells[static_cast<std::size_t>(row) * header.size() + static_cast<std::size_t>(col)];
+  }
+  // "file:line" of a data row.
+  std::string Where(int row) const { return file + ":" + std::to_string(lines[row]); }
+};
+
+std::string_view CsvTrim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return s;
+}
+
+// The decompressed bytes of `file`: zlib's gzread reads gzip-compressed and
+// plain files alike.
+std::string CsvReadBytes(const std::string& file, const std::string& what) {
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    throw InputError(what + " '" + file + "' does not exist (relative paths are from " +
+                     fs::current_path(ec).string() + ")");
+  if (!fs::is_regular_file(file, ec))
+    throw InputError(what + " '" + file + "' is not a regular file");
+  gzFile gz = gzopen(file.c_str(), "rb");
+  if (gz == nullptr)
+    throw InputError("cannot open " + what + " '" + file + "': " + std::strerror(errno));
+  std::string bytes;
+  std::vector<char> buffer(1 << 16);
+  int n = 0;
+  while ((n = gzread(gz, buffer.data(), static_cast<unsigned>(buffer.size()))) > 0)
+    bytes.append(buffer.data(), static_cast<std::size_t>(n));
+  int status = Z_OK;
+  const std::string message = gzerror(gz, &status);
+  gzclose(gz);
+  if (n < 0 || status != Z_OK)
+    throw InputError(file + ": not a valid gzip-compressed file (" + message + ")");
+  if (const std::size_t nul = bytes.find('\0'); nul != std::string::npos) {
+    const auto line = 1 + std::count(bytes.begin(), bytes.begin() + static_cast<long>(nul), '\n');
+    throw InputError(file + ":" + std::to_string(line) +
+                     ": not a CSV file (binary content); expected text or gzip-compressed text");
+  }
+  return bytes;
+}
+
+void CsvSplit(std::string_view row, std::vector<std::string_view>& fields) {
+  fields.clear();
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = row.find(',', start);
+    fields.push_back(CsvTrim(row.substr(start, comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+}
+
+void CsvReadHeader(const std::vector<std::string_view>& fields, CsvTable& t) {
+  for (std::string_view f : fields) {
+    if (f.size() >= 2 && f.front() == '"' && f.back() == '"') f = f.substr(1, f.size() - 2);
+    const std::string name(f);
+    const std::string where = t.file + ":" + std::to_string(t.header_line);
+    if (name.empty())
+      throw InputError(where + ": column " + std::to_string(t.header.size() + 1) +
+                       " of the header has no name");
+    for (const auto& other : t.header)
+      if (other == name) throw InputError(where + ": the header names column '" + name + "' twice");
+    t.header.push_back(name);
+  }
+}
+
+CsvTable CsvRead(const std::string& file, std::string bytes) {
+  CsvTable t;
+  t.file = file;
+  t.bytes = std::make_unique<std::string>(std::move(bytes));
+  const std::string_view text = *t.bytes;
+  std::vector<std::string_view> fields;
+  int line = 0;
+  for (std::size_t pos = 0; pos < text.size();) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view row = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line;
+    if (CsvTrim(row).empty()) continue;
+    CsvSplit(row, fields);
+    if (t.header.empty()) {
+      t.header_line = line;
+      CsvReadHeader(fields, t);
+      continue;
+    }
+    if (fields.size() != t.header.size())
+      throw InputError(file + ":" + std::to_string(line) + ": " + std::to_string(fields.size()) +
+                       " fields, but the header (line " + std::to_string(t.header_line) + ") has " +
+                       std::to_string(t.header.size()));
+    t.cells.insert(t.cells.end(), fields.begin(), fields.end());
+    t.lines.push_back(line);
+  }
+  if (t.header.empty()) throw InputError(file + ": empty file (no header line)");
+  if (t.lines.empty()) throw InputError(file + ": a header but no data rows");
+  return t;
+}
+
+int CsvColumn(const CsvTable& t, const std::string& name, const std::string& role) {
+  for (int c = 0; c < t.Columns(); ++c)
+    if (t.header[c] == name) return c;
+  std::string msg = t.file + ":" + std::to_string(t.header_line) + ": the header has no column '" +
+                    Printable(name) + "' (" + role + ")";
+  const std::string near = config::ClosestMatch(name, t.header);
+  if (!near.empty())
+    msg += "; did you mean '" + near + "'?";
+  else
+    msg += "; its columns are " + JoinList(t.header, 12);
+  throw InputError(msg);
+}
+
+double CsvNumber(const CsvTable& t, int row, int col) {
+  std::string_view s = t.Cell(row, col);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  const std::string where = t.Where(row) + ", column '" + t.header[col] + "': ";
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size())
+    throw InputError(where + "'" + Printable(std::string(t.Cell(row, col))) + "' is not a number");
+  if (!std::isfinite(v)) throw InputError(where + "'" + std::string(s) + "' is not finite");
+  return v;
+}
+
+// The rows of each task, in order of first appearance.
+struct CsvTaskRows {
+  std::string name;
+  std::vector<int> rows;
+};
+
+std::vector<CsvTaskRows> CsvGroupTasks(const CsvTable& t, int task_col) {
+  std::vector<CsvTaskRows> tasks;
+  std::unordered_map<std::string_view, int> index;
+  for (int r = 0; r < t.Rows(); ++r) {
+    const std::string_view name = t.Cell(r, task_col);
+    if (name.empty())
+      throw InputError(t.Where(r) + ", column '" + t.header[task_col] + "': no task name");
+    const auto [it, added] = index.emplace(name, static_cast<int>(tasks.size()));
+    if (added) tasks.push_back({std::string(name), {}});
+    tasks[it->second].rows.push_back(r);
+  }
+  return tasks;
+}
+
+// A descriptor entry: a task-constant column, an aggregate of one, or `rows`.
+enum class CsvStat { kConstant, kMean, kStd, kMin, kMax, kRows };
+
+struct CsvDescriptorEntry {
+  CsvStat stat = CsvStat::kConstant;
+  std::string column;  // "" for kRows
+  std::string name;    // as written (after range expansion)
+};
+
+std::vector<CsvDescriptorEntry> CsvParseDescriptor(const std::vector<std::string>& entries,
+                                                   const std::string& key) {
+  static const std::vector<std::pair<std::string, CsvStat>> kStats = {{"mean", CsvStat::kMean},
+                                                                      {"std", CsvStat::kStd},
+                                                                      {"min", CsvStat::kMin},
+                                                                      {"max", CsvStat::kMax}};
+  std::vector<CsvDescriptorEntry> out;
+  for (const std::string& entry : entries) {
+    const std::size_t open = entry.find('(');
+    if (entry == "rows") {
+      out.push_back({CsvStat::kRows, "", entry});
+    } else if (open == std::string::npos) {
+      for (const auto& name : ExpandColumnRanges({entry}, key))
+        out.push_back({CsvStat::kConstant, name, name});
+    } else {
+      const std::string function = entry.substr(0, open);
+      const auto stat = std::find_if(kStats.begin(), kStats.end(),
+                                     [&](const auto& s) { return s.first == function; });
+      if (entry.back() != ')' || stat == kStats.end() || open + 2 >= entry.size())
+        throw InputError("'" + key + "' entry '" + Printable(entry) +
+                         "' is not a column, mean(c), std(c), min(c), max(c) or rows");
+      const std::string arg = entry.substr(open + 1, entry.size() - open - 2);
+      for (const auto& name : ExpandColumnRanges({arg}, key))
+        out.push_back({stat->second, name, function + "(" + name + ")"});
+    }
+  }
+  return out;
+}
+
+// The value of `entry` for `task`: its column's value (checked constant
+// over the task's rows) or the aggregate over them.
+double CsvDescriptorValue(const CsvTable& t, const Eigen::MatrixXd& values, int value_col,
+                          int file_col, const CsvTaskRows& task, const CsvDescriptorEntry& entry,
+                          const std::string& task_column) {
+  if (entry.stat == CsvStat::kRows) return static_cast<double>(task.rows.size());
+  Eigen::VectorXd v(static_cast<Eigen::Index>(task.rows.size()));
+  for (std::size_t i = 0; i < task.rows.size(); ++i)
+    v(static_cast<Eigen::Index>(i)) = values(task.rows[i], value_col);
+  switch (entry.stat) {
+    case CsvStat::kMean:
+      return v.mean();
+    case CsvStat::kStd:
+      return std::sqrt((v.array() - v.mean()).square().mean());
+    case CsvStat::kMin:
+      return v.minCoeff();
+    case CsvStat::kMax:
+      return v.maxCoeff();
+    default:
+      break;
+  }
+  for (Eigen::Index i = 1; i < v.size(); ++i)
+    if (v(i) != v(0))
+      throw InputError(t.Where(task.rows[static_cast<std::size_t>(i)]) + ", column '" +
+                       t.header[file_col] + "': " + FormatDouble(v(i)) + ", but " +
+                       FormatDouble(v(0)) + " at line " + std::to_string(t.lines[task.rows[0]]) +
+                       " for task " + task_column + " = '" + task.name +
+                       "'; a descriptor column must be constant within every task (mean(" +
+                       entry.column + ") is its task mean)");
+  return v(0);
+}
+
+// The numeric values of columns `cols` for every row (rows x cols), checked
+// in file order so the first bad value is the one reported.
+Eigen::MatrixXd CsvNumericColumns(const CsvTable& t, const std::vector<int>& cols) {
+  Eigen::MatrixXd values(t.Rows(), static_cast<Eigen::Index>(cols.size()));
+  for (int r = 0; r < t.Rows(); ++r)
+    for (std::size_t j = 0; j < cols.size(); ++j)
+      values(r, static_cast<Eigen::Index>(j)) = CsvNumber(t, r, cols[j]);
+  return values;
+}
+
+// One row per task of the descriptor file's `columns`, keyed by `key`.
+Eigen::MatrixXd CsvTaskLevelDescriptors(const CsvTable& d, const std::string& key,
+                                        const std::vector<std::string>& columns,
+                                        const CsvTable& data,
+                                        const std::vector<CsvTaskRows>& tasks) {
+  const int key_col = CsvColumn(d, key, "the task key, named as the data's task column");
+  std::vector<int> cols;
+  for (const auto& name : columns) cols.push_back(CsvColumn(d, name, "a descriptor column"));
+  const Eigen::MatrixXd values = CsvNumericColumns(d, cols);  // every row, used or not
+  std::unordered_map<std::string_view, int> row_of;
+  for (int r = 0; r < d.Rows(); ++r) {
+    const auto [it, added] = row_of.emplace(d.Cell(r, key_col), r);
+    if (!added)
+      throw InputError(d.Where(r) + ": a second row for task " + key + " = '" +
+                       std::string(d.Cell(r, key_col)) + "' (the first is line " +
+                       std::to_string(d.lines[it->second]) + ")");
+  }
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(tasks.size()),
+                      static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const auto it = row_of.find(tasks[i].name);
+    if (it == row_of.end())
+      throw InputError(d.file + ": no row for task " + key + " = '" + tasks[i].name + "' (of " +
+                       data.Where(tasks[i].rows[0]) + ")");
+    out.row(static_cast<Eigen::Index>(i)) = values.row(it->second);
+  }
+  return out;
+}
+
+// The task's targets, and for classification the check for both classes.
+void CsvCheckTask(const CsvTable& t, const CsvTaskRows& task, const Eigen::VectorXd& y,
+                  const CsvDataOptions& o) {
+  const std::string name = "task " + o.task + " = '" + task.name + "'";
+  if (static_cast<int>(task.rows.size()) < o.min_samples)
+    throw InputError(t.file + ": " + name + " (first at line " +
+                     std::to_string(t.lines[task.rows[0]]) + ") has " +
+                     std::to_string(task.rows.size()) +
+                     " rows, fewer than min_samples = " + std::to_string(o.min_samples));
+  if (o.problem == Problem::kClassification && (y.array() == y(0)).all())
+    throw InputError(t.file + ": " + name + " (first at line " +
+                     std::to_string(t.lines[task.rows[0]]) + ") has only label " +
+                     FormatDouble(y(0)) + " in column '" + o.target + "' (" +
+                     std::to_string(task.rows.size()) +
+                     " rows); classification needs both classes in every task");
+}
+
+void CsvCheckLabels(const CsvTable& t, const Eigen::MatrixXd& values, int value_col, int file_col) {
+  for (int r = 0; r < t.Rows(); ++r) {
+    const double v = values(r, value_col);
+    if (v != 0.0 && v != 1.0)
+      throw InputError(t.Where(r) + ", column '" + t.header[file_col] + "': " + FormatDouble(v) +
+                       "; a classification target must be 0 or 1");
+  }
+}
+
+// The columns of the data file the options name, and where their numbers
+// are in the value matrix.
+struct CsvLayout {
+  int task = -1, target = -1;
+  std::vector<int> features;     // file columns
+  std::vector<int> descriptors;  // file columns, -1 for `rows`
+  std::vector<int> numeric;      // the file columns parsed as numbers
+  std::vector<int> value_col;    // file column -> its column in the value matrix, or -1
+};
+
+CsvLayout CsvLocate(const CsvTable& t, const CsvDataOptions& o,
+                    const std::vector<std::string>& features,
+                    const std::vector<CsvDescriptorEntry>& entries) {
+  CsvLayout l;
+  l.value_col.assign(static_cast<std::size_t>(t.Columns()), -1);
+  const auto numeric = [&](int col) {
+    if (l.value_col[col] < 0) {
+      l.value_col[col] = static_cast<int>(l.numeric.size());
+      l.numeric.push_back(col);
+    }
+    return col;
+  };
+  l.task = CsvColumn(t, o.task, "the task column");
+  for (const auto& f : features) l.features.push_back(numeric(CsvColumn(t, f, "a feature")));
+  l.target = numeric(CsvColumn(t, o.target, "the target"));
+  for (const auto& e : entries)
+    l.descriptors.push_back(
+        e.stat == CsvStat::kRows
+            ? -1
+            : numeric(CsvColumn(t, e.column, "descriptor entry '" + e.name + "'")));
+  return l;
+}
+
+SupervisedTask CsvBuildTask(const CsvTable& t, const Eigen::MatrixXd& values, const CsvLayout& l,
+                            const CsvTaskRows& rows, const std::vector<CsvDescriptorEntry>& entries,
+                            const CsvDataOptions& o) {
+  SupervisedTask task;
+  task.name = rows.name;
+  const auto n = static_cast<Eigen::Index>(rows.rows.size());
+  const auto d = static_cast<Eigen::Index>(l.features.size());
+  task.x.resize(n, d + 1);
+  task.y.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int r = rows.rows[static_cast<std::size_t>(i)];
+    for (Eigen::Index j = 0; j < d; ++j) task.x(i, j) = values(r, l.value_col[l.features[j]]);
+    task.x(i, d) = 1.0;
+    task.y(i) = values(r, l.value_col[l.target]);
+  }
+  CsvCheckTask(t, rows, task.y, o);
+  task.descriptor.resize(static_cast<Eigen::Index>(entries.size()));
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    const int col = l.descriptors[e];
+    task.descriptor(static_cast<Eigen::Index>(e)) = CsvDescriptorValue(
+        t, values, col < 0 ? -1 : l.value_col[col], col, rows, entries[e], o.task);
+  }
+  return task;
+}
+
+}  // namespace
+
+SupervisedData LoadCsvData(const CsvDataOptions& o) {
+  if (std::string error; !o.IsValid("data", &error)) throw InputError(error);
+  const std::vector<std::string> features = ExpandColumnRanges(o.features, "data.features");
+  const std::vector<CsvDescriptorEntry> entries =
+      CsvParseDescriptor(o.descriptor, "data.descriptor");
+  const std::vector<std::string> task_columns =
+      ExpandColumnRanges(o.descriptor_columns, "data.descriptor_columns");
+  const CsvTable t = CsvRead(o.file, CsvReadBytes(o.file, "data file"));
+  const CsvLayout layout = CsvLocate(t, o, features, entries);
+  const Eigen::MatrixXd values = CsvNumericColumns(t, layout.numeric);
+  if (o.problem == Problem::kClassification)
+    CsvCheckLabels(t, values, layout.value_col[layout.target], layout.target);
+  const std::vector<CsvTaskRows> groups = CsvGroupTasks(t, layout.task);
+
+  SupervisedData data;
+  data.problem = o.problem;
+  data.source = o.file;
+  data.feature_names = features;
+  for (const auto& e : entries) data.descriptor_names.push_back(e.name);
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    data.tasks.push_back(CsvBuildTask(t, values, layout, groups[i], entries, o));
+    data.tasks.back().id = static_cast<int>(i);
+  }
+  std::string hashed = *t.bytes;
+  if (!o.descriptor_file.empty()) {
+    const CsvTable d =
+        CsvRead(o.descriptor_file, CsvReadBytes(o.descriptor_file, "descriptor file"));
+    const Eigen::MatrixXd task_level = CsvTaskLevelDescriptors(d, o.task, task_columns, t, groups);
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      Eigen::VectorXd& m = data.tasks[i].descriptor;
+      m.conservativeResize(m.size() + task_level.cols());
+      m.tail(task_level.cols()) = task_level.row(static_cast<Eigen::Index>(i)).transpose();
+    }
+    data.descriptor_names.insert(data.descriptor_names.end(), task_columns.begin(),
+                                 task_columns.end());
+    hashed += *d.bytes;
+  }
+  if (o.standardize) StandardizeInputs(&data);
+  data.source_hash = ConfigHash(hashed);  // FNV-1a 64, hex (runs/units.h)
+  return data;
+}
+
+std::vector<std::string> ExpandColumnRanges(const std::vector<std::string>& names,
+                                            const std::string& key) {
+  // The index where the trailing digits of s start.
+  const auto digits_at = [](const std::string& s) {
+    std::size_t i = s.size();
+    while (i > 0 && std::isdigit(static_cast<unsigned char>(s[i - 1]))) --i;
+    return i;
+  };
+  std::vector<std::string> out;
+  for (const std::string& name : names) {
+    const std::size_t dots = name.find("..");
+    if (dots == std::string::npos) {
+      out.push_back(name);
+      continue;
+    }
+    const std::string a = name.substr(0, dots), b = name.substr(dots + 2);
+    const std::size_t ia = digits_at(a), ib = digits_at(b);
+    const bool shaped = ia < a.size() && ib < b.size() && a.size() - ia <= 9 &&
+                        b.size() - ib <= 9 && a.substr(0, ia) == b.substr(0, ib);
+    const long lo = shaped ? std::stol(a.substr(ia)) : 0,
+               hi = shaped ? std::stol(b.substr(ib)) : -1;
+    if (!shaped || lo > hi || hi - lo >= 100000)
+      throw InputError("'" + key + "' entry '" + Printable(name) +
+                       "' is not a range like x1..x21 (one prefix, then whole numbers from <= to)");
+    // x01..x12 keeps the width of its first number.
+    const std::size_t width = a[ia] == '0' ? a.size() - ia : 0;
+    for (long i = lo; i <= hi; ++i) {
+      std::string number = std::to_string(i);
+      if (number.size() < width) number.insert(0, width - number.size(), '0');
+      out.push_back(a.substr(0, ia) + number);
+    }
+  }
+  return out;
+}
+
+bool CsvDataOptions::IsValid(const std::string& prefix, std::string* error) const {
+  const auto key = [&](const char* k) { return config::internal::Join(prefix, k); };
+  const auto fail = [&](const std::string& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (file.empty()) return fail("'" + key("file") + "' is required (the data file)");
+  if (task.empty()) return fail("'" + key("task") + "' is required (the task column)");
+  if (target.empty()) return fail("'" + key("target") + "' is required (the target column)");
+  if (descriptor_file.empty() != descriptor_columns.empty())
+    return fail("'" + key("descriptor_file") + "' and '" + key("descriptor_columns") +
+                "' go together: give both or neither");
+  try {
+    const std::vector<std::string> names = ExpandColumnRanges(features, key("features"));
+    if (names.empty()) return fail("'" + key("features") + "' names no column");
+    std::set<std::string> seen;
+    for (const auto& name : names) {
+      if (!seen.insert(name).second)
+        return fail("'" + key("features") + "' names column '" + name + "' twice");
+      if (name == target || name == task)
+        return fail("'" + key("features") + "' holds '" + name + "', the " +
+                    (name == target ? "target" : "task") + " column");
+    }
+    std::vector<std::string> descriptors;
+    for (const auto& e : CsvParseDescriptor(descriptor, key("descriptor")))
+      descriptors.push_back(e.name);
+    for (const auto& name : ExpandColumnRanges(descriptor_columns, key("descriptor_columns")))
+      descriptors.push_back(name);
+    if (descriptors.empty())
+      return fail("'" + key("descriptor") + "' and '" + key("descriptor_columns") +
+                  "' give no descriptor entry (the task descriptor needs at least one)");
+    seen.clear();
+    for (const auto& name : descriptors)
+      if (!seen.insert(name).second)
+        return fail("the descriptor entry '" + name + "' appears twice in '" + key("descriptor") +
+                    "' and '" + key("descriptor_columns") + "'");
+  } catch (const InputError& e) {
+    return fail(e.what());
+  }
+  return true;
+}
+
+void StandardizeInputs(SupervisedData* data) {
+  TADELL_CHECK(data != nullptr);
+  // z = (v - mean) / std (population std); a constant column only centred.
+  const auto standardize = [](auto column_of, int count, int entries) {
+    for (int j = 0; j < entries; ++j) {
+      double sum = 0.0, sum_sq = 0.0, n = 0.0;
+      for (int i = 0; i < count; ++i)
+        for (double v : column_of(i, j)) sum += v, n += 1.0;
+      const double mean = n > 0 ? sum / n : 0.0;
+      for (int i = 0; i < count; ++i)
+        for (double v : column_of(i, j)) sum_sq += (v - mean) * (v - mean);
+      const double sd = n > 0 ? std::sqrt(sum_sq / n) : 0.0;
+      const double scale = sd > 0 ? 1.0 / sd : 1.0;
+      for (int i = 0; i < count; ++i)
+        for (double& v : column_of(i, j)) v = (v - mean) * scale;
+    }
+  };
+  auto& tasks = data->tasks;
+  const int count = static_cast<int>(tasks.size());
+  if (count == 0) return;
+  standardize([&](int i, int j) { return tasks[i].x.col(j); }, count,
+              static_cast<int>(tasks[0].x.cols()) - 1);  // not the constant feature
+  standardize([&](int i, int j) { return tasks[i].descriptor.segment(j, 1); }, count,
+              static_cast<int>(tasks[0].descriptor.size()));
+}
+
+}  // namespace tadell
