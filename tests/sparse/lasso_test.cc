@@ -12,13 +12,13 @@
 namespace tadell {
 namespace {
 
-struct Problem {
+struct LassoProblem {
   Eigen::MatrixXd gram;
   Eigen::VectorXd c;
 };
 
 // G = K'AK and c = K'A beta for random K (n x k), beta and an SPD weight A.
-Problem RandomProblem(int n, int k, std::uint64_t seed) {
+LassoProblem RandomLassoProblem(int n, int k, std::uint64_t seed) {
   Rng rng(seed);
   Eigen::MatrixXd kmat(n, k), r(n, n);
   Eigen::VectorXd beta(n);
@@ -33,7 +33,7 @@ Problem RandomProblem(int n, int k, std::uint64_t seed) {
 
 // Independent solver: proximal gradient (ISTA) on f(s) = s'Gs - 2 s'c,
 // grad = 2(Gs - c), Lipschitz constant 2 lambda_max(G), prox of mu||.||_1.
-Eigen::VectorXd Ista(const Problem& p, double mu, int iterations) {
+Eigen::VectorXd Ista(const LassoProblem& p, double mu, int iterations) {
   const double lip =
       2.0 * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(p.gram).eigenvalues().maxCoeff();
   const double step = 1.0 / lip;
@@ -48,7 +48,7 @@ Eigen::VectorXd Ista(const Problem& p, double mu, int iterations) {
 
 TEST(Lasso, SatisfiesKktOnRandomProblems) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const Problem p = RandomProblem(6, 4, seed);
+    const LassoProblem p = RandomLassoProblem(6, 4, seed);
     const double mu = 0.5 * (2.0 * p.c.cwiseAbs().maxCoeff()) * (seed % 5) / 5.0;
     const LassoResult r = SolveLassoGram(p.gram, p.c, mu, LassoOptions{});
     ASSERT_TRUE(r.converged) << "seed " << seed;
@@ -58,7 +58,7 @@ TEST(Lasso, SatisfiesKktOnRandomProblems) {
 
 TEST(Lasso, AgreesWithProximalGradient) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const Problem p = RandomProblem(5, 3, 100 + seed);
+    const LassoProblem p = RandomLassoProblem(5, 3, 100 + seed);
     const double mu = 0.3 * 2.0 * p.c.cwiseAbs().maxCoeff();
     const Eigen::VectorXd cd = SolveLassoGram(p.gram, p.c, mu, LassoOptions{}).s;
     const Eigen::VectorXd ista = Ista(p, mu, 200000);
@@ -77,7 +77,7 @@ TEST(Lasso, DiagonalGramHasClosedForm) {
 }
 
 TEST(Lasso, LargeMuGivesExactlyZero) {
-  const Problem p = RandomProblem(6, 4, 7);
+  const LassoProblem p = RandomLassoProblem(6, 4, 7);
   // s = 0 is optimal iff |2 c_i| <= mu for every i.
   const double mu = 2.0 * p.c.cwiseAbs().maxCoeff();
   const Eigen::VectorXd s = SolveLassoGram(p.gram, p.c, mu * 1.0000001, LassoOptions{}).s;
@@ -87,14 +87,14 @@ TEST(Lasso, LargeMuGivesExactlyZero) {
 }
 
 TEST(Lasso, ZeroMuIsLeastSquares) {
-  const Problem p = RandomProblem(6, 4, 9);
+  const LassoProblem p = RandomLassoProblem(6, 4, 9);
   const Eigen::VectorXd s = SolveLassoGram(p.gram, p.c, 0.0, LassoOptions{}).s;
   const Eigen::VectorXd ls = p.gram.ldlt().solve(p.c);
   EXPECT_LT((s - ls).cwiseAbs().maxCoeff(), 1e-8 * (1 + ls.norm()));
 }
 
 TEST(Lasso, ZeroColumnStaysZero) {
-  Problem p = RandomProblem(6, 4, 11);
+  LassoProblem p = RandomLassoProblem(6, 4, 11);
   p.gram.row(2).setZero();
   p.gram.col(2).setZero();
   p.c[2] = 0;
@@ -104,7 +104,7 @@ TEST(Lasso, ZeroColumnStaysZero) {
 }
 
 TEST(Lasso, IterationCapIsRespected) {
-  const Problem p = RandomProblem(8, 6, 13);
+  const LassoProblem p = RandomLassoProblem(8, 6, 13);
   LassoOptions o;
   o.max_iterations = 1;
   o.tolerance = 1e-300;
@@ -121,7 +121,7 @@ TEST(Lasso, SingularGramConvergesExactly) {
   // k = 5 codes on a rank-2 Gram matrix (K is 2 x 5, as when k exceeds d):
   // plain sweeps crawl along the null space; the active-set step finishes.
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const Problem p = RandomProblem(2, 5, 200 + seed);
+    const LassoProblem p = RandomLassoProblem(2, 5, 200 + seed);
     const double mu = 1e-4 * 2.0 * p.c.cwiseAbs().maxCoeff();
     const LassoResult r = SolveLassoGram(p.gram, p.c, mu, LassoOptions{});
     ASSERT_TRUE(r.converged) << "seed " << seed;
@@ -131,7 +131,7 @@ TEST(Lasso, SingularGramConvergesExactly) {
 }
 
 TEST(Lasso, ObjectiveIsMinimalAmongPerturbations) {
-  const Problem p = RandomProblem(6, 4, 17);
+  const LassoProblem p = RandomLassoProblem(6, 4, 17);
   const double mu = 0.5;
   const Eigen::VectorXd s = SolveLassoGram(p.gram, p.c, mu, LassoOptions{}).s;
   const double best = LassoObjective(p.gram, p.c, mu, s);
