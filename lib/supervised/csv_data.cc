@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string_view>
 #include <unordered_map>
@@ -343,19 +344,25 @@ bool CsvDataOptions::IsValid(const std::string& prefix, std::string* error) cons
 
 void StandardizeInputs(SupervisedData* data) {
   TADELL_CHECK(data != nullptr);
-  // z = (v - mean) / std (population std); a constant column only centred.
+  // z = (v - mean) / std (population std); a constant column becomes 0
+  // (exactly: its computed std would be rounding noise).
   const auto standardize = [](auto column_of, int count, int entries) {
     for (int j = 0; j < entries; ++j) {
       double sum = 0.0, sum_sq = 0.0, n = 0.0;
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (int i = 0; i < count; ++i)
-        for (double v : column_of(i, j)) sum += v, n += 1.0;
+        for (double v : column_of(i, j)) {
+          sum += v;
+          n += 1.0;
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
       const double mean = n > 0 ? sum / n : 0.0;
       for (int i = 0; i < count; ++i)
         for (double v : column_of(i, j)) sum_sq += (v - mean) * (v - mean);
-      const double sd = n > 0 ? std::sqrt(sum_sq / n) : 0.0;
-      const double scale = sd > 0 ? 1.0 / sd : 1.0;
+      const double scale = lo < hi ? 1.0 / std::sqrt(sum_sq / n) : 0.0;
       for (int i = 0; i < count; ++i)
-        for (double& v : column_of(i, j)) v = (v - mean) * scale;
+        for (double& v : column_of(i, j)) v = lo < hi ? (v - mean) * scale : 0.0;
     }
   };
   auto& tasks = data->tasks;

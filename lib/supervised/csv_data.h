@@ -79,7 +79,7 @@ std::vector<std::string> ExpandColumnRanges(const std::vector<std::string>& name
 
 // z-scores every feature column (not the constant one) over all rows of all
 // tasks and every descriptor entry over all tasks, with the population std;
-// a constant column is only centred. Uses no targets.
+// a constant column becomes 0. Uses no targets.
 void StandardizeInputs(SupervisedData* data);
 
 // Reads the data set: tasks in order of first appearance in the file, named

@@ -396,5 +396,47 @@ TEST_F(CsvDataTest, DescriptorFileAddsTaskColumnsAndChecksItsRows) {
   ExpectCsvError(o, {"descriptor file", "absent.csv", "does not exist"});
 }
 
+TEST_F(CsvDataTest, StandardizeSetsAConstantColumnToZero) {
+  CsvDataOptions o = SmallOptions(Write("k.csv",
+                                        "g,x1,x2,c,y\nb,0.1,1,5,0\nb,0.1,2,5,1\n"
+                                        "a,0.1,3,5,1\na,0.1,4,5,0\n"));
+  o.standardize = true;
+  o.descriptor = {"c", "rows"};  // both the same for the two tasks
+  const SupervisedData data = LoadCsvData(o);
+  for (const auto& t : data.tasks) {
+    EXPECT_TRUE((t.x.col(0).array() == 0.0).all()) << t.x;
+    EXPECT_TRUE((t.descriptor.array() == 0.0).all()) << t.descriptor;
+  }
+  EXPECT_NEAR(data.tasks[0].x(0, 1), -1.5 / std::sqrt(1.25), 1e-15);
+}
+
+TEST_F(CsvDataTest, OptionsReadFromYamlAndWrittenBack) {
+  const std::string yaml = Write("c.yaml",
+                                 "file: data/x.csv.gz\n"
+                                 "problem: classification\n"
+                                 "task: field\n"
+                                 "features: [x1..x9]\n"
+                                 "target: mine\n"
+                                 "descriptor: [rows, mean(x1), x2]\n"
+                                 "standardize: true\n");
+  CsvDataOptions o;
+  config::Load(yaml, {"min_samples=5"}, o, [](const CsvDataOptions&, config::Context&) {});
+  EXPECT_EQ(o.problem, Problem::kClassification);
+  EXPECT_EQ(o.features, std::vector<std::string>{"x1..x9"});
+  EXPECT_EQ(o.descriptor, (std::vector<std::string>{"rows", "mean(x1)", "x2"}));
+  EXPECT_TRUE(o.standardize);
+  EXPECT_EQ(o.min_samples, 5);
+  std::string error;
+  EXPECT_TRUE(o.IsValid("data", &error)) << error;
+  CsvDataOptions again;
+  config::Load(Write("again.yaml", config::ToYaml(o, true)), {}, again,
+               [](const CsvDataOptions&, config::Context&) {});
+  EXPECT_EQ(config::ToYaml(again, false), config::ToYaml(o, false));
+  CsvDataOptions bad;
+  EXPECT_THROW(
+      config::Load(yaml, {"min_samples=0"}, bad, [](const CsvDataOptions&, config::Context&) {}),
+      config::ConfigError);
+}
+
 }  // namespace
 }  // namespace tadell

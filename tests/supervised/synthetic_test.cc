@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "config/loader.h"
 #include "core/check.h"
 
 namespace tadell {
@@ -136,6 +137,23 @@ TEST(Synthetic, ASingleClassTaskIsAClearError) {
     EXPECT_NE(m.find("synthetic task 1 drew only label"), std::string::npos) << m;
     EXPECT_NE(m.find("raise `samples`"), std::string::npos) << m;
   }
+}
+
+TEST(Synthetic, OptionsReadFromYamlAndWrittenBack) {
+  SyntheticOptions o;
+  const std::string yaml = config::ToYaml(o, true);
+  EXPECT_NE(yaml.find("descriptor_noise: 0"), std::string::npos) << yaml;
+  const YAML::Node node = YAML::Load("{problem: classification, tasks: 5, nonzeros: 3}");
+  config::Context ctx("synthetic.yaml");
+  config::Reader::Read(node, "data.synthetic", ctx, o);
+  EXPECT_FALSE(ctx.HasErrors());
+  EXPECT_EQ(o.problem, Problem::kClassification);
+  EXPECT_EQ(o.tasks, 5);
+  EXPECT_EQ(o.nonzeros, 3);
+  config::Context bad("synthetic.yaml");
+  SyntheticOptions b;
+  config::Reader::Read(YAML::Load("{noise: -1, samples: 0}"), "data.synthetic", bad, b);
+  EXPECT_TRUE(bad.HasErrors());
 }
 
 }  // namespace
