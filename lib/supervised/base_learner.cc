@@ -106,6 +106,7 @@ BaseFit FitLogistic(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double c
   TADELL_CHECK_GT(c, 0.0);
   constexpr double kArmijo = 1e-4;  // sufficient decrease: J(new) <= J - kArmijo t g'step
   constexpr int kMaxHalvings = 60;  // a step of 2^-60 changes nothing in double precision
+  constexpr double kRoundoff = 1e-14;  // relative changes below this are rounding
   BaseFit fit;
   fit.alpha = Eigen::VectorXd::Zero(x.cols());
   LogisticObjective state = LogisticAt(x, y, c, fit.alpha);
@@ -117,13 +118,21 @@ BaseFit FitLogistic(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double c
     const Eigen::VectorXd step = state.hessian.ldlt().solve(state.gradient);
     const double decrease = state.gradient.dot(step);  // the Newton decrement squared
     double t = 1.0;
-    for (int h = 0; h < kMaxHalvings; ++h, t *= 0.5) {
-      if (LogisticValue(x, y, c, fit.alpha - t * step) <= state.value - kArmijo * t * decrease)
-        break;
-    }
+    // Near the optimum the decrease falls below the rounding of J itself,
+    // where the line search cannot tell better from worse: there the full
+    // step is taken (Newton's quadratic region).
+    if (decrease > kRoundoff * std::max(1.0, std::abs(state.value)))
+      for (int h = 0; h < kMaxHalvings; ++h, t *= 0.5) {
+        if (LogisticValue(x, y, c, fit.alpha - t * step) <= state.value - kArmijo * t * decrease)
+          break;
+      }
     fit.alpha -= t * step;
     ++fit.iterations;
     state = LogisticAt(x, y, c, fit.alpha);
+    // Converged to double precision: a full step no longer moves alpha.
+    if (t == 1.0 && step.lpNorm<Eigen::Infinity>() <=
+                        kRoundoff * (1.0 + fit.alpha.lpNorm<Eigen::Infinity>()))
+      break;
   }
   // Eq. S5: one half of the Hessian at alpha.
   fit.gamma = 0.5 * state.hessian;

@@ -40,7 +40,10 @@ struct BaseLearnerOptions {
   // 1.0 is scikit-learn's default.
   double c = 1.0;
   // Newton's method stops once the Euclidean norm of the gradient of the mean
-  // objective J (Eq. S4) is <= tolerance.
+  // objective J (Eq. S4) is <= tolerance, or once a full Newton step moves
+  // no entry of theta by more than 1e-14 (1 + max |theta|): converged to
+  // double precision, where an ill-conditioned Hessian can leave the
+  // computed gradient above a tight tolerance.
   double tolerance = 1e-10;
   // Newton steps at most; not converging by then is an InputError.
   int max_iterations = 100;
@@ -79,9 +82,12 @@ BaseFit FitRidge(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double beta
 // Eqs. S3-S5: penalised logistic regression on labels y in {0, 1} with the
 // inverse penalty `c` (not options.c, so a caller can vary C), by Newton's
 // method with a backtracking (Armijo) line search from theta = 0, stopping by
-// options.tolerance / options.max_iterations. Throws InputError when a label
-// is not 0 or 1, or when the gradient norm is still above the tolerance after
-// max_iterations steps (the message gives both and what to change).
+// options.tolerance (or double-precision convergence, above) within
+// options.max_iterations. Once the Newton decrease is below the rounding of
+// J the full step is taken (no line search can judge it). Throws InputError
+// when a label is not 0 or 1, or when it has not converged after
+// max_iterations steps (the message gives the gradient norm and what to
+// change).
 BaseFit FitLogistic(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double c,
                     const BaseLearnerOptions& options);
 

@@ -52,6 +52,12 @@ void ValidateConfig(const SupervisedConfig& c, config::Context& ctx) {
     if (!(f[i] > f[i - 1]))
       ctx.Error("tasks_seen.fractions", "'tasks_seen.fractions' must be increasing");
   if (c.methods.empty()) ctx.Error("methods", "'methods' must name at least one method");
+  std::string error;
+  if (c.data.source == DataSource::kCsv && !c.data.csv.IsValid("data.csv", &error))
+    ctx.Error("data.csv", error);
+  if (c.data.source == DataSource::kSynthetic &&
+      !c.data.synthetic.IsValid("data.synthetic", &error))
+    ctx.Error("data.synthetic", error);
 }
 
 // What the data allow, once loaded: enough tasks for every split.

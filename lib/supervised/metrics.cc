@@ -31,7 +31,7 @@ double ExplainedVariance(const Eigen::VectorXd& y, const Eigen::VectorXd& yhat) 
   // Var(y) = 0 exactly when all y are equal; tested so, since the computed
   // variance of equal values need not round to 0.
   if (y.size() == 0 || (y.array() == y[0]).all()) return kNoScore;
-  return 1.0 - VarianceOverN(y - yhat) / VarianceOverN(y);
+  return 1.0 - (y - yhat).squaredNorm() / static_cast<double>(y.size()) / VarianceOverN(y);
 }
 
 double Auc(const Eigen::VectorXd& labels01, const Eigen::VectorXd& scores) {

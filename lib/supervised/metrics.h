@@ -27,10 +27,13 @@ struct EnumNames<Metric> {
 // Eq. S6: sqrt((1/n) sum_i (y_i - yhat_i)^2); NaN for n = 0.
 double Rmse(const Eigen::VectorXd& y, const Eigen::VectorXd& yhat);
 
-// Eq. S7, scikit-learn's explained_variance_score: 1 - Var(y - yhat) / Var(y),
-// both variances over n (not n - 1), so a constant offset of yhat costs
-// nothing. NaN when Var(y) = 0 (all y equal, or n = 0), where scikit-learn
-// (force_finite) returns 1 or 0 instead.
+// Eq. S7, the explained variance of the multi-task literature (Bakker &
+// Heskes 2003; Argyriou, Evgeniou & Pontil 2008): 1 - MSE / Var(y), Var over
+// n (the coefficient of determination, scikit-learn's r2_score). A constant
+// offset of yhat costs what it costs in the MSE; scikit-learn's
+// explained_variance_score, 1 - Var(y - yhat) / Var(y), would not charge it
+// and so flatters a biased zero-shot model. NaN when Var(y) = 0 (all y
+// equal, or n = 0), where scikit-learn (force_finite) returns 1 or 0.
 double ExplainedVariance(const Eigen::VectorXd& y, const Eigen::VectorXd& yhat);
 
 // Eq. S8, the Mann-Whitney statistic: the fraction of (positive, negative)

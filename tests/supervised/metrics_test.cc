@@ -82,10 +82,10 @@ TEST(Metric, RmseAndExplainedVarianceOnHandExamples) {
   const Eigen::VectorXd yhat = Values({1, 2, 3, 5});
   EXPECT_DOUBLE_EQ(Rmse(y, yhat), 0.5);
   EXPECT_EQ(Rmse(y, y), 0.0);
-  // Var(y - yhat) = 0.1875, Var(y) = 1.25 (scikit-learn: 0.85).
-  EXPECT_DOUBLE_EQ(ExplainedVariance(y, yhat), 0.85);
-  // A constant offset is not penalised; the mean predicts nothing.
-  EXPECT_DOUBLE_EQ(ExplainedVariance(y, (y.array() + 7.0).matrix()), 1.0);
+  // MSE = 0.25, Var(y) = 1.25 (scikit-learn's r2_score: 0.8).
+  EXPECT_DOUBLE_EQ(ExplainedVariance(y, yhat), 0.8);
+  // A constant offset costs its square; the mean predicts nothing.
+  EXPECT_DOUBLE_EQ(ExplainedVariance(y, (y.array() + 1.0).matrix()), 1.0 - 1.0 / 1.25);
   EXPECT_DOUBLE_EQ(ExplainedVariance(y, Eigen::VectorXd::Constant(4, 2.5)), 0.0);
   // Var(y) = 0: undefined, even when the computed mean of the y rounds.
   EXPECT_TRUE(
