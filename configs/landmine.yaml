@@ -1,5 +1,10 @@
+# Landmine detection (data/README.md): 14,820 radar image regions of 29
+# fields, one classification task per field (mine or clutter); the
+# descriptor of a field is its terrain type (data/landmine_tasks.csv: fields
+# 1-15 highly foliated, 16-29 bare earth or desert). docs/supervised.md.
 family: supervised
 name: landmine
+seed: 1
 trials: 10
 data:
   name: landmine
@@ -10,8 +15,18 @@ data:
     task: field
     features: [x1..x9]
     target: mine
-    descriptor: []
     descriptor_file: data/landmine_tasks.csv
     descriptor_columns: [foliated]
     standardize: true
+split: {train: 0.5, tune: 0.3, samples: 0.5}
+methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest]
 experiments: [learning, zero_shot, sample_efficiency, tasks_seen]
+sample_efficiency: {n: [10, 20, 40, 80]}
+tasks_seen: {fractions: [0.25, 0.5, 0.75, 1]}
+# The grid of `tadell tune configs/landmine.yaml` (docs/tuning.md,
+# "Supervised runs"); its table is docs/tuning/landmine_grid.csv.
+tune:
+  k: [1, 2, 4]
+  mu: [0.0001, 0.001, 0.01, 0.1]
+  lambda: [0.0001, 0.01, 1]
+  methods: [ella, tadell, go_mtl, tademtl]

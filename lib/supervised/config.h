@@ -73,6 +73,16 @@ struct EnumNames<SupervisedDescriptorTransform> {
   }};
 };
 
+// stream_order: the order of each pass of the lifelong stream.
+enum class StreamOrder { kRandom, kData };
+template <>
+struct EnumNames<StreamOrder> {
+  static constexpr NameTable<StreamOrder, 2> kNames = {{
+      {StreamOrder::kRandom, "random"},
+      {StreamOrder::kData, "data"},
+  }};
+};
+
 struct SupervisedDescriptorOptions {
   // standardize: (m - mean) / std over the trial's training tasks (an entry
   // without spread is centred only); raw: m itself.
@@ -132,6 +142,7 @@ struct SupervisedConfig {
   SupervisedDescriptorOptions descriptor;
   BaseLearnerOptions base;
   int passes = 1;  // presentations of each training task in the lifelong stream
+  StreamOrder stream_order = StreamOrder::kRandom;
   MethodOptions method_options;  // ella:, tadell:, go_mtl:, tademtl:, descriptor_ridge:
   SampleEfficiencyOptions sample_efficiency;
   TasksSeenOptions tasks_seen;
@@ -175,6 +186,9 @@ void SupervisedConfig::Visit(V& v) {
   v("base", base, "the single-task base learner (ridge or L2-logistic regression)");
   v("passes", passes, "presentations of each training task in the lifelong stream",
     config::AtLeast(1));
+  v("stream_order", stream_order,
+    "random: each pass in a fresh random order; data: in the data's task order",
+    config::Choice{});
   v("ella", method_options.pg_ella, "ELLA options (the online learner without descriptors)");
   v("tadell", method_options.tadell, "TaDeLL options");
   v("go_mtl", method_options.go_mtl, "GO-MTL options");

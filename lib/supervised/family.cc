@@ -68,8 +68,7 @@ void ValidateAgainstData(const SupervisedConfig& c, const SupervisedData& data) 
   if (c.tuning && counts.tune < 2)
     throw InputError(where + "'tuning: true' needs at least 2 tuning tasks (split.tune), got " +
                      std::to_string(counts.tune));
-  const bool zero_shot = Has(c.experiments, "zero_shot") || Has(c.experiments, "tasks_seen") ||
-                         Has(c.experiments, "sample_efficiency");
+  const bool zero_shot = Has(c.experiments, "zero_shot") || Has(c.experiments, "tasks_seen");
   if (!c.tuning && zero_shot && counts.test < 1)
     throw InputError(where + "the zero-shot experiments need at least 1 test task; lower "
                              "split.train or split.tune");

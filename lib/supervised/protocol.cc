@@ -102,7 +102,7 @@ TrialSplit SplitTrial(const SupervisedConfig& config, const SupervisedData& data
   for (int pass = 0; pass < config.passes; ++pass) {
     std::vector<int> p = Iota(static_cast<int>(s.train.size()));
     Rng rng = Rng::ForStream(config.seed, {t, StreamLabel("stream"), static_cast<std::uint64_t>(pass)});
-    Shuffle(p, rng);
+    if (config.stream_order == StreamOrder::kRandom) Shuffle(p, rng);
     s.stream.insert(s.stream.end(), p.begin(), p.end());
   }
   return s;

@@ -33,7 +33,7 @@ struct TrialSplit {
   std::vector<std::vector<int>> train_rows;
   std::vector<std::vector<int>> eval_rows;
   // The lifelong stream: positions into `train`, `passes` times each, a
-  // fresh random order per pass.
+  // fresh random order per pass (stream_order random) or in data order.
   std::vector<int> stream;
 };
 
