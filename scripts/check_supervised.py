@@ -321,8 +321,8 @@ def sklearn_cross_check(checker):
     name = split["train"][0]
     rows = split["rows"][name]["train"]
     ours, _ = checker.base_fit(name, rows)
-    lr = LogisticRegression(C=checker.cfg["base"]["c"], fit_intercept=False, tol=1e-12,
-                            max_iter=100000, solver="newton-cg")
+    lr = LogisticRegression(C=checker.cfg["base"]["c"], fit_intercept=False, tol=1e-10,
+                            max_iter=1000, solver="newton-cholesky")
     lr.fit(checker.x[name][rows], checker.y[name][rows])
     checker.expect("logistic optimum vs scikit-learn (task %s)" % name, ours, lr.coef_[0], 1e-5)
 

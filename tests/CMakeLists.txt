@@ -177,6 +177,26 @@ add_test(NAME check_models_options
     '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run")
 set_tests_properties(check_models_options PROPERTIES LABELS "e2e;python" TIMEOUT 120)
 
+# A supervised run re-computed from its data (scripts/check_supervised.py,
+# NumPy and scikit-learn): alpha, Gamma, phi, the bases in closed form, the
+# zero-shot codes by an independent LASSO and every score of supervised.csv,
+# to 1e-8; and our ELLA on the public ELLA implementation's landmine protocol
+# against an independent re-implementation of that code on the same splits
+# (scripts/ella_reference.py; mean AUC within 0.01).
+add_test(NAME check_supervised_landmine
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+    '$<TARGET_FILE:tadell>' run configs/landmine.yaml trials=2 'experiments=[learning,zero_shot]' \
+      --out $d/run --threads 2 2>/dev/null; \
+    '${TADELL_PLOT_PYTHON}' scripts/check_supervised.py $d/run"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(check_supervised_landmine PROPERTIES LABELS "e2e;python" TIMEOUT 300)
+add_test(NAME ella_reference_landmine
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+    '$<TARGET_FILE:tadell>' run configs/landmine_ella.yaml trials=4 --out $d/run 2>/dev/null; \
+    '${TADELL_PLOT_PYTHON}' scripts/ella_reference.py $d/run"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(ella_reference_landmine PROPERTIES LABELS "e2e;python" TIMEOUT 300)
+
 # summary.json re-computed independently (scripts/check_summary.py, pure
 # Python): means, s.e., bootstrap intervals (same streams), per-trial values
 # and the three lists of paired tests from curves.csv, zero_shot.csv and
