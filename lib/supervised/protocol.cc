@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/check.h"
 #include "core/rng.h"
@@ -119,10 +120,19 @@ std::vector<Eigen::VectorXd> DescriptorFeatures(const SupervisedDescriptorOption
     for (int t : train) mean += data.tasks[static_cast<std::size_t>(t)].descriptor;
     mean /= static_cast<double>(train.size());
     Eigen::VectorXd var = Eigen::VectorXd::Zero(dm);
-    for (int t : train)
-      var += (data.tasks[static_cast<std::size_t>(t)].descriptor - mean).array().square().matrix();
+    Eigen::VectorXd lo = Eigen::VectorXd::Constant(dm, std::numeric_limits<double>::infinity());
+    Eigen::VectorXd hi = -lo;
+    for (int t : train) {
+      const Eigen::VectorXd& m = data.tasks[static_cast<std::size_t>(t)].descriptor;
+      var += (m - mean).array().square().matrix();
+      lo = lo.cwiseMin(m);
+      hi = hi.cwiseMax(m);
+    }
     var /= static_cast<double>(train.size());
-    for (Eigen::Index i = 0; i < dm; ++i) scale(i) = var(i) > 0 ? std::sqrt(var(i)) : 1.0;
+    // An entry equal on every training task has no spread: centred only.
+    // Its computed variance is rounding noise, not 0 (1e-34 on the school
+    // data), and dividing by its root made a test task's entry 1e16.
+    for (Eigen::Index i = 0; i < dm; ++i) scale(i) = hi(i) > lo(i) ? std::sqrt(var(i)) : 1.0;
   }
   const int extra = options.constant != 0.0 ? 1 : 0;
   std::vector<Eigen::VectorXd> out;

@@ -130,6 +130,17 @@ TEST(SupervisedProtocol, DescriptorsAreStandardisedOverTheTrainingTasks) {
   EXPECT_EQ(raw[0], data.tasks[5].descriptor);
 }
 
+TEST(SupervisedProtocol, AnEntryEqualOnEveryTrainingTaskIsOnlyCentred) {
+  SupervisedData data = Data(4, Problem::kRegression);
+  // 0.1 + 0.2 three times: equal doubles whose computed variance is not 0.
+  for (int t = 0; t < 3; ++t) data.tasks[static_cast<std::size_t>(t)].descriptor(0) = 0.1 + 0.2;
+  data.tasks[3].descriptor(0) = 1.3;
+  SupervisedDescriptorOptions options;
+  options.constant = 0;
+  const auto phi = DescriptorFeatures(options, data, {0, 1, 2}, {3});
+  EXPECT_NEAR(phi[0](0), 1.0, 1e-12);
+}
+
 TEST(SupervisedProtocol, TasksSeenCountsRoundAndKeepOneTask) {
   TasksSeenOptions o;
   o.fractions = {0.01, 0.5, 1.0};
