@@ -208,6 +208,15 @@ TEST_F(CsvDataTest, TasksInOrderOfFirstAppearanceWithExactAggregates) {
   EXPECT_EQ(data.descriptor_names.back(), "rows");
 }
 
+TEST_F(CsvDataTest, ARangeInsideAnAggregateGivesOneEntryPerColumn) {
+  CsvDataOptions o = SmallOptions(Write("small.csv", kCsvSmall));
+  o.descriptor = {"max(x1..x2)", "c"};
+  const SupervisedData data = LoadCsvData(o);
+  EXPECT_EQ(data.descriptor_names, (std::vector<std::string>{"max(x1)", "max(x2)", "c"}));
+  EXPECT_EQ(data.tasks[0].descriptor, Eigen::Vector3d(5, 6, 5));
+  EXPECT_EQ(data.tasks[1].descriptor, Eigen::Vector3d(7, 8, 7));
+}
+
 TEST_F(CsvDataTest, PlainAndGzipReadAlikeAndTheHashFollowsTheBytes) {
   const SupervisedData plain = LoadCsvData(SmallOptions(Write("s.csv", kCsvSmall)));
   const SupervisedData gz = LoadCsvData(SmallOptions(WriteGz("s.csv.gz", kCsvSmall)));
