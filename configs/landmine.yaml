@@ -30,3 +30,4 @@ tune:
   mu: [0.0001, 0.001, 0.01, 0.1]
   lambda: [0.0001, 0.01, 1]
   methods: [ella, tadell, go_mtl, tademtl]
+  c: [0.1, 1, 10]

@@ -29,3 +29,4 @@ tune:
   mu: [0.01, 0.1, 1, 10]
   lambda: [0.0001, 0.01, 1]
   methods: [ella, tadell, go_mtl, tademtl]
+  beta: [0.01, 0.1, 1]

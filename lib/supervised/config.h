@@ -125,6 +125,10 @@ struct SupervisedTuneOptions {
   std::vector<double> mu = {0.01, 0.1, 1};
   std::vector<double> lambda = {1e-4, 1e-2, 1};
   std::vector<std::string> methods = {"ella", "tadell", "go_mtl", "tademtl"};
+  // The base learner's penalty, an axis of its own: base.beta (regression)
+  // and base.c (classification); [] = the config's.
+  std::vector<double> beta = {};
+  std::vector<double> c = {};
   int trials = 0;  // trials per grid point; 0 = the config's trials
 
   template <class V>
@@ -167,6 +171,9 @@ void SupervisedTuneOptions::Visit(V& v) {
     config::Positive());
   v("methods", methods, "methods whose k, mu, lambda every grid point sets",
     config::EachOneOf{{"ella", "tadell", "go_mtl", "tademtl"}});
+  v("beta", beta, "base.beta values to try (regression); [] = keep the config's",
+    config::Positive());
+  v("c", c, "base.c values to try (classification); [] = keep the config's", config::Positive());
   v("trials", trials, "trials per grid point; 0 = the config's trials", config::AtLeast(0));
 }
 

@@ -126,6 +126,15 @@ nlohmann::json SupervisedSummary(const SupervisedConfig& config, Problem problem
     all[m] = entry;
   }
   summary["metrics"] = all;
+  // The x axis of the curve phases: iteration i is the i-th of these.
+  std::set<int> n, seen;
+  for (const auto& r : rows) {
+    if (r.experiment == "sample_efficiency") n.insert(std::stoi(r.n));
+    if (r.experiment == "tasks_seen") seen.insert(r.train_tasks);
+  }
+  summary["steps"] = {{"sample_efficiency", std::vector<int>(n.begin(), n.end())},
+                      {"sample_efficiency_zero_shot", std::vector<int>(n.begin(), n.end())},
+                      {"tasks_seen", std::vector<int>(seen.begin(), seen.end())}};
   return summary;
 }
 

@@ -11,7 +11,8 @@
 // problem's primary metric (explained_variance for regression, auc for
 // classification; higher is better); `metrics` holds the same statistics
 // of every metric of the run (theta_error too, with synthetic data), each
-// with `higher_is_better`.
+// with `higher_is_better`; `steps` the x axis of each curve phase (its
+// iteration i is the i-th samples per task n, or training tasks seen).
 #pragma once
 
 #include <cstdint>

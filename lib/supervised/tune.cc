@@ -60,8 +60,10 @@ void CheckTuneOptions(const SupervisedTuneOptions& t) {
   for (double v : t.k)
     if (v != std::floor(v) || v > 1e9)
       throw InputError("'tune.k' entries must be whole numbers, got " + FormatDouble(v));
-  if (HasRepeats(t.k) || HasRepeats(t.mu) || HasRepeats(t.lambda))
-    throw InputError("'tune.k', 'tune.mu' and 'tune.lambda' must not repeat a value");
+  if (HasRepeats(t.k) || HasRepeats(t.mu) || HasRepeats(t.lambda) || HasRepeats(t.beta) ||
+      HasRepeats(t.c))
+    throw InputError("'tune.k', 'tune.mu', 'tune.lambda', 'tune.beta' and 'tune.c' must not "
+                     "repeat a value");
   if (t.methods.empty() || HasRepeats(t.methods))
     throw InputError("'tune.methods' must name at least one method, each once");
 }
@@ -96,6 +98,16 @@ SweepPlan SupervisedTunePlan(const std::string& config_file, const std::vector<s
   add("k", config.tune.k, true);
   add("mu", config.tune.mu, false);
   add("lambda", config.tune.lambda, false);
+  auto add_base = [&](const char* name, const std::vector<double>& values) {
+    if (values.empty()) return;
+    SweepAxis a;
+    a.name = std::string("base.") + name;
+    a.keys = {a.name};
+    for (double v : values) a.values.push_back(FormatDouble(v));
+    axes.push_back(std::move(a));
+  };
+  add_base("beta", config.tune.beta);
+  add_base("c", config.tune.c);
   for (const auto& a : user.axes) axes.push_back(a);
   return MakeSweepPlan(fixed, axes, /*keep_single_axes=*/true);
 }
