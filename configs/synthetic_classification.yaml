@@ -22,6 +22,12 @@ methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest]
 experiments: [learning, zero_shot, sample_efficiency, tasks_seen]
 sample_efficiency: {n: [10, 20, 40, 100]}
 tasks_seen: {fractions: [0.1, 0.25, 0.5, 1]}
+# Chosen by `tadell tune configs/synthetic_classification.yaml` on the tuning tasks
+# (docs/tuning/synthetic_classification_grid.csv, best first; docs/tuning.md, "Supervised runs"):
+ella: {k: 8, mu: 0.1, lambda: 1e-04}
+tadell: {k: 8, mu: 0.1, lambda: 1e-04}
+go_mtl: {k: 8, mu: 0.1, lambda: 1e-04}
+tademtl: {k: 8, mu: 0.1, lambda: 1e-04}
 tune:
   k: [2, 4, 8]
   mu: [0.0001, 0.001, 0.01, 0.1]
