@@ -23,6 +23,13 @@ methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest]
 experiments: [learning, zero_shot, sample_efficiency, tasks_seen]
 sample_efficiency: {n: [10, 20, 40, 80]}
 tasks_seen: {fractions: [0.25, 0.5, 0.75, 1]}
+# Chosen by `tadell tune configs/landmine.yaml` on the tuning tasks
+# (docs/tuning/landmine_grid.csv, best first; docs/tuning.md, "Supervised runs"):
+ella: {k: 2, mu: 0.01, lambda: 1e-04}
+tadell: {k: 2, mu: 0.01, lambda: 1e-04}
+go_mtl: {k: 2, mu: 0.01, lambda: 1e-04}
+tademtl: {k: 2, mu: 0.01, lambda: 1e-04}
+base: {c: 1}
 # The grid of `tadell tune configs/landmine.yaml` (docs/tuning.md,
 # "Supervised runs"); its table is docs/tuning/landmine_grid.csv.
 tune:
