@@ -13,7 +13,11 @@ data:
     file: data/school.csv.gz
     problem: regression
     task: school
-    features: [x1..x21]   # student-level and school-by-year attributes
+    # The attributes that vary within a school: the exam year (x1..x3) and
+    # the student-level indicators (x6..x21). x4 and x5 are constant within
+    # a school and year, so in a school of one year they duplicate the
+    # intercept; their school means are in the descriptor instead.
+    features: [x1..x3, x6..x21]
     target: score
     descriptor: [x22..x27, mean(x4), mean(x5)]
     standardize: true
@@ -22,6 +26,13 @@ methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest]
 experiments: [learning, zero_shot, sample_efficiency, tasks_seen]
 sample_efficiency: {n: [5, 10, 20, 40]}
 tasks_seen: {fractions: [0.1, 0.25, 0.5, 1]}
+# Chosen by `tadell tune configs/school.yaml` on the tuning tasks
+# (docs/tuning/school_grid.csv, best first; docs/tuning.md, "Supervised runs"):
+ella: {k: 2, mu: 0.1, lambda: 1e-04}
+tadell: {k: 2, mu: 0.1, lambda: 1e-04}
+go_mtl: {k: 2, mu: 0.1, lambda: 1e-04}
+tademtl: {k: 2, mu: 0.1, lambda: 1e-04}
+base: {beta: 0.01}
 # The grid of `tadell tune configs/school.yaml` (docs/tuning.md, "Supervised
 # runs"); its table is docs/tuning/school_grid.csv.
 tune:
