@@ -88,16 +88,25 @@ std::string ResolvedYaml(const SupervisedConfig& config) {
   return config::ToYaml(copy, /*comments=*/true);
 }
 
+namespace {
+
+// The data a config names: the CSV file's, or the generator's with its truth.
+SupervisedData LoadData(const SupervisedConfig& c, SyntheticTruth* truth) {
+  if (c.data.source == DataSource::kCsv) return LoadCsvData(c.data.csv);
+  return GenerateSynthetic(c.data.synthetic,
+                           Rng::ForStream(c.seed, {StreamLabel("data")}).NextU64(), truth);
+}
+
+}  // namespace
+
 SupervisedRunConfig::SupervisedRunConfig(SupervisedConfig config) : config_(std::move(config)) {
-  if (config_.data.source == DataSource::kCsv) {
-    data_ = LoadCsvData(config_.data.csv);
-  } else {
-    data_ = GenerateSynthetic(config_.data.synthetic,
-                              Rng::ForStream(config_.seed, {StreamLabel("data")}).NextU64(),
-                              &truth_);
-  }
+  data_ = LoadData(config_, &truth_);
   ValidateAgainstData(config_, data_);
 }
+
+SupervisedRunConfig::SupervisedRunConfig(SupervisedConfig config, SupervisedData data,
+                                         SyntheticTruth truth)
+    : config_(std::move(config)), data_(std::move(data)), truth_(std::move(truth)) {}
 
 std::string SupervisedRunConfig::ResolvedYaml() const { return tadell::ResolvedYaml(config_); }
 
@@ -189,7 +198,27 @@ std::string SupervisedRunConfig::Headline(const fs::path& dir) const {
 
 std::unique_ptr<RunConfig> LoadSupervisedRunConfig(const std::string& file,
                                                    const std::vector<std::string>& overrides) {
-  return std::make_unique<SupervisedRunConfig>(LoadSupervisedConfig(file, overrides));
+  // The data are read while the config is validated, so that a bad data
+  // file is a config error located at the data section (file, line, key).
+  SupervisedConfig c;
+  SupervisedData data;
+  SyntheticTruth truth;
+  config::Load(file, overrides, c, [&](const SupervisedConfig& cfg, config::Context& ctx) {
+    ValidateConfig(cfg, ctx);
+    if (ctx.HasErrors()) return;
+    const std::string section = cfg.data.source == DataSource::kCsv ? "data.csv" : "data.synthetic";
+    try {
+      data = LoadData(cfg, &truth);
+    } catch (const InputError& e) {
+      return ctx.Error(section, "'" + section + "': " + e.what());
+    }
+    try {
+      ValidateAgainstData(cfg, data);
+    } catch (const InputError& e) {
+      ctx.Error("split", "'split': " + std::string(e.what()));
+    }
+  });
+  return std::make_unique<SupervisedRunConfig>(std::move(c), std::move(data), std::move(truth));
 }
 
 }  // namespace tadell

@@ -26,6 +26,8 @@ class SupervisedRunConfig : public RunConfig {
   // Loads the config's data (throws InputError naming file, column and
   // task for bad data).
   explicit SupervisedRunConfig(SupervisedConfig config);
+  // With the data already loaded (LoadSupervisedRunConfig).
+  SupervisedRunConfig(SupervisedConfig config, SupervisedData data, SyntheticTruth truth);
 
   const SupervisedConfig& config() const { return config_; }
   const SupervisedData& data() const { return data_; }
