@@ -19,6 +19,7 @@ option(TADELL_WERROR "Treat compiler warnings as errors" OFF)
 option(TADELL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TADELL_BUILD_TESTS "Build the unit tests" ON)
 option(TADELL_BUILD_BENCH "Build the Google Benchmark benchmarks" ON)
+option(TADELL_BUILD_PYTHON "Build the tadell Python module (python/; needs pybind11, skipped without it)" ON)
 option(TADELL_PCH "Precompile the third-party headers of the heavy targets (about a third off a clean build)" ON)
 
 # The third-party headers nearly every file of lib/experiment, lib/learners,
@@ -80,8 +81,37 @@ else()
   endif()
 endif()
 
+# The Python module (python/) is a shared library over the same static
+# libraries as the CLI, so those are compiled position-independent; with
+# -fno-semantic-interposition GCC still inlines and optimises their calls
+# exactly as without -fPIC (the CLI's numbers are the same bits either way).
+# Not in the sanitizer build: a sanitized module would need the sanitizer
+# runtimes preloaded into the interpreter, and the Python tests are skipped
+# there anyway.
+set(TADELL_PYTHON_MODULE OFF)
+if(TADELL_BUILD_PYTHON AND TADELL_SANITIZE)
+  message(STATUS "Python module: not built in the sanitizer build")
+elseif(TADELL_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, with numpy and pandas (README)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(TADELL_PYTHON_MODULE ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    add_compile_options(-fno-semantic-interposition)
+  else()
+    message(STATUS "Python module: pybind11 not found, python/ is skipped "
+      "(Debian: apt-get install pybind11-dev python3-dev, or scripts/install-deps.sh)")
+  endif()
+endif()
+
 add_subdirectory(lib)
 add_subdirectory(apps)
+if(TADELL_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 enable_testing()  # also for bench/'s bench_smoke when the tests are off
 if(TADELL_BUILD_TESTS)
   add_subdirectory(tests)

@@ -10,6 +10,7 @@
 // (std::normal_distribution is implementation-defined).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <string_view>
@@ -46,11 +47,15 @@ class Rng {
   // The stream for `path` under `root`: each element is folded into the hash
   // with a SplitMix64 round, so {1, 2} and {2, 1} are different streams.
   static Rng ForStream(std::uint64_t root, std::initializer_list<std::uint64_t> path) {
+    return ForStream(root, path.begin(), path.size());
+  }
+  // The same for a path held elsewhere (the Python module's stream keys).
+  static Rng ForStream(std::uint64_t root, const std::uint64_t* path, std::size_t length) {
     std::uint64_t h = root ^ 0x6a09e667f3bcc909ULL;
     std::uint64_t tmp = h;
     h = SplitMix64(tmp);
-    for (std::uint64_t p : path) {
-      tmp = h ^ (p + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
+    for (std::size_t i = 0; i < length; ++i) {
+      tmp = h ^ (path[i] + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
       h = SplitMix64(tmp);
     }
     return Rng(h);
