@@ -24,6 +24,8 @@ Array AsArray(const py::handle& obj, const std::string& name, py::ssize_t ndim) 
       py::isinstance<py::dict>(obj))
     throw py::type_error(name + " must be an array of numbers, got " +
                          std::string(py::str(py::type::of(obj).attr("__name__"))));
+  if (py::isinstance<py::array>(obj) && py::cast<py::array>(obj).dtype().kind() == 'c')
+    throw py::type_error(name + " must be real, got a complex array");
   Array a;
   try {
     a = Array::ensure(obj);

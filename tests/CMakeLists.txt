@@ -232,3 +232,18 @@ add_test(NAME reproduction_plots
     for f in fig1_learning fig2_runtime fig3a_zero_shot fig3_warm_start fig4_quadrotor_warm_start \
              fig5_feature_subsets fig6_train_tasks fig7_policies; do test -s $d/plots/$f.png; done")
 set_tests_properties(reproduction_plots PROPERTIES LABELS "python;slow" TIMEOUT 300)
+
+# The Python module (python/; docs/python.md), when it is built: the CLI's
+# numbers through the module bit for bit (a tiny run of its own), bad inputs
+# raising with messages and a fuzz of a few hundred calls in a subprocess,
+# and every example under examples/. Run with the interpreter the module was
+# built for, the module imported from the build tree.
+if(TADELL_PYTHON_MODULE)
+  foreach(test cli_agreement errors examples)
+    add_test(NAME python_module_${test}
+      COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_module/test_${test}.py
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(python_module_${test} PROPERTIES LABELS python TIMEOUT 120
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;TADELL_BINARY=$<TARGET_FILE:tadell>")
+  endforeach()
+endif()

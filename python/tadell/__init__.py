@@ -110,15 +110,24 @@ class _Batch(Learner):
         if self._fitted:
             raise ValueError(f"{type(self).__name__} is fitted already; make a new one")
         import numpy as np
-        alphas = np.asarray(alphas, dtype=float)
-        gammas = np.asarray(gammas, dtype=float)
+
+        def real(name, value):
+            value = np.asarray(value)
+            if np.iscomplexobj(value):
+                raise TypeError(f"{name} must be real, got a complex array")
+            try:
+                return value.astype(float)
+            except (TypeError, ValueError) as e:
+                raise TypeError(f"{name} must be an array of numbers ({e})") from None
+
+        alphas, gammas = real("alphas", alphas), real("gammas", gammas)
         if alphas.ndim != 2 or len(alphas) == 0:
             raise ValueError(f"alphas must be a non-empty (T, d) array, got shape {alphas.shape}")
         if gammas.ndim != 3 or len(gammas) != len(alphas):
             raise ValueError(f"gammas must be a (T, d, d) array with T = {len(alphas)}, "
                              f"got shape {gammas.shape}")
         if phis is not None:
-            phis = np.asarray(phis, dtype=float)
+            phis = real("phis", phis)
             if phis.ndim != 2 or len(phis) != len(alphas):
                 raise ValueError(f"phis must be a (T, dm) array with T = {len(alphas)}, "
                                  f"got shape {phis.shape}")

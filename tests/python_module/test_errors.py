@@ -1,0 +1,77 @@
+"""Bad inputs raise ValueError, KeyError or TypeError naming the argument,
+and no input ends the interpreter (fuzz_module.py in a subprocess)."""
+
+import os
+import subprocess
+import sys
+import unittest
+
+import numpy as np
+
+import tadell
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+class Errors(unittest.TestCase):
+    def setUp(self):
+        self.learner = tadell.TaDeLL(2, 3, seed=1, k=2)
+        self.learner.update(0, [0.5, -0.5], np.eye(2), [0.1, 0.2, 0.3])
+
+    def raises(self, error, words, call, *args, **kwargs):
+        with self.assertRaises(error) as ctx:
+            call(*args, **kwargs)
+        for w in words:
+            self.assertIn(w, str(ctx.exception))
+
+    def test_shapes(self):
+        self.raises(ValueError, ["alpha", "dimension 0 must be 2"], self.learner.update, 1,
+                    np.ones(3), np.eye(2), np.ones(3))
+        self.raises(ValueError, ["gamma", "(3, 3)"], self.learner.update, 1, np.ones(2),
+                    np.eye(3), np.ones(3))
+        self.raises(ValueError, ["phi", "1 dimension", "(3, 3)"], self.learner.zero_shot, np.eye(3))
+        self.raises(ValueError, ["gammas", "T = 2"], tadell.GoMtl(2, k=2).fit, np.ones((2, 2)),
+                    np.ones((3, 2, 2)))
+
+    def test_non_finite(self):
+        self.raises(ValueError, ["gamma", "must be finite", "nan"], self.learner.update, 1,
+                    np.ones(2), np.full((2, 2), np.nan), np.ones(3))
+        self.raises(ValueError, ["phi", "inf"], self.learner.zero_shot, [0, np.inf, 0])
+        self.raises(ValueError, ["'mu'", "finite"], tadell.TaDeLL, 2, 3, mu=float("nan"))
+
+    def test_unknown_task_and_options(self):
+        self.raises(KeyError, ["task 5", "never"], self.learner.theta, 5)
+        self.raises(ValueError, ["'k'", ">= 1"], tadell.PgElla, 2, k=0)
+        self.raises(ValueError, ["k = 9", "limit"], tadell.PgElla, 2, k=9)
+        self.raises(ValueError, ["unknown key 'muu'", "did you mean 'mu'"], tadell.TaDeLL, 2, 3,
+                    muu=1)
+        self.raises(ValueError, ["'lasso.tolerance'"], tadell.TaDeLL, 2, 3,
+                    lasso={"tolerance": -1})
+        self.raises(ValueError, ["descriptor_dim"], tadell.TaDeLL, 2, 0)
+        self.raises(ValueError, ["no zero-shot"], tadell.PgElla(2).zero_shot, [1.0])
+        self.raises(ValueError, ["not fitted"], tadell.TaDeMtl(2, 1).zero_shot, [1.0])
+        self.raises(ValueError, ["unknown domain 'smm'", "known"], tadell.Domain, "smm")
+        self.raises(ValueError, ["'learner'", "allowed: enac, reinforce"], tadell.PolicyGradient,
+                    "sm", tadell.Domain("sm").task([1, 0.1, 2]), learner="enacc")
+
+    def test_domain_arguments(self):
+        dom = tadell.Domain("sm")
+        self.raises(ValueError, ["m = 0", "outside the range"], dom.task,
+                    {"m": 0.0, "d": 0.1, "k": 2})
+        self.raises(KeyError, ["needs parameter 'k'"], dom.task, {"m": 1.0, "d": 0.1})
+        task = dom.task([1, 0.1, 2])
+        self.raises(ValueError, ["episodes", "[1,"], dom.rollouts, task, [0, 0], 0, 1)
+        self.raises(KeyError, ["unknown option 'horizn'"], dom.rollouts, task, [0, 0], 1, 1,
+                    horizn=3)
+        self.raises(TypeError, ["stream[1]"], dom.rollouts, task, [0, 0], 1, 1, (0, 1.5))
+        self.raises(ValueError, ["seed", "2^64"], dom.simulate, task, [0, 0], seed=-1)
+
+    def test_fuzz_never_crashes(self):
+        proc = subprocess.run([sys.executable, os.path.join(HERE, "fuzz_module.py"), "400", "23"],
+                              capture_output=True, text=True, timeout=120)
+        self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+        self.assertIn("400 calls", proc.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
