@@ -4,13 +4,16 @@
 # that PYTHONPATH=build/python imports it from the build tree, and installed
 # by `cmake --install` into TADELL_PYTHON_INSTALL_DIR (relative to the prefix).
 file(GLOB module_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-pybind11_add_module(_tadell ${module_sources})
+# NO_EXTRAS: no link-time optimisation of the bindings (GCC's LTO warns about
+# serial LTRANS jobs, and the time is in the libraries, which are not LTO
+# objects anyway); hidden visibility, as pybind11 wants, set here instead.
+pybind11_add_module(_tadell NO_EXTRAS ${module_sources})
 target_link_libraries(_tadell PRIVATE tadell_lib tadell_warnings)
 # Eigen's and pybind11's headers are not ours: no -Werror on their warnings.
 target_include_directories(_tadell SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS})
 set(package_dir ${CMAKE_BINARY_DIR}/python/tadell)
 set_target_properties(_tadell PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir}
-  UNITY_BUILD OFF)
+  UNITY_BUILD OFF CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tadell/*.py)
 set(copied)

@@ -201,9 +201,14 @@ void BindDomains(py::module_& m) {
       .def("simulate", &PyDomain::Simulate, py::arg("task"), py::arg("theta"),
            py::arg("x0") = py::none(), py::arg("sigma") = 0.0, py::arg("steps") = 100,
            py::arg("seed") = 1, py::arg("action_cost") = 0.1, py::arg("fail_reward") = -10.0)
-      .def("rollouts", &PyDomain::Rollouts, py::arg("task"), py::arg("theta"),
-           py::arg("episodes"), py::arg("seed"), py::arg("stream") = py::tuple(),
-           py::arg("options") = py::dict());
+      .def(
+          "rollouts",
+          [](const PyDomain& d, const Task& t, py::handle theta, py::handle episodes,
+             py::handle seed, py::handle stream, const py::kwargs& options) {
+            return d.Rollouts(t, theta, episodes, seed, stream, options);
+          },
+          py::arg("task"), py::arg("theta"), py::arg("episodes"), py::arg("seed"),
+          py::arg("stream") = py::tuple());
   m.def("domain_names", [] { return Domains().Names(); }, "Every registered domain");
 }
 

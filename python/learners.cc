@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 
@@ -65,17 +66,20 @@ class PyLearner {
       p = Vector(phi, "phi", ctx_.descriptor_dim);
     }
     py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> lock(mutex_);
     learner_->Observe(Observation{t, a, g, p});
     seen_.insert(t);
   }
 
   void Finish() {
     py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> lock(mutex_);
     learner_->Finish();
   }
 
   Eigen::VectorXd Theta(const py::handle& task) const {
     const int t = static_cast<int>(Whole(task, "task", 0, 1 << 30));
+    const std::lock_guard<std::mutex> lock(mutex_);
     if (!seen_.count(t))
       throw py::key_error("task " + std::to_string(t) + " was never given to " + method_);
     return learner_->Policy(t);
@@ -87,6 +91,7 @@ class PyLearner {
     std::optional<ZeroShotPolicy> z;
     {
       py::gil_scoped_release release;
+      const std::lock_guard<std::mutex> lock(mutex_);
       z = learner_->ZeroShot(p);
     }
     if (!z) throw py::value_error(method_ + " has no zero-shot policy");
@@ -96,7 +101,11 @@ class PyLearner {
   // The learned model (bases, codes, rhos) as a dict.
   py::dict Model() const {
     py::dict out;
-    const std::optional<LearnedModel> m = learner_->Model();
+    std::optional<LearnedModel> m;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      m = learner_->Model();
+    }
     if (!m) return out;
     out["L"] = m->l;
     out["D"] = m->d.size() > 0 ? py::cast(m->d) : py::none();
@@ -116,7 +125,10 @@ class PyLearner {
   const std::string& method() const { return method_; }
   bool uses_descriptors() const { return info_.uses_descriptors; }
   bool has_zero_shot() const { return info_.zero_shot; }
-  std::set<int> tasks() const { return seen_; }
+  std::set<int> tasks() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return seen_;
+  }
   int policy_dim() const { return ctx_.policy_dim; }
   int descriptor_dim() const { return ctx_.descriptor_dim; }
 
@@ -127,6 +139,9 @@ class PyLearner {
   MethodOptions options_;
   std::unique_ptr<Learner> learner_;
   std::set<int> seen_;
+  // The GIL is released during updates: one learner used from several
+  // Python threads takes its calls one at a time.
+  mutable std::mutex mutex_;
 };
 
 // LASSO (sparse/lasso.h): min s'Gs - 2 s'c + mu ||s||_1.
@@ -171,7 +186,12 @@ void BindLearners(py::module_& m) {
       .def_property_readonly("tasks", &PyLearner::tasks)
       .def_property_readonly("policy_dim", &PyLearner::policy_dim)
       .def_property_readonly("descriptor_dim", &PyLearner::descriptor_dim);
-  m.def("lasso", &Lasso, py::arg("gram"), py::arg("c"), py::arg("mu"), py::arg("options"),
+  m.def(
+      "lasso",
+      [](py::handle gram, py::handle c, py::handle mu, const py::kwargs& options) {
+        return Lasso(gram, c, mu, options);
+      },
+      py::arg("gram"), py::arg("c"), py::arg("mu"),
         "s = argmin s'Gs - 2 s'c + mu ||s||_1 (coordinate descent; docs/method.md, section 4.2)");
   m.def(
       "method_names", [] { return Methods().Names(); }, "Every registered method");

@@ -154,8 +154,10 @@ class PyDescriptorMap {
 void BindPolicyGradient(py::module_& m) {
   py::class_<PyPolicyGradient>(m, "PolicyGradient",
                                "Policy gradient on one task with the CLI's pg options")
-      .def(py::init<py::handle, const Task&, const py::dict&>(), py::arg("domain"),
-           py::arg("task"), py::arg("options"))
+      .def(py::init([](py::handle domain, const Task& task, const py::kwargs& options) {
+             return std::make_unique<PyPolicyGradient>(domain, task, options);
+           }),
+           py::arg("domain"), py::arg("task"))
       .def("iterate", &PyPolicyGradient::Iterate, py::arg("theta"), py::arg("seed"),
            py::arg("stream") = py::tuple())
       .def("hessian", &PyPolicyGradient::Hessian, py::arg("theta"), py::arg("seed"),
@@ -174,8 +176,11 @@ void BindPolicyGradient(py::module_& m) {
         py::arg("sigma"), py::arg("action_dim"), py::arg("diagonal") = false,
         py::arg("ridge") = 1e-6, py::arg("normalize") = false);
   py::class_<PyDescriptorMap>(m, "DescriptorMap", "Task descriptors phi(m) (docs/method.md, section 1)")
-      .def(py::init<py::handle, const std::vector<Task>&, const py::dict&>(), py::arg("domain"),
-           py::arg("train_tasks"), py::arg("options"))
+      .def(py::init([](py::handle domain, const std::vector<Task>& train,
+                       const py::kwargs& options) {
+             return std::make_unique<PyDescriptorMap>(domain, train, options);
+           }),
+           py::arg("domain"), py::arg("train_tasks"))
       .def("phi", &PyDescriptorMap::Phi, py::arg("task"))
       .def_property_readonly("dim", &PyDescriptorMap::dim)
       .def("options", &PyDescriptorMap::Options);

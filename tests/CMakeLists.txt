@@ -93,11 +93,11 @@ set_tests_properties(layering_catches_rl_include_from_runs PROPERTIES LABELS uni
   PASS_REGULAR_EXPRESSION
   "lib/runs/uses_rl.h: #include \"rl/config.h\".*lib/results/uses_domain.h: #include \"domains/domain.h\"|lib/results/uses_domain.h: #include \"domains/domain.h\".*lib/runs/uses_rl.h: #include \"rl/config.h\"")
 
-# No file of lib/ or apps/ over 500 lines, no function over 80 (the lines
+# No file of lib/, apps/ or python/ over 500 lines, no function over 80 (the lines
 # clang-tidy's readability-function-size counts; scripts/check_size.py) ...
 add_test(NAME size_limits
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_size.py ${CMAKE_SOURCE_DIR}/lib
-    ${CMAKE_SOURCE_DIR}/apps)
+    ${CMAKE_SOURCE_DIR}/apps ${CMAKE_SOURCE_DIR}/python)
 # ... and the check does catch a function of 81 lines, and only it
 # (tests/size/functions.cc: one of 80 lines, and long non-functions).
 add_test(NAME size_limits_catches_long_function

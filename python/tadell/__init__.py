@@ -6,15 +6,16 @@ CLI's options, defaults and random streams (docs/python.md).
 """
 
 from . import _tadell
-from ._tadell import (DescriptorMap, Domain, Task, domain_names, enac, hessian_gamma,
-                      learner_seed, lifelong_schedule, method_names, reinforce)
+from ._tadell import (DescriptorMap, Domain, PolicyGradient, Task, domain_names, enac,
+                      hessian_gamma, lasso, learner_seed, lifelong_schedule, method_names,
+                      reinforce)
 
 __version__ = _tadell.__version__
 
 __all__ = [
     "PgElla", "Ella", "TaDeLL", "GoMtl", "TaDeMtl", "Learner", "Domain", "Task",
     "PolicyGradient", "DescriptorMap", "lasso", "domain_names", "domain_specs",
-    "method_names", "enac", "reinforce", "hessian_gamma", "learner_seed",
+    "method_names", "enac", "reinforce", "hessian_gamma", "learner_seed", "descriptor_map",
     "lifelong_schedule", "results",
 ]
 
@@ -160,6 +161,8 @@ class PgElla(_Online):
     _method = "pg_ella"
 
 
+# The policy-gradient ELLA; the supervised ELLA (Ruvolo & Eaton 2013) is not
+# this class.
 Ella = PgElla
 
 
@@ -178,32 +181,6 @@ class TaDeMtl(_Batch):
     _method = "tademtl"
 
 
-def PolicyGradient(domain, task, **options):
-    """Policy gradient on one task: pg options (learner, sigma, learning_rate,
-    normalize_step, trajectories, gamma, hessian, hessian_ridge, gamma_weight,
-    hessian_horizon) and the episodes' (horizon, start_noise, action_cost,
-    fail_reward, start_box), with the CLI's defaults."""
-    return _tadell.PolicyGradient(domain, task, options)
-
-
-def _rollouts(self, task, theta, episodes, seed, stream=(), **options):
-    """A batch of episodes from the stream Rng::ForStream(seed, stream)."""
-    return _tadell.Domain._rollouts_impl(self, task, theta, episodes, seed, stream, options)
-
-
-_tadell.Domain._rollouts_impl = _tadell.Domain.rollouts
-Domain.rollouts = _rollouts
-
-
-def _descriptor_map(domain, train_tasks, **options):
-    return _tadell.DescriptorMap(domain, train_tasks, options)
-
-
-def lasso(gram, c, mu, **options):
-    """s = argmin s'Gs - 2 s'c + mu ||s||_1 (options: tolerance, max_iterations)."""
-    return _tadell.lasso(gram, c, mu, options)
-
-
 def domain_specs():
     """{name: spec} of every registered domain."""
     return {name: Domain(name).spec for name in domain_names()}
@@ -211,7 +188,7 @@ def domain_specs():
 
 def descriptor_map(domain, train_tasks, **options):
     """phi(m): transform ('range', 'raw', 'standardize'), features, constant."""
-    return _tadell.DescriptorMap(domain, list(train_tasks), options)
+    return DescriptorMap(domain, list(train_tasks), **options)
 
 
 from . import results  # noqa: E402
