@@ -42,8 +42,9 @@ Array AsArray(const py::handle& obj, const std::string& name, py::ssize_t ndim) 
   const double* p = a.data();
   for (py::ssize_t i = 0; i < a.size(); ++i)
     if (!std::isfinite(p[i]))
-      throw py::value_error(name + " must be finite, got " + std::string(py::str(py::float_(p[i]))) +
-                            " at flat index " + std::to_string(i));
+      throw py::value_error(name + " must be finite, got " +
+                            std::string(py::str(py::float_(p[i]))) + " at flat index " +
+                            std::to_string(i));
   return a;
 }
 
@@ -87,8 +88,7 @@ std::vector<Eigen::MatrixXd> Matrices(const py::handle& obj, const std::string& 
 long long Whole(const py::handle& obj, const std::string& name, long long lo, long long hi) {
   if (py::isinstance<py::bool_>(obj) || !py::hasattr(obj, "__index__") ||
       py::isinstance<py::float_>(obj))
-    throw py::type_error(name + " must be a whole number, got " +
-                         std::string(py::repr(obj)));
+    throw py::type_error(name + " must be a whole number, got " + std::string(py::repr(obj)));
   const py::int_ value = obj.attr("__index__")();
   const py::int_ py_lo(lo), py_hi(hi);
   if (value < py_lo || value > py_hi)
@@ -113,14 +113,16 @@ std::uint64_t Seed(const py::handle& obj, const std::string& name) {
     throw py::type_error(name + " must be a whole number, got " + std::string(py::repr(obj)));
   const py::int_ value = obj.attr("__index__")();
   if (value < py::int_(0) || value > py::int_(std::numeric_limits<std::uint64_t>::max()))
-    throw py::value_error(name + " must be in [0, 2^64), got " + std::string(py::repr(py::object(value))));
+    throw py::value_error(name + " must be in [0, 2^64), got " +
+                          std::string(py::repr(py::object(value))));
   return value.cast<std::uint64_t>();
 }
 
 std::vector<std::uint64_t> StreamPath(const py::handle& obj, const std::string& name) {
   if (obj.is_none()) return {};
   if (py::isinstance<py::str>(obj) || !py::isinstance<py::sequence>(obj))
-    throw py::type_error(name + " must be a sequence of whole numbers and labels, e.g. "
+    throw py::type_error(name +
+                         " must be a sequence of whole numbers and labels, e.g. "
                          "(0, 'learning-eval', 2, 0)");
   std::vector<std::uint64_t> path;
   const py::sequence seq = py::reinterpret_borrow<py::sequence>(obj);

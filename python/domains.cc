@@ -49,7 +49,8 @@ std::vector<double> TaskParams(const DomainSpec& spec, const py::handle& params)
     const py::dict d = params.cast<py::dict>();
     for (const auto& [k, v] : d) {
       bool known = false;
-      for (const ParamRange& p : spec.params) known = known || py::str(k).cast<std::string>() == p.name;
+      for (const ParamRange& p : spec.params)
+        known = known || py::str(k).cast<std::string>() == p.name;
       if (!known)
         throw py::key_error("domain '" + spec.name + "' has no parameter " +
                             std::string(py::repr(k)));
@@ -180,11 +181,15 @@ py::dict PyDomain::Rollouts(const Task& t, const py::handle& theta, const py::ha
 void BindDomains(py::module_& m) {
   py::class_<Task>(m, "Task", "A task: its parameters (in the spec's order) and its start state")
       .def_property_readonly("params",
-                             [](const Task& t) { return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(t.params.data(), static_cast<Eigen::Index>(t.params.size()))); })
+                             [](const Task& t) {
+                               return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
+                                   t.params.data(), static_cast<Eigen::Index>(t.params.size())));
+                             })
       .def_property_readonly("x0", [](const Task& t) { return t.x0; })
       .def("__repr__", [](const Task& t) {
         std::string s = "Task(params=[";
-        for (std::size_t i = 0; i < t.params.size(); ++i) s += (i ? ", " : "") + std::to_string(t.params[i]);
+        for (std::size_t i = 0; i < t.params.size(); ++i)
+          s += (i ? ", " : "") + std::to_string(t.params[i]);
         return s + "])";
       });
   py::class_<PyDomain>(m, "Domain", "A registered domain (tadell.domain_names())")
@@ -209,7 +214,8 @@ void BindDomains(py::module_& m) {
           },
           py::arg("task"), py::arg("theta"), py::arg("episodes"), py::arg("seed"),
           py::arg("stream") = py::tuple());
-  m.def("domain_names", [] { return Domains().Names(); }, "Every registered domain");
+  m.def(
+      "domain_names", [] { return Domains().Names(); }, "Every registered domain");
 }
 
 }  // namespace tadell::python

@@ -169,8 +169,8 @@ Eigen::VectorXd Lasso(const py::handle& gram, const py::handle& c, const py::han
 void BindLearners(py::module_& m) {
   py::class_<PyLearner>(m, "_Learner",
                         "A dictionary learner of the method registry (see tadell.TaDeLL)")
-      .def(py::init<const std::string&, py::handle, py::handle, py::handle, py::handle,
-                    py::handle, const py::dict&>(),
+      .def(py::init<const std::string&, py::handle, py::handle, py::handle, py::handle, py::handle,
+                    const py::dict&>(),
            py::arg("method"), py::arg("policy_dim"), py::arg("descriptor_dim"), py::arg("seed"),
            py::arg("theta_init"), py::arg("constant_features"), py::arg("options"))
       .def("observe", &PyLearner::Observe, py::arg("task"), py::arg("alpha"), py::arg("gamma"),
@@ -192,7 +192,7 @@ void BindLearners(py::module_& m) {
         return Lasso(gram, c, mu, options);
       },
       py::arg("gram"), py::arg("c"), py::arg("mu"),
-        "s = argmin s'Gs - 2 s'c + mu ||s||_1 (coordinate descent; docs/method.md, section 4.2)");
+      "s = argmin s'Gs - 2 s'c + mu ||s||_1 (coordinate descent; docs/method.md, section 4.2)");
   m.def(
       "method_names", [] { return Methods().Names(); }, "Every registered method");
 }

@@ -27,7 +27,8 @@ PYBIND11_MODULE(_tadell, m) {
     } catch (const tadell::InputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const tadell::CheckError& e) {
-      PyErr_SetString(PyExc_ValueError, (std::string("internal check failed: ") + e.what()).c_str());
+      PyErr_SetString(PyExc_ValueError,
+                      (std::string("internal check failed: ") + e.what()).c_str());
     }
   });
   tadell::python::BindLearners(m);

@@ -167,19 +167,21 @@ void BindPolicyGradient(py::module_& m) {
       .def("options", &PyPolicyGradient::Options);
   m.def(
       "enac", [](py::handle psi, py::handle r) { return EnacGradient(UserBatch(psi, r)); },
-      py::arg("psi"), py::arg("disc_return"), "eNAC's natural gradient w (docs/method.md, section 3)");
+      py::arg("psi"), py::arg("disc_return"),
+      "eNAC's natural gradient w (docs/method.md, section 3)");
   m.def(
       "reinforce",
       [](py::handle psi, py::handle r) { return ReinforceGradient(UserBatch(psi, r)); },
       py::arg("psi"), py::arg("disc_return"), "REINFORCE's gradient with the optimal baseline");
-  m.def("hessian_gamma", &HessianOf, py::arg("weighted_xx"), py::arg("episodes"),
-        py::arg("sigma"), py::arg("action_dim"), py::arg("diagonal") = false,
-        py::arg("ridge") = 1e-6, py::arg("normalize") = false);
-  py::class_<PyDescriptorMap>(m, "DescriptorMap", "Task descriptors phi(m) (docs/method.md, section 1)")
-      .def(py::init([](py::handle domain, const std::vector<Task>& train,
-                       const py::kwargs& options) {
-             return std::make_unique<PyDescriptorMap>(domain, train, options);
-           }),
+  m.def("hessian_gamma", &HessianOf, py::arg("weighted_xx"), py::arg("episodes"), py::arg("sigma"),
+        py::arg("action_dim"), py::arg("diagonal") = false, py::arg("ridge") = 1e-6,
+        py::arg("normalize") = false);
+  py::class_<PyDescriptorMap>(m, "DescriptorMap",
+                              "Task descriptors phi(m) (docs/method.md, section 1)")
+      .def(py::init(
+               [](py::handle domain, const std::vector<Task>& train, const py::kwargs& options) {
+                 return std::make_unique<PyDescriptorMap>(domain, train, options);
+               }),
            py::arg("domain"), py::arg("train_tasks"))
       .def("phi", &PyDescriptorMap::Phi, py::arg("task"))
       .def_property_readonly("dim", &PyDescriptorMap::dim)

@@ -53,7 +53,8 @@ py::object ToPython(const YAML::Node& node) {
 
 void BindResults(py::module_& m) {
   m.def(
-      "load_yaml", [](const std::string& file) { return ToPython(config::LoadStrictYamlFile(file)); },
+      "load_yaml",
+      [](const std::string& file) { return ToPython(config::LoadStrictYamlFile(file)); },
       py::arg("file"), "A YAML file (a run's config.yaml) as dicts, lists and scalars");
 }
 

@@ -15,7 +15,8 @@ bool Bool(const py::handle& v, const std::string& name) {
 
 std::vector<Interval> StartBox(const py::handle& v, const DomainSpec& spec,
                                const std::string& name) {
-  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? spec.start_box : std::vector<Interval>();
+  if (py::isinstance<py::bool_>(v))
+    return v.cast<bool>() ? spec.start_box : std::vector<Interval>();
   const Eigen::MatrixXd box = Matrix(v, name, spec.state_dim(), 2);
   std::vector<Interval> out;
   for (Eigen::Index i = 0; i < box.rows(); ++i) {
