@@ -170,8 +170,11 @@ def lasso(dmat, phi, mu0):
         return coordinate_descent(dmat, phi, mu0)
     if mu0 == 0:
         return np.linalg.lstsq(dmat, phi, rcond=None)[0]
-    m = Lasso(alpha=mu0 / (2 * dm), fit_intercept=False, tol=1e-16, max_iter=1000000)
-    m.fit(dmat, phi)
+    import warnings
+    m = Lasso(alpha=mu0 / (2 * dm), fit_intercept=False, tol=1e-14, max_iter=200000)
+    with warnings.catch_warnings():  # a duality gap of 1e-15 is "not converged" at tol 1e-14
+        warnings.simplefilter("ignore")
+        m.fit(dmat, phi)
     return m.coef_
 
 

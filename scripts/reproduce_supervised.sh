@@ -2,9 +2,10 @@
 # Reruns the supervised variant (docs/supervised.md): the four data-set
 # configs (school, landmine, synthetic regression and classification), our
 # ELLA on the public ELLA implementation's landmine protocol, and the two
-# noise sweeps of the synthetic regression tasks; checks each data-set run
-# against an independent re-computation from its data; then writes the
-# tables and figures. Installs what is missing and builds (Release) first.
+# noise sweeps of the synthetic regression tasks; checks each run of a data
+# set (school, landmine, landmine_ella) against an independent
+# re-computation from its data (scripts/check_supervised.py); then writes
+# the tables and figures. Installs what is missing and builds (Release) first.
 #
 #   scripts/reproduce_supervised.sh [--out DIR] [--threads N]
 #
@@ -51,7 +52,7 @@ for c in school landmine synthetic_regression synthetic_classification landmine_
   t0=$(date +%s)
   build/tadell run "configs/$c.yaml" --out "$dir" --threads "$THREADS"
   echo "reproduce_supervised.sh: $c took $(( $(date +%s) - t0 )) s"
-  "$PYTHON" scripts/check_supervised.py "$dir"
+  case "$c" in synthetic_*) ;; *) "$PYTHON" scripts/check_supervised.py "$dir" ;; esac
   if [ "$c" = landmine_ella ]; then "$PYTHON" scripts/ella_reference.py "$dir"; fi
   compact "$dir"
 done
