@@ -1,5 +1,6 @@
 // The method registry: one registration per method, each in its own file
 // pair (learners/<method>.{h,cc}).
+#include "learners/descriptor_ridge.h"
 #include "learners/go_mtl.h"
 #include "learners/learner.h"
 #include "learners/pg_ella.h"
@@ -19,6 +20,7 @@ const MethodRegistry& Methods() {
     RegisterGoMtl(r);
     RegisterTadeMtl(r);
     RegisterSinapov(r);
+    RegisterDescriptorRidge(r);
     return r;
   }();
   return registry;
