@@ -120,7 +120,8 @@ std::map<int, double> BatchDictionary::Rhos() const {
 
 std::optional<ZeroShotPolicy> BatchDictionary::ZeroShot(const Eigen::VectorXd& phi) const {
   if (!use_descriptors_) return std::nullopt;
-  return ZeroShotFromBases(l_, d_, phi, ZeroShotMu(options_, Rhos()), options_.lasso);
+  return ZeroShotFromBases(l_, d_, phi, ZeroShotMu(options_, Rhos()), options_.lasso,
+                           options_.zero_shot_guard, &codes_);
 }
 
 std::optional<LearnedModel> BatchDictionary::Model() const {
@@ -131,6 +132,7 @@ std::optional<LearnedModel> BatchDictionary::Model() const {
     m.rhos = Rhos();
     m.rho_auto = options_.rho.is_auto;
     m.rho_scale = options_.rho_scale;
+    m.zero_shot_guard = options_.zero_shot_guard;
   }
   m.codes = codes_;
   m.mu = options_.mu;

@@ -88,14 +88,19 @@ double ZeroShotMu(const DictionaryOptions& options, const std::map<int, double>&
 }
 
 ZeroShotPolicy ZeroShotFromBases(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
-                                 const Eigen::VectorXd& phi, double mu0,
-                                 const LassoOptions& lasso) {
+                                 const Eigen::VectorXd& phi, double mu0, const LassoOptions& lasso,
+                                 ZeroShotGuard guard,
+                                 const std::map<int, Eigen::VectorXd>* train_codes) {
   TADELL_CHECK_EQ(phi.size(), d.rows());
   RequireFiniteEntries(phi, "the descriptor phi");
   if (!std::isfinite(mu0)) throw DivergenceError("the zero-shot mu is " + FormatDouble(mu0));
   ZeroShotPolicy z;
   z.code = SolveLassoGram(d.transpose() * d, d.transpose() * phi, mu0, lasso).s;
   RequireFiniteEntries(z.code, "the zero-shot code s");
+  if (train_codes && guard != ZeroShotGuard::kNone) {
+    z.unguarded_code = z.code;
+    z.code = GuardZeroShotCode(z.code, *train_codes, guard);
+  }
   z.theta = l * z.code;
   RequireFiniteEntries(z.theta, "the zero-shot policy L s");
   return z;
@@ -169,7 +174,8 @@ Eigen::VectorXd LifelongDictionary::Policy(int task) const {
 
 std::optional<ZeroShotPolicy> LifelongDictionary::ZeroShot(const Eigen::VectorXd& phi) const {
   if (!use_descriptors_) return std::nullopt;
-  return ZeroShotFromBases(l_, d_, phi, ZeroShotMu(options_, rhos_), options_.lasso);
+  return ZeroShotFromBases(l_, d_, phi, ZeroShotMu(options_, rhos_), options_.lasso,
+                           options_.zero_shot_guard, &codes_);
 }
 
 std::optional<LearnedModel> LifelongDictionary::Model() const {
@@ -179,6 +185,7 @@ std::optional<LearnedModel> LifelongDictionary::Model() const {
     m.d = d_;
     m.rho_auto = options_.rho.is_auto;
     m.rho_scale = options_.rho_scale;
+    m.zero_shot_guard = options_.zero_shot_guard;
   }
   m.codes = codes_;
   m.rhos = rhos_;

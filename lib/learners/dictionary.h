@@ -21,6 +21,7 @@
 #include "config/schema.h"
 #include "core/rng.h"
 #include "learners/learner.h"
+#include "learners/zero_shot_guard.h"
 #include "sparse/basis.h"
 #include "sparse/lasso.h"
 
@@ -42,6 +43,9 @@ struct DictionaryOptions {
   // plus the policy term, so this keeps the trade-off the codes were learned
   // with. A number fixes it (mu itself is the paper's literal Alg. 2).
   config::AutoNumber zero_shot_mu;
+  // TaDeLL's and TaDeMTL's model-free guard on the zero-shot code
+  // (zero_shot_guard.h); none = the paper's Alg. 2.
+  ZeroShotGuard zero_shot_guard = ZeroShotGuard::kNone;
   LassoOptions lasso;
 
   template <class V>
@@ -58,6 +62,10 @@ struct DictionaryOptions {
         config::Positive());
       v("zero_shot_mu", zero_shot_mu,
         "mu of the zero-shot LASSO: auto = mu / mean(rho(t)), or a number", config::NonNegative());
+      v("zero_shot_guard", zero_shot_guard,
+        "keep the zero-shot code in the training codes' box: none (Alg. 2), clip, or shrink "
+        "toward the nearest training code",
+        config::Choice{});
     }
     v("lasso", lasso, "sparse-coding solver");
   }
@@ -97,9 +105,12 @@ Eigen::VectorXd CodeTask(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
 double Rho(const DictionaryOptions& options, const Eigen::MatrixXd& gamma);
 // mu of the zero-shot LASSO: auto = mu / mean rho(t) over `rhos`.
 double ZeroShotMu(const DictionaryOptions& options, const std::map<int, double>& rhos);
-// Alg. 2: s~ = argmin ||phi - D s||^2 + mu0 ||s||_1, theta~ = L s~.
+// Alg. 2: s~ = argmin ||phi - D s||^2 + mu0 ||s||_1, theta~ = L s~; with a
+// guard, s~ is first kept in the box of `train_codes` (zero_shot_guard.h).
 ZeroShotPolicy ZeroShotFromBases(const Eigen::MatrixXd& l, const Eigen::MatrixXd& d,
-                                 const Eigen::VectorXd& phi, double mu0, const LassoOptions& lasso);
+                                 const Eigen::VectorXd& phi, double mu0, const LassoOptions& lasso,
+                                 ZeroShotGuard guard = ZeroShotGuard::kNone,
+                                 const std::map<int, Eigen::VectorXd>* train_codes = nullptr);
 
 // Finite or flagged: Observe throws DivergenceError (core/finite.h) when the
 // observation (alpha, Gamma, phi), the code, rho or a basis is non-finite;

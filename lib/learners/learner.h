@@ -16,6 +16,7 @@
 #include "core/finite.h"
 #include "core/registry.h"
 #include "core/rng.h"
+#include "learners/zero_shot_guard.h"
 
 namespace tadell {
 
@@ -51,6 +52,7 @@ struct ZeroShotPolicy {
   Eigen::VectorXd code;  // the sparse code (empty for methods without one)
   Eigen::VectorXd theta;
   int source = -1;  // Sinapov: the training task whose policy is reused
+  Eigen::VectorXd unguarded_code;  // Alg. 2's code before a zero-shot guard (empty without one)
 };
 
 // What a dictionary learner has learned, for saving and re-computation.
@@ -63,6 +65,8 @@ struct LearnedModel {
   // mean(diag(Gamma(t))) : the fixed rho).
   bool rho_auto = false;
   double rho_scale = 1.0;
+  // The guard of the zero-shot codes (TaDeLL, TaDeMTL; zero_shot_guard.h).
+  ZeroShotGuard zero_shot_guard = ZeroShotGuard::kNone;
   double mu = 0;
   double zero_shot_mu = 0;        // mu of the zero-shot LASSO (TaDeLL, TaDeMTL)
   std::vector<double> objective;  // batch learners: J after each alternation

@@ -126,7 +126,7 @@ Eigen::VectorXd Sinapov::Policy(int task) const {
 std::optional<ZeroShotPolicy> Sinapov::ZeroShot(const Eigen::VectorXd& phi) const {
   if (sources_.empty()) return std::nullopt;
   if (weights_.size() == 0)
-    return ZeroShotPolicy{Eigen::VectorXd(), alpha_.at(sources_[0]), sources_[0]};
+    return ZeroShotPolicy{Eigen::VectorXd(), alpha_.at(sources_[0]), sources_[0], {}};
   int best = 0;
   double best_value = -std::numeric_limits<double>::infinity();
   for (int s = 0; s < static_cast<int>(sources_.size()); ++s) {
@@ -136,7 +136,7 @@ std::optional<ZeroShotPolicy> Sinapov::ZeroShot(const Eigen::VectorXd& phi) cons
       best = s;
     }
   }
-  return ZeroShotPolicy{Eigen::VectorXd(), alpha_.at(sources_[best]), sources_[best]};
+  return ZeroShotPolicy{Eigen::VectorXd(), alpha_.at(sources_[best]), sources_[best], {}};
 }
 
 nlohmann::json Sinapov::Report() const {

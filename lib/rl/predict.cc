@@ -114,6 +114,21 @@ SavedBases ReadSavedBases(const json& model, const std::string& file) {
   return b;
 }
 
+// The training tasks' codes s(t) of a saved model (its `train` entries),
+// which the zero-shot guard keeps the code within (zero_shot_guard.h).
+std::map<int, Eigen::VectorXd> SavedTrainCodes(const json& model, const std::string& file) {
+  if (!model.contains("train") || !model["train"].is_array())
+    throw InputError(file + ": no 'train' list of training codes, which the zero-shot guard needs");
+  std::map<int, Eigen::VectorXd> codes;
+  for (std::size_t i = 0; i < model["train"].size(); ++i) {
+    const json& t = model["train"][i];
+    const std::string what = "train[" + std::to_string(i) + "].s";
+    if (!t.is_object() || !t.contains("s")) throw InputError(file + ": no '" + what + "'");
+    codes[static_cast<int>(i)] = PredictMatrix(json::array({t["s"]}), what, file).row(0).transpose();
+  }
+  return codes;
+}
+
 // L must be d x k for the run's domain, D must have L's k columns.
 void CheckBasesShape(const SavedBases& b, const DomainSpec& spec, const std::string& file) {
   if (b.l.rows() != spec.policy_dim() || b.l.cols() != b.d.cols())
@@ -259,7 +274,11 @@ json Predict(const PredictRequest& request) {
   // Eq. 10 (docs/method.md, section 5.1): s~ = argmin ||phi - D s||^2 + mu0 ||s||_1,
   // theta~ = L s~.
   const Eigen::VectorXd phi = descriptors.Phi(task);
-  const ZeroShotPolicy z = ZeroShotFromBases(bases.l, bases.d, phi, bases.mu0, options->lasso);
+  // The run's zero-shot guard, on the saved training codes.
+  std::map<int, Eigen::VectorXd> codes;
+  if (options->zero_shot_guard != ZeroShotGuard::kNone) codes = SavedTrainCodes(model, file);
+  const ZeroShotPolicy z = ZeroShotFromBases(bases.l, bases.d, phi, bases.mu0, options->lasso,
+                                             options->zero_shot_guard, &codes);
   json out = {{"model", request.model},      {"method", bases.method}, {"trial", bases.trial},
               {"domain", spec.name},         {"task", task_json},      {"phi", PredictArray(phi)},
               {"code", PredictArray(z.code)}, {"theta", PredictArray(z.theta)}};

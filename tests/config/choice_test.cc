@@ -148,6 +148,10 @@ std::vector<ConfigChoice> EveryConfigChoice() {
                                     [](const C& c) { return c.descriptor.transform; }),
       ChoiceOf<EpisodeStart>("domain.start", [](const C& c) { return c.domain.start; }),
       ChoiceOf<SubsetKRule>("studies.subset_k", [](const C& c) { return c.studies.subset_k; }),
+      ChoiceOf<ZeroShotGuard>("tadell.zero_shot_guard",
+                              [](const C& c) { return c.method_options.tadell.zero_shot_guard; }),
+      ChoiceOf<ZeroShotGuard>("tademtl.zero_shot_guard",
+                              [](const C& c) { return c.method_options.tademtl.zero_shot_guard; }),
   };
 }
 
