@@ -13,7 +13,7 @@ pg:
   trajectories: 10
 session_iterations: 5
 evaluation: {iterations: 5, episodes: 5}
-methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
+methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov, descriptor_ridge]
 experiments: [learning, zero_shot, warm_start, runtime, feature_subsets, train_tasks, policies]
 runtime: {tasks: [2, 4]}
 studies: {train_tasks: [2, 4]}

@@ -11,7 +11,9 @@ own linear algebra (pure Python, no numpy needed):
   * every training task's theta equals L s;
   * every zero-shot code satisfies the LASSO optimality conditions of
     min ||phi - D s||^2 + mu0 ||s||_1 on the final D (mu0 = zero_shot_mu),
-    and its theta equals L s;
+    and its theta equals L s; with a zero_shot_guard (clip, shrink) the
+    LASSO code is s_unguarded, and s must be the guard of it, recomputed
+    here, inside the box of the training codes;
   * the inputs are what the model's recorded settings say (docs/method.md, section 8):
     with gamma_weight "normalized" every Gamma has mean diagonal 1; with
     rho_auto every rho = rho_scale * mean(diag(Gamma)); with a non-zero
@@ -135,6 +137,25 @@ def settings_problems(m, tol):
     return problems
 
 
+def guard_code(s, train_codes, guard):
+    """The zero-shot guard (docs/method.md, section 5.4), written again: clip
+    to the training codes' box, or shrink toward the nearest training code
+    until inside it."""
+    lo = [min(c[j] for c in train_codes) for j in range(len(s))]
+    hi = [max(c[j] for c in train_codes) for j in range(len(s))]
+    if guard == "clip":
+        return [min(max(x, a), b) for x, a, b in zip(s, lo, hi)]
+    near = min(train_codes, key=lambda c: sum((x - y) ** 2 for x, y in zip(c, s)))
+    c = 1.0
+    for x, n, a, b in zip(s, near, lo, hi):
+        if x > n:
+            c = min(c, (b - n) / (x - n))
+        elif x < n:
+            c = min(c, (a - n) / (x - n))
+    c = max(c, 0.0)
+    return [min(max(n + c * (x - n), a), b) for x, n, a, b in zip(s, near, lo, hi)]
+
+
 def check(path, tol):
     m = json.load(open(path))
     problems = []
@@ -159,8 +180,16 @@ def check(path, tol):
         if backward > tol:
             problems.append("D does not solve the batch closed form: relative residual %.3g "
                             "(relative difference to our solution %.3g)" % (backward, forward))
+    guard = m.get("zero_shot_guard", "none")
+    train_codes = [t["s"] for t in m["train"]]
     for t in m.get("test", []):
         s, phi, mu = t["s"], t["phi"], m["zero_shot_mu"]
+        if guard != "none":
+            want = guard_code(t["s_unguarded"], train_codes, guard)
+            e = vec_diff(s, want)
+            if e > tol:
+                problems.append("test task %d: code != its %s guard (%.3g)" % (t["task"], guard, e))
+            s = t["s_unguarded"]
         dmat = m["D"]
         # gradient of ||phi - D s||^2 is 2 D'(D s - phi)
         resid = [x - y for x, y in zip(matvec(dmat, s), phi)]
@@ -173,7 +202,7 @@ def check(path, tol):
                 v = max(0.0, abs(grad[c]) - mu)
             if v > 1e-6 * scale:
                 problems.append("test task %d: zero-shot code violates KKT at %d by %.3g" % (t["task"], c, v))
-        e = vec_diff(t["theta"], matvec(l, s))
+        e = vec_diff(t["theta"], matvec(l, t["s"]))
         if e > tol:
             problems.append("test task %d: zero-shot theta != L s (%.3g)" % (t["task"], e))
     return problems, len(m["train"]), len(m.get("test", []))

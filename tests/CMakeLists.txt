@@ -165,16 +165,26 @@ set_tests_properties(fuzz_cli PROPERTIES LABELS "e2e;fuzz" TIMEOUT 600 COST 1000
 add_test(NAME check_models_smoke
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_models.py ${TADELL_SMOKE_DIR})
 set_tests_properties(check_models_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python" TIMEOUT 120)
+# descriptor_ridge's W against an independent NumPy least-squares fit on the
+# saved alpha, Gamma and phi, to 1e-10 (scripts/check_descriptor_ridge.py).
+add_test(NAME check_descriptor_ridge_smoke
+  COMMAND ${TADELL_PLOT_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/check_descriptor_ridge.py ${TADELL_SMOKE_DIR})
+set_tests_properties(check_descriptor_ridge_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS "e2e;python" TIMEOUT 120)
 # ... and on a smoke run with the options of docs/method.md, section 8 (descriptor constant,
-# rho_scale, normalized Gamma, a 5-step Gamma batch): the closed form still
-# holds from the file alone, and its Gamma, rho and phi are what its recorded
-# settings say.
+# rho_scale, normalized Gamma, a 5-step Gamma batch), the zero-shot guards
+# (TaDeLL clip, TaDeMTL shrink) and the Gamma-weighted descriptor_ridge: the
+# closed form still holds from the file alone, its Gamma, rho and phi are
+# what its recorded settings say, the guarded codes are the guard of the
+# LASSO's, and W is NumPy's.
 add_test(NAME check_models_options
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
     '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' name=smoke_options \
       descriptor.constant=30 tadell.rho_scale=900 tademtl.rho_scale=900 pg.gamma_weight=normalized \
-      pg.hessian_horizon=5 'experiments=[learning,zero_shot]' --out $d/run --threads 2 2>/dev/null; \
-    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run")
+      pg.hessian_horizon=5 tadell.zero_shot_guard=clip tademtl.zero_shot_guard=shrink \
+      descriptor_ridge.gamma_weighted=true \
+      'experiments=[learning,zero_shot]' --out $d/run --threads 2 2>/dev/null; \
+    '${Python3_EXECUTABLE}' '${CMAKE_SOURCE_DIR}/scripts/check_models.py' $d/run; \
+    '${TADELL_PLOT_PYTHON}' '${CMAKE_SOURCE_DIR}/scripts/check_descriptor_ridge.py' $d/run")
 set_tests_properties(check_models_options PROPERTIES LABELS "e2e;python" TIMEOUT 120)
 
 # summary.json re-computed independently (scripts/check_summary.py, pure

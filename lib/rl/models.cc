@@ -96,15 +96,20 @@ nlohmann::json ModelJson(const std::string& method, int trial, const LearnedMode
     j["descriptor_constant"] = config.descriptor.constant;
     j["rho_auto"] = model.rho_auto;
     j["rho_scale"] = model.rho_scale;
+    j["zero_shot_guard"] = ToString(model.zero_shot_guard);
   }
   if (!model.objective.empty()) j["objective"] = model.objective;
   if (zero_shot) {
     nlohmann::json test = nlohmann::json::array();
-    for (std::size_t t = 0; t < zero_shot->size(); ++t)
+    for (std::size_t t = 0; t < zero_shot->size(); ++t) {
+      const ZeroShotPolicy& z = (*zero_shot)[t];
       test.push_back({{"task", t},
                       {"phi", VectorJson(test_phi.at(t))},
-                      {"s", VectorJson((*zero_shot)[t].code)},
-                      {"theta", VectorJson((*zero_shot)[t].theta)}});
+                      {"s", VectorJson(z.code)},
+                      {"theta", VectorJson(z.theta)}});
+      // With a zero-shot guard: Alg. 2's code before it.
+      if (z.unguarded_code.size() > 0) test.back()["s_unguarded"] = VectorJson(z.unguarded_code);
+    }
     j["test"] = test;
   }
   return j;

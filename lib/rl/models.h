@@ -31,7 +31,9 @@ nlohmann::json Coherence(const LearnedModel& model, int trial);
 
 // A saved model (models/<method>_trial<r>.json): L (and D), and for every
 // training task its latest alpha, Gamma, phi, s, rho and theta = L s; for
-// every test task its phi, zero-shot code s and theta. Beside them the
+// every test task its phi, zero-shot code s and theta (with a zero-shot
+// guard also s_unguarded, the code before it; the guard's name is
+// zero_shot_guard). Beside them the
 // settings that made those inputs, from `config`: pg.gamma_weight and the
 // Gamma batch's episode length, and for descriptor methods
 // descriptor.constant and how rho(t) was set (rho_auto, rho_scale), so the

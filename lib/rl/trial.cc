@@ -360,12 +360,12 @@ void ComputeZeroShotPolicies(const ExperimentConfig& config, TrialContext& ctx) 
         e.SetSubject(config.methods[m]);
         throw;
       }
-      ctx.zero_shot[m].push_back(z ? *z : ZeroShotPolicy{Eigen::VectorXd(), ctx.theta_init});
+      ctx.zero_shot[m].push_back(z ? *z : ZeroShotPolicy{Eigen::VectorXd(), ctx.theta_init, -1, {}});
     }
 }
 
-// Saved models of the dictionary learners, reports of the others, as
-// (file name, JSON) in method order.
+// Saved models of the dictionary learners, reports of the others (with every
+// test task's phi and zero-shot theta), as (file name, JSON) in method order.
 void AppendModels(const ExperimentConfig& config, int r, const TrialContext& ctx,
                   std::vector<std::pair<std::string, nlohmann::json>>* models) {
   for (std::size_t m = 0; m < config.methods.size(); ++m) {
@@ -380,8 +380,15 @@ void AppendModels(const ExperimentConfig& config, int r, const TrialContext& ctx
       report["trial"] = r;
       if (!zs.empty()) {
         nlohmann::json test = nlohmann::json::array();
-        for (std::size_t t = 0; t < zs.size(); ++t)
-          test.push_back({{"task", t}, {"source", zs[t].source}});
+        for (std::size_t t = 0; t < zs.size(); ++t) {
+          const Eigen::VectorXd& phi = ctx.test_phi[t];
+          const Eigen::VectorXd& theta = zs[t].theta;
+          nlohmann::json entry = {{"task", t},
+                                  {"phi", std::vector<double>(phi.data(), phi.data() + phi.size())},
+                                  {"theta", std::vector<double>(theta.data(), theta.data() + theta.size())}};
+          if (zs[t].source >= 0) entry["source"] = zs[t].source;  // Sinapov's reused task
+          test.push_back(entry);
+        }
         report["test"] = test;
       }
       models->emplace_back(file, report);

@@ -4,7 +4,8 @@
 // that made them; descriptor.constant appends c to every phi; rho_scale
 // multiplies rho(t); gamma_weight: normalized gives every Gamma unit mean
 // diagonal and leaves the sessions' alphas alone; hessian_horizon = H is the
-// default bit for bit; and Sinapov does not see the constant. (The closed
+// default bit for bit; and Sinapov and descriptor_ridge do not see the
+// constant. (The closed
 // form of L and D from a model file alone: scripts/check_models.py, CTest
 // check_models_smoke and check_models_options.)
 #include <string>
@@ -25,7 +26,7 @@ using nlohmann::json;
 // Trial 0 of the smoke config with `overrides`, zero-shot only.
 TrialResult SmokeTrial(const std::vector<std::string>& overrides) {
   std::vector<std::string> all = {"trials=1", "experiments=[zero_shot]",
-                                  "methods=[pg, pg_ella, tadell, tademtl, sinapov]"};
+                                  "methods=[pg, pg_ella, tadell, tademtl, sinapov, descriptor_ridge]"};
   all.insert(all.end(), overrides.begin(), overrides.end());
   const ExperimentConfig config = EffectiveConfig(
       LoadExperimentConfig(std::string(TADELL_SOURCE_DIR) + "/configs/smoke.yaml", all));
@@ -129,10 +130,19 @@ TEST_F(ModelOptionsTest, ConstantAndRhoScaleReachTheLearnersAndTheModels) {
     }
     EXPECT_NE(ZeroShotRewards(r, method), ZeroShotRewards(*defaults_, method));
   }
-  // Sinapov drops the constant (learners/sinapov.h): the same report and
-  // zero-shot rewards as without it.
-  EXPECT_EQ(ModelOf(r, "sinapov").dump(), ModelOf(*defaults_, "sinapov").dump());
-  EXPECT_EQ(ZeroShotRewards(r, "sinapov"), ZeroShotRewards(*defaults_, "sinapov"));
+  // Sinapov and descriptor_ridge drop the constant (learners/sinapov.h,
+  // learners/descriptor_ridge.h): the same report (apart from the test
+  // tasks' phi, which the report records as given) and zero-shot rewards as
+  // without it.
+  for (const std::string method : {"sinapov", "descriptor_ridge"}) {
+    json with = ModelOf(r, method), without = ModelOf(*defaults_, method);
+    for (json* m : {&with, &without})
+      for (json& t : (*m)["test"]) t.erase("phi");
+    with.erase("descriptor_constant_features");
+    without.erase("descriptor_constant_features");
+    EXPECT_EQ(with.dump(), without.dump()) << method;
+    EXPECT_EQ(ZeroShotRewards(r, method), ZeroShotRewards(*defaults_, method)) << method;
+  }
 }
 
 TEST_F(ModelOptionsTest, NormalizedGammaHasUnitMeanDiagonal) {
