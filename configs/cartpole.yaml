@@ -39,7 +39,11 @@ tadell: {k: 5, mu: 1, lambda: 0.001, rho_scale: 900}
 go_mtl: {k: 5, mu: 1, lambda: 0.001}
 tademtl: {k: 5, mu: 1, lambda: 0.001, rho_scale: 900}
 sinapov: {pg_iterations: 10}
-methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
+# The direct regression from descriptors to policies (docs/method.md, section 4.9):
+# ridge and Gamma weighting chosen on the tuning tasks (docs/tuning.md, version 0.4.0;
+# grid docs/tuning/0.4.0/cartpole_descriptor_ridge.csv).
+descriptor_ridge: {ridge: 0.0001, gamma_weighted: true}
+methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov, descriptor_ridge]
 experiments: [learning, zero_shot, warm_start, train_tasks, policies]
 # The grid of tuning stage 2 (docs/tuning.md): `tadell tune configs/cartpole.yaml
 # --grid docs/tuning/grids/cartpole_learners.yaml` searches these k, mu, lambda

@@ -33,7 +33,11 @@ tadell: {k: 5, mu: 1, lambda: 0.001, rho_scale: 30}
 go_mtl: {k: 5, mu: 1, lambda: 0.001}
 tademtl: {k: 5, mu: 1, lambda: 0.001, rho_scale: 30}
 sinapov: {pg_iterations: 10}
-methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
+# The direct regression from descriptors to policies (docs/method.md, section 4.9):
+# ridge and Gamma weighting chosen on the tuning tasks (docs/tuning.md, version 0.4.0;
+# grid docs/tuning/0.4.0/quadrotor_descriptor_ridge.csv).
+descriptor_ridge: {ridge: 1, gamma_weighted: true}
+methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov, descriptor_ridge]
 experiments: [learning, zero_shot, warm_start, train_tasks, policies]
 # The grid of tuning stage 2 (docs/tuning.md): `tadell tune configs/quadrotor.yaml
 # --grid docs/tuning/grids/quadrotor_learners.yaml` searches these k, mu, lambda

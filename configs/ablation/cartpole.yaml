@@ -22,3 +22,6 @@ variants:
   shipped: {}
   # the shipped settings with the authors' 5-step Gamma batch
   shipped+hessian5: {pg.hessian_horizon: 5}
+  # the shipped settings with the zero-shot guard chosen on the tuning tasks (docs/tuning.md,
+  # version 0.4.0; docs/tuning/0.4.0/cartpole_zero_shot_guard.csv): the better of clip and shrink
+  shipped+guard: {tadell.zero_shot_guard: clip}
