@@ -4,7 +4,11 @@
 # (7 trials, 40 training, 20 tuning and 40 test tasks), then draws every
 # figure. Installs what is missing and builds (Release) first.
 #
-#   scripts/reproduce.sh [--out DIR] [--threads N] [--only "sm cartpole ..."]
+#   scripts/reproduce.sh [--out DIR] [--threads N] [--only "sm cartpole ..."] [--trials N]
+#
+# --trials N runs the same protocol with N trials instead of each config's
+# (the override trials=N; default DIR then results/paper_trialsN/), e.g.
+# --trials 30 for the second verdict column of docs/reproduction.md.
 #
 # Results go to DIR/<domain>/, DIR/runtime/ and DIR/runtime_long/ (the
 # runtime study with 78-iteration probes; default results/paper/),
@@ -20,7 +24,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-OUT=results/paper
+OUT=
+TRIALS=
 THREADS=$(nproc)
 ONLY="sm cartpole bicycle quadrotor runtime runtime_long"
 RESUME=0
@@ -30,10 +35,18 @@ while [ $# -gt 0 ]; do
     --threads) THREADS=$2; shift 2 ;;
     --only) ONLY=$2; shift 2 ;;
     --resume) RESUME=1; shift ;;
-    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    --trials) TRIALS=$2; shift 2 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     *) echo "reproduce.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+OVERRIDES=()
+if [ -n "$TRIALS" ]; then
+  case "$TRIALS" in ''|*[!0-9]*) echo "reproduce.sh: --trials needs a whole number, got '$TRIALS'" >&2; exit 2 ;; esac
+  OVERRIDES=("trials=$TRIALS")
+  OUT=${OUT:-results/paper_trials$TRIALS}
+fi
+OUT=${OUT:-results/paper}
 
 # Measured on an idle 2-core machine, 2 threads (version 0.2.1): 54 s in all
 # (docs/reproduction.md). The runtime study runs on one thread by design:
@@ -44,7 +57,7 @@ for d in $ONLY; do
   [ -n "${MINUTES[$d]:-}" ] || { echo "reproduce.sh: unknown run '$d'" >&2; exit 2; }
   total=$(awk -v a="$total" -v b="${MINUTES[$d]}" 'BEGIN { print a + b }')
 done
-scale=$(awk -v t="$THREADS" 'BEGIN { print (t >= 2 ? 1 : 2) }')
+scale=$(awk -v t="$THREADS" -v n="${TRIALS:-7}" 'BEGIN { print (t >= 2 ? 1 : 2) * n / 7 }')
 echo "reproduce.sh: runs: $ONLY"
 echo "reproduce.sh: expected run time about $(awk -v a="$total" -v s="$scale" 'BEGIN { print a * s }') min" \
      "on 2 cores with --threads $THREADS (plus the build, a few minutes the first time)"
@@ -67,7 +80,7 @@ for d in $ONLY; do
     # Only a directory tadell wrote (see the header); anything else is left
     # for tadell to refuse.
     if [ -f "$dir/meta.json" ]; then rm -rf "$dir"; fi
-    build/tadell run "configs/$d.yaml" --out "$dir" --threads "$threads"
+    build/tadell run "configs/$d.yaml" ${OVERRIDES[@]+"${OVERRIDES[@]}"} --out "$dir" --threads "$threads"
   fi
   echo "reproduce.sh: $d took $(( $(date +%s) - t0 )) s"
   # Keep the directory small: compress the large CSVs, drop the intermediate units.
