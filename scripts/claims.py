@@ -10,7 +10,11 @@ summary); no statistic is computed from the CSVs. A summary.json written
 before it held those fields makes it exit 1, naming the missing field.
 
   claims.py RESULTS_DIR              print the markdown table
-  claims.py RESULTS_DIR --check DOC  exit 1 unless DOC contains the table
+  claims.py RESULTS_DIR --more DIR2  the same, with a last column of the
+                                     verdicts of DIR2 (the same protocol with
+                                     more trials) and the list of those that change
+  claims.py RESULTS_DIR [--more DIR2] --check DOC
+                                     exit 1 unless DOC contains that table
                                      between <!-- claims:begin --> and
                                      <!-- claims:end --> exactly
 
@@ -28,15 +32,17 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("results")
     ap.add_argument("--check", metavar="DOC")
+    ap.add_argument("--more", metavar="DIR2")
     args = ap.parse_args()
-    if not os.path.isdir(args.results):
-        print("claims.py: %s: no such directory" % args.results, file=sys.stderr)
-        return 2
+    for d in [args.results] + ([args.more] if args.more else []):
+        if not os.path.isdir(d):
+            print("claims.py: %s: no such directory" % d, file=sys.stderr)
+            return 2
     try:
         if not args.check:
-            sys.stdout.write(claims.table(args.results))
+            sys.stdout.write(claims.table(args.results, args.more))
             return 0
-        ok, message = claims.check(args.results, args.check)
+        ok, message = claims.check(args.results, args.check, args.more)
     except SummaryFieldMissing as e:
         print("claims.py: %s" % e, file=sys.stderr)
         return 1

@@ -175,6 +175,16 @@ def rows(results: str) -> list[ClaimRow]:
             text += "; TaDeLL − theta_init %s" % diff_text(d1)
         add(c3, "3a", d, text, holds)
 
+    c9 = "TaDeLL's zero-shot beats a direct regression from descriptors (not a claim of the paper)"
+    for d, run in runs.items():
+        zs = run.summary.zero_shot("reward")
+        if not ("tadell" in zs and "descriptor_ridge" in zs):
+            continue
+        t, r = zs["tadell"], zs["descriptor_ridge"]
+        diff = run.diff("zero_shot", "reward", "tadell", "descriptor_ridge")
+        add(c9, "3a", d, "zero-shot reward: TaDeLL %s, descriptor_ridge %s; TaDeLL − descriptor_ridge %s" % (
+            fmt(t), fmt(r), diff_text(diff)), verdict(diff, r.mean))
+
     c4 = "Warm starts from TaDeLL's zero-shot policies learn faster than PG"
     for d, run in runs.items():
         if not (run.has("warm_start", "tadell") and run.has("warm_start", "pg")):
@@ -267,28 +277,72 @@ def rows(results: str) -> list[ClaimRow]:
     return out
 
 
-def render(claim_rows: Sequence[ClaimRow]) -> str:
-    """The markdown table of these rows, header included, one line per row."""
-    lines = ["| %s | %s | %s | %s | %s |" % (r.claim, r.figure, r.domain, r.numbers, r.holds) for r in claim_rows]
-    return HEADER + "".join(line + "\n" for line in lines)
+def render(claim_rows: Sequence[ClaimRow], more: Optional[Sequence[str]] = None, more_trials: int = 0) -> str:
+    """The markdown table of these rows, header included, one line per row;
+    with `more`, a last column of the verdicts of the same rows from a run
+    with `more_trials` trials."""
+    if more is None:
+        lines = ["| %s | %s | %s | %s | %s |" % (r.claim, r.figure, r.domain, r.numbers, r.holds) for r in claim_rows]
+        return HEADER + "".join(line + "\n" for line in lines)
+    header = (HEADER.split("\n")[0] + " holds at %d trials? |\n" % more_trials
+              + HEADER.split("\n")[1] + "---|\n")
+    lines = ["| %s | %s | %s | %s | %s | %s |" % (r.claim, r.figure, r.domain, r.numbers, r.holds, m)
+             for r, m in zip(claim_rows, more)]
+    return header + "".join(line + "\n" for line in lines)
 
 
-def table(results: str) -> str:
+def _trials(results: str) -> int:
+    """The number of trials of the domain runs in RESULTS (all must agree)."""
+    ns = {RunDir(d).summary.data["trials"] for d in domain_runs(results)}
+    if len(ns) != 1:
+        raise ValueError("the runs of %s have different numbers of trials: %s" % (results, sorted(ns)))
+    return ns.pop()
+
+
+def more_trials_verdicts(base: Sequence[ClaimRow], more: Sequence[ClaimRow]) -> list[str]:
+    """The verdict of each row of `base` in `more` (matched by claim and
+    domain); ValueError naming a row `more` lacks."""
+    found = {(r.claim, r.domain): r.holds for r in more}
+    missing = [(r.claim, r.domain) for r in base if (r.claim, r.domain) not in found]
+    if missing:
+        raise ValueError("the run with more trials has no row for %s" % "; ".join("%s (%s)" % m for m in missing))
+    return [found[(r.claim, r.domain)] for r in base]
+
+
+def changes(base: Sequence[ClaimRow], verdicts: Sequence[str], trials: int, more_trials: int) -> str:
+    """A markdown list of the rows whose verdict differs between the two runs."""
+    lines = ["- %s (%s): %s at %d trials, %s at %d" % (r.claim, r.domain, r.holds, trials, v, more_trials)
+             for r, v in zip(base, verdicts) if r.holds != v]
+    head = "\nVerdicts that change from %d to %d trials (%d of %d rows):\n\n" % (
+        trials, more_trials, len(lines), len(base))
+    return head + ("".join(line + "\n" for line in lines) if lines else "- none\n")
+
+
+def table(results: str, more: Optional[str] = None) -> str:
     """The claim table of the reproduction in RESULTS (one run per domain
-    subdirectory, and runtime/)."""
-    return render(rows(results))
+    subdirectory, and runtime/); with MORE, the same protocol with more
+    trials, its verdicts as a last column and the list of those that change."""
+    base = rows(results)
+    if more is None:
+        return render(base)
+    verdicts = more_trials_verdicts(base, rows(more))
+    n, n_more = _trials(results), _trials(more)
+    return render(base, verdicts, n_more) + changes(base, verdicts, n, n_more)
 
 
-def check(results: str, doc_path: str) -> tuple[bool, str]:
-    """Whether DOC holds table(results) exactly between the claims markers,
-    and a message saying so."""
+def check(results: str, doc_path: str, more: Optional[str] = None) -> tuple[bool, str]:
+    """Whether DOC holds table(results, more) exactly between the claims
+    markers, and a message saying so."""
     with open(doc_path) as f:
         doc = f.read()
     if BEGIN not in doc or END not in doc:
         return False, "%s has no claims table markers" % doc_path
-    t = table(results)
+    t = table(results, more)
     current = doc.split(BEGIN, 1)[1].split(END, 1)[0]
     if current != t:
+        again = results + (" --more %s" % more if more else "")
         return False, ("the claims table of %s does not match %s; regenerate it with\n  scripts/claims.py %s"
-                       % (doc_path, results, results))
-    return True, "claims table of %s matches %s (%d rows)" % (doc_path, results, len(t.splitlines()) - 2)
+                       % (doc_path, again, again))
+    n = sum(1 for line in t.splitlines() if line.startswith("| ") and not line.startswith("| claim |"))
+    return True, "claims table of %s matches %s (%d rows)" % (
+        doc_path, results + (" and " + more if more else ""), n)

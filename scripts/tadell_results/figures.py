@@ -54,22 +54,23 @@ OKABE_ITO = {"black": "#000000", "orange": "#E69F00", "sky_blue": "#56B4E9", "bl
              "yellow": "#F0E442", "blue": "#0072B2", "vermillion": "#D55E00", "reddish_purple": "#CC79A7"}
 COLOURS = {"pg": OKABE_ITO["black"], "alpha": OKABE_ITO["reddish_purple"], "pg_ella": OKABE_ITO["blue"],
            "tadell": OKABE_ITO["vermillion"], "go_mtl": OKABE_ITO["sky_blue"], "tademtl": OKABE_ITO["orange"],
-           "sinapov": OKABE_ITO["bluish_green"], "lqr": "#8C8C8C"}
+           "sinapov": OKABE_ITO["bluish_green"], "descriptor_ridge": "#882255",  # Tol muted wine
+           "lqr": "#8C8C8C"}
 # A method not listed above: one of Paul Tol's "muted" colours (also
 # colour-blind safe), chosen by a hash of its name, so it too is the same in
 # every figure.
 FALLBACK_COLOURS = ["#332288", "#117733", "#882255", "#44AA99", "#999933", "#AA4499", "#DDCC77"]
 LABELS = {"pg": "PG", "alpha": r"$\alpha^{(t)}$ (single-task PG)", "pg_ella": "PG-ELLA",
           "tadell": "TaDeLL", "go_mtl": "GO-MTL", "tademtl": "TaDeMTL", "sinapov": "Sinapov et al.",
-          "lqr": "LQR (model-based)"}
+          "descriptor_ridge": "descriptor ridge", "lqr": "LQR (model-based)"}
 # One run: Figure 1's caption, multi-task solid, lifelong dashed, single-task
 # dotted. Several runs: the line style (and marker) tells the runs apart.
-TICK_LABELS = {"sinapov": "Sinapov", "lqr": "LQR", "alpha": r"$\alpha^{(t)}$"}  # under a method's point
+TICK_LABELS = {"sinapov": "Sinapov", "lqr": "LQR", "alpha": r"$\alpha^{(t)}$", "descriptor_ridge": "ridge"}  # under a method's point
 LINESTYLES = {"pg": ":", "pg_ella": "--", "tadell": "--", "go_mtl": "-", "tademtl": "-",
-              "sinapov": "-."}
+              "sinapov": "-.", "descriptor_ridge": (0, (3, 1, 1, 1))}
 RUN_LINESTYLES = ["-", "--", ":", "-.", (0, (5, 1, 1, 1, 1, 1)), (0, (1, 3))]
 RUN_MARKERS = ["o", "s", "^", "D", "v", "P", "X", "*"]
-METHOD_ORDER = ["pg", "alpha", "pg_ella", "tadell", "go_mtl", "tademtl", "sinapov", "lqr"]
+METHOD_ORDER = ["pg", "alpha", "pg_ella", "tadell", "go_mtl", "tademtl", "sinapov", "descriptor_ridge", "lqr"]
 # Panel titles; a domain not named here is titled by its name. The order of
 # the panels is io.domain_rank.
 DOMAIN_TITLES = {"sm": "Spring-mass-damper", "cartpole": "Cart-pole", "bicycle": "Bicycle",

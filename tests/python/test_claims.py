@@ -29,6 +29,8 @@ from tadell_results import claims  # noqa: E402
 from tadell_results.io import PAPER_DOMAIN_ORDER, Cell, Comparison, RunDir, SummaryFieldMissing  # noqa: E402
 
 PAPER = os.environ.get("TADELL_PAPER_DIR") or os.path.join(REPO, "results", "paper")
+# The same protocol at 30 trials: the table's last column.
+PAPER30 = os.environ.get("TADELL_PAPER30_DIR") or os.path.join(REPO, "results", "paper_trials30")
 DOC = os.path.join(REPO, "docs", "reproduction.md")
 SMOKE = os.environ.get("TADELL_SMOKE_DIR")
 
@@ -144,8 +146,26 @@ class PaperTableTest(unittest.TestCase):
         with open(DOC) as f:
             doc = f.read()
         committed = doc.split(claims.BEGIN, 1)[1].split(claims.END, 1)[0]
-        self.assertEqual(claims.render(self.rows), committed)
-        self.assertEqual(len(self.rows), 28)  # 27 claims' rows and the long-probe runtime study
+        self.assertEqual(claims.table(PAPER, PAPER30), committed)
+        # 27 claims' rows, the long-probe runtime study and the four
+        # direct-regression rows
+        self.assertEqual(len(self.rows), 32)
+
+    def test_every_row_has_a_30_trial_verdict(self):
+        more = claims.rows(PAPER30)
+        verdicts = claims.more_trials_verdicts(self.rows, more)
+        self.assertEqual(len(verdicts), len(self.rows))
+        self.assertTrue(all(verdicts))
+        # The 30-trial run is the same protocol with 30 trials.
+        for d in PAPER_DOMAIN_ORDER:
+            self.assertEqual(RunDir(os.path.join(PAPER30, d)).summary.data["trials"], 30)
+
+    def test_direct_regression_rows_against_the_csvs(self):
+        for d, run in self.runs.items():
+            t, r = run.zero_shot("tadell"), run.zero_shot("descriptor_ridge")
+            want = "zero-shot reward: TaDeLL %s, descriptor_ridge %s; TaDeLL − descriptor_ridge %s" % (
+                cell(t), cell(r), diff(t, r)[2])
+            self.assertEqual(row(self.rows, "TaDeLL's zero-shot beats a direct", d).numbers, want, d)
 
     def test_zero_shot_rows_against_the_csvs(self):
         for d, run in self.runs.items():
@@ -154,7 +174,7 @@ class PaperTableTest(unittest.TestCase):
             _, _, d2 = diff(t, s)
             want = ("zero-shot reward: TaDeLL %s, theta_init %s, Sinapov %s; TaDeLL − theta_init %s; "
                     "TaDeLL − Sinapov %s" % (cell(t), cell(p0), cell(s), d1, d2))
-            self.assertEqual(row(self.rows, "TaDeLL's zero-shot", d).numbers, want, d)
+            self.assertEqual(row(self.rows, "TaDeLL's zero-shot policies", d).numbers, want, d)
 
     def test_learning_row_against_the_csvs(self):
         run = self.runs["sm"]
@@ -217,8 +237,8 @@ class Within5PctTest(unittest.TestCase):
 @unittest.skipIf(PAPER_LACKS, PAPER_LACKS)
 class PaperCliTest(unittest.TestCase):
     def test_check_passes_on_the_committed_report(self):
-        p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "claims.py"), PAPER, "--check", DOC],
-                           capture_output=True, text=True)
+        p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "claims.py"), PAPER, "--more", PAPER30,
+                            "--check", DOC], capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
         self.assertIn("matches", p.stdout)
 
@@ -230,7 +250,7 @@ class PaperCliTest(unittest.TestCase):
         bad = os.path.join(tmp, "reproduction.md")
         with open(bad, "w") as f:
             f.write(doc.replace("p = 0.016", "p = 0.017", 1))
-        ok, message = claims.check(PAPER, bad)
+        ok, message = claims.check(PAPER, bad, PAPER30)
         self.assertFalse(ok)
         self.assertIn("does not match", message)
 
@@ -256,7 +276,7 @@ class SmokeTest(unittest.TestCase):
         t, p0, s = run.zero_shot("tadell"), run.zero_shot("pg"), run.zero_shot("sinapov")
         want = ("zero-shot reward: TaDeLL %s, theta_init %s, Sinapov %s; TaDeLL − theta_init %s; "
                 "TaDeLL − Sinapov %s" % (cell(t), cell(p0), cell(s), diff(t, p0)[2], diff(t, s)[2]))
-        self.assertEqual(row(rows, "TaDeLL's zero-shot", "sm").numbers, want)
+        self.assertEqual(row(rows, "TaDeLL's zero-shot policies", "sm").numbers, want)
         v = run.study("feature_subsets", "m+d+k", "tadell")
         w = run.study("feature_subsets", "m", "tadell")
         self.assertIn("m+d+k − m %s" % diff(v, w)[2], row(rows, "More descriptor", "sm").numbers)
