@@ -169,6 +169,8 @@ std::size_t HeadlineColumns(const std::string& s) {
 }
 
 // Aligned columns, two spaces apart, the lines indented by two.
+constexpr std::size_t kHeadlineWidth = 100;  // columns of one screen
+
 std::string HeadlineTable(const std::vector<TextRow>& rows) {
   std::vector<std::size_t> width;
   for (const TextRow& row : rows)
@@ -176,12 +178,17 @@ std::string HeadlineTable(const std::vector<TextRow>& rows) {
       if (width.size() <= i) width.push_back(0);
       width[i] = std::max(width[i], HeadlineColumns(row[i]));
     }
+  // Two spaces between columns, one when two would pass the 100 columns of
+  // one screen (a long method name such as descriptor_ridge).
+  std::size_t total = 2;
+  for (std::size_t w : width) total += w + 2;
+  const std::size_t gap = total - 2 > kHeadlineWidth ? 1 : 2;
   std::string out;
   for (const TextRow& row : rows) {
     out += "  ";
     for (std::size_t i = 0; i < row.size(); ++i) {
       out += row[i];
-      if (i + 1 < row.size()) out += std::string(width[i] + 2 - HeadlineColumns(row[i]), ' ');
+      if (i + 1 < row.size()) out += std::string(width[i] + gap - HeadlineColumns(row[i]), ' ');
     }
     out += "\n";
   }
