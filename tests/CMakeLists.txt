@@ -231,10 +231,11 @@ if(NOT TADELL_SANITIZE)
 endif()
 
 # docs/reproduction.md's claim table is what scripts/claims.py computes from
-# the committed results/paper/, and every figure regenerates from those files.
+# the committed results/paper/ (and its 30-trial column from
+# results/paper_trials30/), and every figure regenerates from those files.
 add_test(NAME reproduction_claims
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/claims.py ${CMAKE_SOURCE_DIR}/results/paper
-    --check ${CMAKE_SOURCE_DIR}/docs/reproduction.md)
+    --more ${CMAKE_SOURCE_DIR}/results/paper_trials30 --check ${CMAKE_SOURCE_DIR}/docs/reproduction.md)
 set_tests_properties(reproduction_claims PROPERTIES LABELS python TIMEOUT 120)
 add_test(NAME reproduction_plots
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
