@@ -1,9 +1,9 @@
-# Quadrotor attitude (SPEC section 2), the paper's protocol at full scale.
+# Quadrotor attitude (docs/method.md, section 2.6), the paper's protocol at full scale.
 #
 # PG: REINFORCE (as the paper uses for this domain), 20 trajectories of 100
 # steps; sigma and the learning rate chosen on the tuning tasks for
-# single-task PG (issue 13 stage 1, docs/tuning.md; grid
-# docs/tuning/0.3.0/quadrotor_pg.csv; SPEC's sigma 0.1, eta 0.3 before).
+# single-task PG (docs/tuning.md, stage 1; grid
+# docs/tuning/0.3.0/quadrotor_pg.csv; the first reproduction's sigma 0.1, eta 0.3 before).
 # Every method is compared.
 name: quadrotor
 seed: 1
@@ -14,15 +14,15 @@ domain:
 tasks: {train: 40, tune: 20, test: 40}
 pg:
   learner: reinforce
-  sigma: 0.025         # issue 13 stage 1 (was 0.1)
-  learning_rate: 0.075  # issue 13 stage 1 (was 0.3)
+  sigma: 0.025         # tuning stage 1 (was 0.1)
+  learning_rate: 0.075  # tuning stage 1 (was 0.3)
   trajectories: 20
-  gamma_weight: normalized  # issue 13 stage 2 (was cost)
+  gamma_weight: normalized  # tuning stage 2 (was cost)
 session_iterations: 30
 evaluation: {iterations: 30, episodes: 20}
 warm_start: {iterations: 100}
 # k, mu, lambda, the descriptor constant, TaDeLL's and TaDeMTL's rho_scale and
-# the Gamma weighting chosen on the tuning tasks (issue 13 stage 2,
+# the Gamma weighting chosen on the tuning tasks (stage 2 of
 # docs/tuning.md; grid docs/tuning/0.3.0/quadrotor_learners.csv). The first
 # reproduction had k = 2, mu = 1, lambda = 10, no constant, rho_scale 1 and
 # Gamma weighted by cost.
@@ -33,9 +33,13 @@ tadell: {k: 5, mu: 1, lambda: 0.001, rho_scale: 30}
 go_mtl: {k: 5, mu: 1, lambda: 0.001}
 tademtl: {k: 5, mu: 1, lambda: 0.001, rho_scale: 30}
 sinapov: {pg_iterations: 10}
-methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov]
+# The direct regression from descriptors to policies (docs/method.md, section 4.9):
+# ridge and Gamma weighting chosen on the tuning tasks (docs/tuning.md, version 0.4.0;
+# grid docs/tuning/0.4.0/quadrotor_descriptor_ridge.csv).
+descriptor_ridge: {ridge: 1, gamma_weighted: true}
+methods: [pg, pg_ella, tadell, go_mtl, tademtl, sinapov, descriptor_ridge]
 experiments: [learning, zero_shot, warm_start, train_tasks, policies]
-# The grid of issue 13 stage 2 (docs/tuning.md): `tadell tune configs/quadrotor.yaml
+# The grid of tuning stage 2 (docs/tuning.md): `tadell tune configs/quadrotor.yaml
 # --grid docs/tuning/grids/quadrotor_learners.yaml` searches these k, mu, lambda
 # together with the grid file's descriptor.constant, rho_scale and gamma_weight;
 # the values above are its best point (docs/tuning/0.3.0/quadrotor_learners.csv).
