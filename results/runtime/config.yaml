@@ -54,6 +54,7 @@ tadell:  # TaDeLL options
   rho: auto  # descriptor weight: auto = mean(diag(Gamma(t))), or a number
   rho_scale: 1  # multiplier on rho(t), auto or fixed: rho(t) = rho_scale * rho
   zero_shot_mu: auto  # mu of the zero-shot LASSO: auto = mu / mean(rho(t)), or a number
+  zero_shot_guard: "none"  # keep the zero-shot code in the training codes' box: none (Alg. 2), clip, or shrink toward the nearest training code
   lasso:  # sparse-coding solver
     tolerance: 1e-12  # coordinate-descent tolerance (relative)
     max_iterations: 100000  # coordinate-descent sweeps at most
@@ -75,6 +76,7 @@ tademtl:  # TaDeMTL options
   rho: auto  # descriptor weight: auto = mean(diag(Gamma(t))), or a number
   rho_scale: 1  # multiplier on rho(t), auto or fixed: rho(t) = rho_scale * rho
   zero_shot_mu: auto  # mu of the zero-shot LASSO: auto = mu / mean(rho(t)), or a number
+  zero_shot_guard: "none"  # keep the zero-shot code in the training codes' box: none (Alg. 2), clip, or shrink toward the nearest training code
   lasso:  # sparse-coding solver
     tolerance: 1e-12  # coordinate-descent tolerance (relative)
     max_iterations: 100000  # coordinate-descent sweeps at most
@@ -84,6 +86,9 @@ sinapov:  # Sinapov et al. options
   pg_iterations: 10  # PG iterations of each transferability probe
   ridge: 0.001  # ridge of the transferability regression
   holdout_fraction: 0.2  # fraction of pairs held out to report R^2
+descriptor_ridge:  # the direct descriptor-to-policy ridge regression
+  ridge: 0.001  # ridge weight on W (the intercept column is not penalised)
+  gamma_weighted: false  # weight each task's residual by its Gamma(t) (false: unweighted least squares)
 tune:  # the k, mu, lambda grid of `tadell tune` (docs/tuning.md)
   k: [1, 2, 4]  # basis sizes k to try (whole numbers); [] = keep each method's k
   mu: [0.1, 1, 100]  # sparsity weights mu to try; [] = keep each method's mu
