@@ -42,7 +42,7 @@ class CsvTest(unittest.TestCase):
             g.write(f.read())
         a, b = rio.read_csv(plain, "curves"), rio.read_csv(gz, "curves")
         self.assertEqual(a, b)
-        self.assertEqual(len(a), 78680)
+        self.assertEqual(len(a), 87360)  # 78680, and descriptor_ridge's warm starts: 7 x 40 x 31
         self.assertEqual(list(a[0]), ["phase", "method", "trial", "task", "iteration", "reward"])
 
     def test_rows_are_the_csv_modules_rows(self):
