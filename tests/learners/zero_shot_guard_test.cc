@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
+#include "learners/dictionary.h"
 
 namespace tadell {
 namespace {
@@ -78,6 +79,44 @@ TEST(ZeroShotGuard, ShrinkStopsAtTheBoxEdge) {
       {3, Eigen::Vector2d(3, 2)}};
   EXPECT_EQ(GuardZeroShotCode(Eigen::Vector2d(5, 2), codes, ZeroShotGuard::kShrink),
             Eigen::VectorXd(Eigen::Vector2d(4, 2)));
+}
+
+// TaDeLL with a guard: the zero-shot code before the guard is Alg. 2's
+// (the unguarded learner's, bit for bit), the guarded code lies in the box
+// of the learner's training codes, and theta = L s of the guarded code.
+TEST(ZeroShotGuard, TadellGuardsAlg2sCodeWithItsOwnTrainingCodes) {
+  Rng rng(9);
+  LearnerContext ctx;
+  ctx.policy_dim = 3;
+  ctx.descriptor_dim = 2;
+  ctx.theta_init = Eigen::VectorXd::Zero(3);
+  ctx.seed = 4;
+  DictionaryOptions plain;
+  plain.k = 3;
+  plain.mu = 0.01;
+  DictionaryOptions guarded = plain;
+  guarded.zero_shot_guard = ZeroShotGuard::kShrink;
+  LifelongDictionary a(ctx, plain, true), b(ctx, guarded, true);
+  for (int t = 0; t < 6; ++t) {
+    Eigen::VectorXd alpha(3), phi(2);
+    for (int i = 0; i < 3; ++i) alpha[i] = rng.Normal();
+    for (int i = 0; i < 2; ++i) phi[i] = rng.Uniform();
+    const Eigen::MatrixXd gamma = Eigen::MatrixXd::Identity(3, 3);
+    a.Observe({t, alpha, gamma, phi});
+    b.Observe({t, alpha, gamma, phi});
+  }
+  const std::map<int, Eigen::VectorXd> codes = b.Model()->codes;
+  int moved = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Vector2d phi(3 * rng.Normal(), 3 * rng.Normal());  // far outside [0, 1]^2 too
+    const ZeroShotPolicy za = *a.ZeroShot(phi), zb = *b.ZeroShot(phi);
+    EXPECT_EQ(za.unguarded_code.size(), 0);
+    EXPECT_EQ(zb.unguarded_code, za.code);
+    EXPECT_EQ(zb.code, GuardZeroShotCode(za.code, codes, ZeroShotGuard::kShrink));
+    EXPECT_EQ(zb.theta, b.L() * zb.code);
+    moved += zb.code != za.code;
+  }
+  EXPECT_GT(moved, 0) << "no descriptor took the code outside the box: the test shows nothing";
 }
 
 }  // namespace
