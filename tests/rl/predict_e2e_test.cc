@@ -152,6 +152,41 @@ TEST_F(PredictTest, ReproducesTheSavedZeroShotPolicyWithADescriptorConstant) {
   fs::remove_all(dir);
 }
 
+// With a zero-shot guard (docs/method.md, section 5.4), predict guards the
+// code with the model's saved training codes, as the run did: the saved
+// guarded code and policy to the last bit, and at least one code moved.
+TEST_F(PredictTest, ReproducesTheSavedZeroShotPolicyWithAGuard) {
+  const fs::path dir = dir_->string() + "_guard";
+  fs::remove_all(dir);
+  const ExperimentConfig config = LoadExperimentConfig(
+      std::string(TADELL_SOURCE_DIR) + "/configs/smoke.yaml",
+      {"trials=1", "experiments=[zero_shot]", "tadell.zero_shot_guard=clip",
+       "tademtl.zero_shot_guard=shrink", "name=smoke_guard"});
+  RunOptions options;
+  options.out_dir = dir.string();
+  options.threads = 2;
+  options.progress = false;
+  RunExperiment(config, options);
+  const TrialTasks tasks = SampleTrialTasks(EffectiveConfig(config), 0);
+  int moved = 0;
+  for (const std::string method : {"tadell", "tademtl"}) {
+    const json model = json::parse(ReadFile(dir / "models" / (method + "_trial0.json")));
+    EXPECT_EQ(model["zero_shot_guard"], method == "tadell" ? "clip" : "shrink");
+    for (std::size_t t = 0; t < tasks.test.size(); ++t) {
+      PredictRequest r;
+      r.model = (dir / "models" / (method + "_trial0.json")).string();
+      r.task = TaskText(tasks.test[t]);
+      const json p = Predict(r);
+      const json& saved = model["test"][t];
+      EXPECT_EQ(p["code"], saved["s"]) << method << " " << t;
+      EXPECT_EQ(p["theta"], saved["theta"]) << method << " " << t;
+      moved += saved["s"] != saved["s_unguarded"];
+    }
+  }
+  EXPECT_GT(moved, 0) << "no guard moved a code: the test shows nothing";
+  fs::remove_all(dir);
+}
+
 TEST_F(PredictTest, SimulateReportsTheAverageRewardOfTheRollout) {
   const TrialTasks tasks = SampleTrialTasks(EffectiveConfig(*config_), 0);
   PredictRequest r;
