@@ -151,8 +151,9 @@ struct SupervisedConfig {
   SampleEfficiencyOptions sample_efficiency;
   TasksSeenOptions tasks_seen;
   SupervisedTuneOptions tune;
-  std::vector<std::string> methods = {"single_task", "ella", "tadell", "go_mtl", "tademtl",
-                                      "pooled", "mean", "nearest"};
+  std::vector<std::string> methods = {"single_task", "ella",   "tadell", "go_mtl",
+                                      "tademtl",     "pooled", "mean",   "nearest",
+                                      "descriptor_ridge"};
   std::vector<std::string> experiments = {"learning", "zero_shot"};
 
   template <class V>
@@ -200,6 +201,8 @@ void SupervisedConfig::Visit(V& v) {
   v("tadell", method_options.tadell, "TaDeLL options");
   v("go_mtl", method_options.go_mtl, "GO-MTL options");
   v("tademtl", method_options.tademtl, "TaDeMTL options");
+  v("descriptor_ridge", method_options.descriptor_ridge,
+    "the direct descriptor-to-model ridge regression (zero-shot baseline)");
   v("sample_efficiency", sample_efficiency, "the sample_efficiency experiment");
   v("tasks_seen", tasks_seen, "the tasks_seen experiment");
   v("tune", tune, "the k, mu, lambda grid of `tadell tune` (docs/tuning.md)");

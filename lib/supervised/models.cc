@@ -29,9 +29,22 @@ nlohmann::json SupervisedModelJson(const std::string& method, int trial,
                                    const MethodModels& models,
                                    const std::vector<std::string>& train_names,
                                    const std::vector<std::string>& test_names) {
+  if (!models.model) {
+    // A learner without bases (descriptor_ridge): its report, as the RL
+    // family saves it (scripts/check_descriptor_ridge.py reads both).
+    nlohmann::json j = models.report;
+    j["method"] = method;
+    j["trial"] = trial;
+    nlohmann::json test = nlohmann::json::array();
+    for (std::size_t t = 0; t < models.zero_shot.size(); ++t)
+      test.push_back({{"task", t},
+                      {"task_name", test_names.at(t)},
+                      {"phi", VectorJson(in.test_phi.at(t))},
+                      {"theta", VectorJson(models.zero_shot[t].theta)}});
+    if (!test.empty()) j["test"] = test;
+    return j;
+  }
   nlohmann::json j = {{"method", method}, {"trial", trial}};
-  if (!models.report.is_null()) j["report"] = models.report;
-  if (!models.model) return j;
   const LearnedModel& model = *models.model;
   nlohmann::json train = nlohmann::json::array();
   for (const auto& [task, s] : model.codes) {
