@@ -1,7 +1,7 @@
 // The `tadell` Python module (docs/python.md): the learners, domains and
 // policy gradient of the same libraries as the CLI. Each binding file adds
-// its part (learners.cc, domains.cc, pg.cc; a supervised family adds one
-// more); the library's errors become ValueError with their message.
+// its part (learners.cc, domains.cc, pg.cc, results.cc, supervised.cc); the
+// library's errors become ValueError with their message.
 #include <pybind11/pybind11.h>
 
 #include "core/check.h"
@@ -13,6 +13,7 @@ void BindLearners(py::module_& m);
 void BindDomains(py::module_& m);
 void BindPolicyGradient(py::module_& m);
 void BindResults(py::module_& m);
+void BindSupervised(py::module_& m);
 }  // namespace tadell::python
 
 PYBIND11_MODULE(_tadell, m) {
@@ -35,5 +36,6 @@ PYBIND11_MODULE(_tadell, m) {
   tadell::python::BindDomains(m);
   tadell::python::BindPolicyGradient(m);
   tadell::python::BindResults(m);
+  tadell::python::BindSupervised(m);
   m.attr("__version__") = tadell::Version();
 }

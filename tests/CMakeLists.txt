@@ -259,7 +259,7 @@ set_tests_properties(reproduction_plots PROPERTIES LABELS "python;slow" TIMEOUT 
 # and every example under examples/. Run with the interpreter the module was
 # built for, the module imported from the build tree.
 if(TADELL_PYTHON_MODULE)
-  foreach(test cli_agreement errors examples)
+  foreach(test cli_agreement supervised errors examples)
     add_test(NAME python_module_${test}
       COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_module/test_${test}.py
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

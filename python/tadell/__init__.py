@@ -16,7 +16,7 @@ __all__ = [
     "PgElla", "Ella", "TaDeLL", "GoMtl", "TaDeMtl", "Learner", "Domain", "Task",
     "PolicyGradient", "DescriptorMap", "lasso", "domain_names", "domain_specs",
     "method_names", "enac", "reinforce", "hessian_gamma", "learner_seed", "descriptor_map",
-    "lifelong_schedule", "results",
+    "lifelong_schedule", "results", "supervised",
 ]
 
 
@@ -192,3 +192,4 @@ def descriptor_map(domain, train_tasks, **options):
 
 
 from . import results  # noqa: E402
+from . import supervised  # noqa: E402
