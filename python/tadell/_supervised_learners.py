@@ -71,6 +71,30 @@ class _MultiTask(_Estimator, _ModelMixin):
     def _fit_task(self, X, y, n_features=None):
         return base_fit(_with_constant(X, n_features), y, self._problem, **self._base_options())
 
+    def _task_lists(self, Xs, ys, tasks, descriptors):
+        """fit's arguments, checked: lists of T arrays, T distinct labels, (T, dm)."""
+        if isinstance(Xs, np.ndarray) and Xs.ndim == 2:
+            raise ValueError("Xs must be a list of per-task feature arrays, got one 2-D array")
+        Xs, ys = list(Xs), list(ys)
+        if not Xs or len(ys) != len(Xs):
+            raise ValueError(f"Xs and ys must be non-empty lists of equal length, got {len(Xs)} "
+                             f"and {len(ys)}")
+        tasks = list(range(len(Xs))) if tasks is None else list(tasks)
+        try:
+            distinct = len(set(tasks)) == len(tasks)
+        except TypeError:
+            raise TypeError("tasks must be hashable labels") from None
+        if len(tasks) != len(Xs) or not distinct:
+            raise ValueError(f"tasks must be {len(Xs)} distinct labels, got {tasks!r}")
+        if not self._uses_descriptors:
+            return Xs, ys, tasks, None
+        if descriptors is None:
+            raise ValueError(f"{type(self).__name__} needs descriptors, one per task")
+        descriptors = _array("descriptors", descriptors, 2)
+        if len(descriptors) != len(Xs):
+            raise ValueError(f"descriptors must have {len(Xs)} rows, got {len(descriptors)}")
+        return Xs, ys, tasks, descriptors
+
     def _id(self, task):
         self._require_fitted("learner_")
         try:
@@ -80,7 +104,8 @@ class _MultiTask(_Estimator, _ModelMixin):
                 from None
 
     def _theta(self, task):
-        return self.learner_.theta(self._id(task))
+        task_id = self._id(task)
+        return self.learner_.theta(task_id)
 
     @property
     def tasks_(self):
@@ -179,6 +204,16 @@ class _DescriptorMixin:
 
 
 class _Online(_MultiTask):
+    def fit(self, Xs, ys, tasks=None, descriptors=None):
+        """A fresh learner, then one partial_fit per task in the lists' order (one pass)."""
+        Xs, ys, tasks, descriptors = self._task_lists(Xs, ys, tasks, descriptors)
+        for attribute in ("learner_", "_ids", "_alphas", "n_features_in_",
+                          "n_descriptor_features_in_"):
+            self.__dict__.pop(attribute, None)
+        for i, (X, y) in enumerate(zip(Xs, ys)):
+            self.partial_fit(X, y, tasks[i], None if descriptors is None else descriptors[i])
+        return self
+
     def partial_fit(self, X, y, task, descriptor=None):
         """One presentation of task `task` (Alg. 1): alpha(t), Gamma(t) of (X, y).
 
@@ -230,23 +265,8 @@ class _Batch(_MultiTask):
     def fit(self, Xs, ys, tasks=None, descriptors=None):
         """All tasks at once: Xs, ys lists of per-task arrays; tasks their labels
         (default 0..T-1, the learner's task order); descriptors (T, dm)."""
-        if isinstance(Xs, np.ndarray) and Xs.ndim == 2:
-            raise ValueError("Xs must be a list of per-task feature arrays, got one 2-D array")
-        Xs, ys = list(Xs), list(ys)
-        if not Xs or len(ys) != len(Xs):
-            raise ValueError(f"Xs and ys must be non-empty lists of equal length, got {len(Xs)} "
-                             f"and {len(ys)}")
-        tasks = list(range(len(Xs))) if tasks is None else list(tasks)
-        if len(tasks) != len(Xs) or len(set(tasks)) != len(tasks):
-            raise ValueError(f"tasks must be {len(Xs)} distinct labels, got {tasks!r}")
-        phis = None
-        if self._uses_descriptors:
-            if descriptors is None:
-                raise ValueError(f"{type(self).__name__} needs descriptors, one per task")
-            descriptors = _array("descriptors", descriptors, 2)
-            if len(descriptors) != len(Xs):
-                raise ValueError(f"descriptors must have {len(Xs)} rows, got {len(descriptors)}")
-            phis = np.array([self._phi(m) for m in descriptors])
+        Xs, ys, tasks, descriptors = self._task_lists(Xs, ys, tasks, descriptors)
+        phis = None if descriptors is None else np.array([self._phi(m) for m in descriptors])
         fits = []
         for i, (X, y) in enumerate(zip(Xs, ys)):
             try:

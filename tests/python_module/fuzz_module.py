@@ -71,6 +71,42 @@ def calls(rng):
         lambda: tadell.learner_seed(g(1), g(0), "tadell"),
         lambda: tadell.lifelong_schedule(g(1), g(0), g(4)),
         lambda: tadell.results.load(g("/nonexistent")),
+    ] + supervised_calls(rng, g)
+
+
+def supervised_calls(rng, g):
+    """tadell.supervised: its functions and estimators (a fitted one reused)."""
+    sup = tadell.supervised
+    X, y, labels = np.eye(3), np.ones(3), np.array([0.0, 1.0, 1.0])
+    online = sup.TaDeLLClassifier(k=2).partial_fit(np.ones((4, 2)), [0, 1, 0, 1], 0, [0.5])
+    batch = sup.TaDeMtlRegressor(k=1).fit([np.ones((3, 2))] * 2, [np.ones(3)] * 2,
+                                          descriptors=[[0.0], [1.0]])
+    keys = ["k", "mu", "lam", "rho", "zero_shot_mu", "C", "beta", "base_tol", "random_state",
+            "descriptor_constant", "lasso", "tol"]
+    params = lambda: {rng.choice(keys): bad(rng) for _ in range(rng.randint(0, 2))}  # noqa: E731
+    problem = lambda: g(rng.choice(["regression", "classification"]))  # noqa: E731
+    return [
+        lambda: sup.base_fit(g(X), g(y), problem(), **{rng.choice(
+            ["beta", "c", "tolerance", "max_iterations", "x"]): bad(rng)}),
+        lambda: sup.predict(g(X), g(np.ones(3)), problem()),
+        lambda: sup.evaluate(g(X), g(labels), g(np.ones(3)), problem()),
+        lambda: rng.choice([sup.rmse, sup.explained_variance, sup.auc, sup.accuracy])(
+            g(labels), g(np.ones(3))),
+        lambda: sup.learner_seed(g(1), g(0), "tadell", g(3), g(None)),
+        lambda: sup.descriptor_features(g(np.eye(2)), g(np.ones((1, 2))), **{rng.choice(
+            ["transform", "constant", "x"]): bad(rng)}),
+        lambda: sup.load_csv(**{rng.choice(["file", "task", "features", "target", "problem",
+                                            "standardize", "x"]): bad(rng)}),
+        lambda: sup.TaDeLLRegressor(**params()).partial_fit(g(X), g(y), g(0), g(np.ones(2))),
+        lambda: sup.EllaClassifier(**params()).fit([g(X)], [g(labels)], g(None)),
+        lambda: sup.GoMtlRegressor(**params()).fit(g([X, X]), g([y, y]), g(None)),
+        lambda: online.partial_fit(g(np.ones((2, 2))), g([0, 1]), g(1), g([1.0])),
+        lambda: online.predict_proba(g(np.ones((2, 2))), task=g(0)),
+        lambda: online.score(g(np.ones((2, 2))), g([0, 1]), task=g(0)),
+        lambda: online.zero_shot(g([1.0])).predict(g(np.ones((2, 2)))),
+        lambda: batch.zero_shot(g([0.5])).score(g(np.ones((3, 2))), g(np.ones(3))),
+        lambda: batch.predict(g(np.ones((3, 2))), task=g(1)),
+        lambda: online.set_params(**params()),
     ]
 
 

@@ -66,6 +66,43 @@ class Errors(unittest.TestCase):
         self.raises(TypeError, ["stream[1]"], dom.rollouts, task, [0, 0], 1, 1, (0, 1.5))
         self.raises(ValueError, ["seed", "2^64"], dom.simulate, task, [0, 0], seed=-1)
 
+    def test_supervised(self):
+        sup = tadell.supervised
+        X, y = np.ones((4, 2)), np.array([0.0, 1.0, 0.0, 1.0])
+        est = sup.TaDeLLClassifier(k=2).partial_fit(X, y, task=0, descriptor=[0.5])
+        self.raises(ValueError, ["y", "labels 0 or 1", "2.0"], est.partial_fit, X,
+                    [0, 1, 2, 1], task=1, descriptor=[1.0])
+        self.raises(ValueError, ["X has 3 features", "fitted with 2"], est.partial_fit,
+                    np.ones((4, 3)), y, task=1, descriptor=[1.0])
+        self.raises(ValueError, ["X", "finite"], est.predict, [[np.nan, 0.0]], task=0)
+        self.raises(ValueError, ["descriptor has 2 entries", "fitted with 1"], est.zero_shot,
+                    [1.0, 2.0])
+        self.raises(ValueError, ["needs the task's descriptor"], est.partial_fit, X, y, task=1)
+        self.raises(KeyError, ["task 7", "never given"], est.predict_proba, X, task=7)
+        self.raises(ValueError, ["cannot be mixed"], est.partial_fit, X, y, task="a",
+                    descriptor=[1.0])
+        self.raises(ValueError, ["y has shape (3,)", "must be 4"], est.score, X, y[:3], task=0)
+        self.assertEqual(est.tasks_, [0], "a failed partial_fit adds no task")
+        self.raises(ValueError, ["'mu'", ">= 0"], sup.EllaRegressor(mu=-1).partial_fit, X, y, 0)
+        self.raises(ValueError, ["base: 'c'", "> 0"], sup.EllaClassifier(C=0).partial_fit, X, y,
+                    0)
+        self.raises(ValueError, ["random_state"], sup.GoMtlRegressor(random_state=-1).fit, [X],
+                    [y])
+        self.raises(ValueError, ["invalid parameter 'muu'", "valid parameters"],
+                    sup.TaDeLLRegressor().set_params, muu=1)
+        self.raises(sup.NotFittedError, ["not fitted", "partial_fit"],
+                    sup.EllaRegressor().predict, X, task=0)
+        self.raises(ValueError, ["descriptors must have 2 rows"], sup.TaDeMtlRegressor().fit,
+                    [X, X], [y, y], descriptors=[[1.0]])
+        self.raises(ValueError, ["tasks must be 2 distinct labels"], sup.GoMtlRegressor().fit,
+                    [X, X], [y, y], tasks=["a", "a"])
+        self.raises(ValueError, ["problem must be", "'regresion'"], sup.base_fit, X, y,
+                    "regresion")
+        self.raises(ValueError, ["data.csv: unknown key 'fil'", "did you mean 'file'"],
+                    sup.load_csv, fil="x.csv")
+        self.raises(ValueError, ["'nope.csv' does not exist"], sup.load_csv, file="nope.csv",
+                    task="t", features=["a"], target="y", descriptor=["rows"])
+
     def test_fuzz_never_crashes(self):
         proc = subprocess.run([sys.executable, os.path.join(HERE, "fuzz_module.py"), "400", "23"],
                               capture_output=True, text=True, timeout=120)
