@@ -21,7 +21,7 @@ def run(example, *args):
 
 class Examples(unittest.TestCase):
     def test_every_example_is_checked(self):
-        self.assertEqual([os.path.basename(e) for e in EXAMPLES], ["pendulum_lifelong.py"],
+        self.assertEqual([os.path.basename(e) for e in EXAMPLES], ["pendulum_lifelong.py", "school_tadell.py"],
                          "a new example needs its test here")
 
     def test_pendulum_lifelong(self):
@@ -36,6 +36,19 @@ class Examples(unittest.TestCase):
         # The same seed gives the same output (the module adds no randomness of its own).
         self.assertEqual(out, run(os.path.join(SOURCE, "examples", "pendulum_lifelong.py"),
                                   "--test", "8"))
+
+    def test_school_tadell(self):
+        example = os.path.join(SOURCE, "examples", "school_tadell.py")
+        out = run(example)
+        m = re.search(r"TaDeLL on 80 training schools .*: mean r2 ([-\d.]+) "
+                      r"\(each school alone: ([-\d.]+)\)", out)
+        self.assertIsNotNone(m, out)
+        # The shared basis improves the training schools' models over each alone.
+        self.assertGreater(float(m.group(1)), float(m.group(2)), out)
+        self.assertIn("zero-shot on 59 held-out schools", out)
+        mse = re.search(r"MSE over all held-out students: TaDeLL ([\d.]+), pooled ([\d.]+)", out)
+        self.assertIsNotNone(mse, out)
+        self.assertEqual(out, run(example), "the same seed gives the same output")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,105 @@
+"""TaDeLL on the London schools data, scored with scikit-learn's metrics.
+
+Each school is a regression task (exam scores from student features); its
+descriptor is the school-level information (data/README.md). A lifelong
+stream over the training schools (half of each school's students train its
+model, the other half score it), then zero-shot models for held-out schools
+from their descriptors alone, against the pooled model (one ridge fit on
+every training school's students) and each held-out school's own model.
+The data options and the hyper-parameters are configs/school.yaml's.
+
+On these data the transfer helps the training schools' models (TaDeLL's
+r2 above each school's own fit), but the pooled model is the better
+zero-shot model for a new school: the CLI's runs of configs/school.yaml say
+the same.
+
+    PYTHONPATH=build/python python3 examples/school_tadell.py [--seed S] [--train N]
+"""
+
+import argparse
+import os
+
+import numpy as np
+from sklearn.metrics import mean_squared_error, r2_score
+
+from tadell import supervised as sup
+
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "school.csv.gz")
+
+
+def halves(rng, n):
+    """A random half of n rows to train on and the rest to score on."""
+    rows = rng.permutation(n)
+    return np.sort(rows[: n // 2]), np.sort(rows[n // 2:])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--train", type=int, default=80, help="training schools (of 139)")
+    args = parser.parse_args()
+
+    # configs/school.yaml's data.csv section.
+    data = sup.load_csv(file=DATA, problem="regression", task="school",
+                        features=["x1..x3", "x6..x21"], target="score",
+                        descriptor=["x22..x27", "mean(x4)", "mean(x5)"], standardize=True)
+    rng = np.random.default_rng(args.seed)
+    order = rng.permutation(len(data.tasks))
+    train = [data.tasks[i] for i in order[: args.train]]
+    test = [data.tasks[i] for i in order[args.train:]]
+    # The CLI's descriptor transform: standardised over the training schools
+    # (the estimator appends the constant feature itself).
+    raw = np.array([t.descriptor for t in data.tasks])
+    phi = sup.descriptor_features(raw[order[: args.train]], raw, constant=0)
+    rows = {t.name: halves(rng, len(t.y)) for t in data.tasks}
+
+    # The lifelong stream: each training school once, in a random order.
+    tadell = sup.TaDeLLRegressor(k=2, mu=0.1, lam=1e-4, beta=0.01, random_state=args.seed)
+    for i in rng.permutation(args.train):
+        t = train[i]
+        fit_rows = rows[t.name][0]
+        tadell.partial_fit(t.X[fit_rows], t.y[fit_rows], task=t.name, descriptor=phi[order[i]])
+
+    learned, single = [], []
+    for t in train:
+        fit_rows, score_rows = rows[t.name]
+        X, y = t.X[score_rows], t.y[score_rows]
+        learned.append(r2_score(y, tadell.predict(X, task=t.name)))
+        own = sup.SingleTaskRegressor(beta=0.01).fit(t.X[fit_rows], t.y[fit_rows])
+        single.append(r2_score(y, own.predict(X)))
+        assert abs(learned[-1] - tadell.score(X, y, task=t.name)) < 1e-9  # score = r2_score
+    print(f"TaDeLL on {len(train)} training schools ({tadell.L_.shape[1]} basis columns): "
+          f"mean r2 {np.mean(learned):.3f} (each school alone: {np.mean(single):.3f})")
+
+    pooled = sup.SingleTaskRegressor(beta=0.01).fit(
+        np.vstack([t.X[rows[t.name][0]] for t in train]),
+        np.concatenate([t.y[rows[t.name][0]] for t in train]))
+    print(f"\nzero-shot on {len(test)} held-out schools (scored on the same half of each):")
+    print("  school  students   r2 TaDeLL  r2 pooled  r2 own model")
+    scores = {"tadell": [], "pooled": [], "own": []}
+    predictions = {"tadell": [], "pooled": []}
+    truth = []
+    for j, t in enumerate(test):
+        fit_rows, score_rows = rows[t.name]
+        X, y = t.X[score_rows], t.y[score_rows]
+        zero_shot = tadell.zero_shot(phi[order[args.train + j]])
+        own = sup.SingleTaskRegressor(beta=0.01).fit(t.X[fit_rows], t.y[fit_rows])
+        for name, model in [("tadell", zero_shot), ("pooled", pooled), ("own", own)]:
+            scores[name].append(r2_score(y, model.predict(X)))
+        predictions["tadell"].append(zero_shot.predict(X))
+        predictions["pooled"].append(pooled.predict(X))
+        truth.append(y)
+        if j < 8:
+            print(f"  {t.name:>6}  {len(y):8d}  {scores['tadell'][-1]:10.3f}"
+                  f"  {scores['pooled'][-1]:9.3f}  {scores['own'][-1]:12.3f}")
+    y = np.concatenate(truth)
+    mse = {name: mean_squared_error(y, np.concatenate(p)) for name, p in predictions.items()}
+    for stat in (np.mean, np.median):
+        print(f"  ... {stat.__name__} r2: TaDeLL {stat(scores['tadell']):.3f}, pooled "
+              f"{stat(scores['pooled']):.3f}, own model {stat(scores['own']):.3f}")
+    print(f"  MSE over all held-out students: TaDeLL {mse['tadell']:.2f}, pooled "
+          f"{mse['pooled']:.2f}")
+
+
+if __name__ == "__main__":
+    main()
