@@ -2,7 +2,8 @@
 
 The learners (PgElla, TaDeLL, GoMtl, TaDeMtl), the domains, policy gradient
 and the LASSO of the tadell C++ library, with NumPy arrays in and out and the
-CLI's options, defaults and random streams (docs/python.md).
+CLI's options, defaults and random streams (docs/python.md); the supervised
+family with scikit-learn style estimators in tadell.supervised.
 """
 
 from . import _tadell

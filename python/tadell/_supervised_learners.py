@@ -19,7 +19,7 @@ import numbers
 import numpy as np
 
 from . import GoMtl, PgElla, TaDeLL, TaDeMtl
-from .supervised import (NotFittedError, SingleTaskClassifier, SingleTaskRegressor, _array,
+from .supervised import (SingleTaskClassifier, SingleTaskRegressor, _array,
                          _Estimator, _ModelMixin, _with_constant, base_fit, predict)
 
 
@@ -369,5 +369,4 @@ class TaDeMtlClassifier(_DescriptorMixin, _ClassifierMixin, _Batch):
 
 
 __all__ = ["EllaRegressor", "EllaClassifier", "TaDeLLRegressor", "TaDeLLClassifier",
-           "GoMtlRegressor", "GoMtlClassifier", "TaDeMtlRegressor", "TaDeMtlClassifier",
-           "NotFittedError"]
+           "GoMtlRegressor", "GoMtlClassifier", "TaDeMtlRegressor", "TaDeMtlClassifier"]

@@ -25,11 +25,9 @@ take data sets, and compute each task's alpha(t) and Gamma(t) themselves.
 
 import collections
 import inspect
-import numbers
 
 import numpy as np
 
-from . import PgElla, TaDeLL, GoMtl, TaDeMtl
 from ._tadell import _supervised as _s
 
 __all__ = [

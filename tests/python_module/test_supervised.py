@@ -12,9 +12,11 @@ evaluation rows, the stream):
   with the CLI's learner seed, give the saved L, D, codes, policies and the
   test tasks' zero-shot codes and policies;
 - the estimators (TaDeLLClassifier, EllaClassifier partial_fit over the
-  same rows and standardised descriptors; SingleTaskClassifier for the
-  single-task and pooled models) give supervised.csv's AUC and accuracy of
-  every training task and zero-shot test task.
+  same rows and standardised descriptors in stream order; TaDeMtlClassifier,
+  GoMtlClassifier fit on them in the training tasks' order;
+  SingleTaskClassifier for the single-task and pooled models) give
+  supervised.csv's AUC and accuracy of every training task and zero-shot
+  test task.
 
 Run from the repository's root (the config's data paths are relative) with
 TADELL_BINARY (the tadell executable) and the module importable.
@@ -160,6 +162,26 @@ class SupervisedCliAgreement(unittest.TestCase):
         for i, name in enumerate(self.split["test"]):
             model = ests["tadell"].zero_shot(test_phi[i][:-1])
             self.check(scores, name, model, "tadell zero-shot")
+
+    def test_batch_estimators_give_the_cli_scores(self):
+        names = self.split["train"]
+        train_phi, test_phi = self.phis()
+        parts = [self.part(name, "train") for name in names]
+        ests = {}
+        for cls, method in [(sup.TaDeMtlClassifier, "tademtl"), (sup.GoMtlClassifier, "go_mtl")]:
+            o = self.config[method]
+            est = ests[method] = cls(k=o["k"], mu=o["mu"], lam=o["lambda"], C=self.config["base"]["c"],
+                      random_state=self.seed(method))
+            descriptors = train_phi[:, :-1] if method == "tademtl" else None
+            est.fit([p[0] for p in parts], [p[1] for p in parts], tasks=names,
+                    descriptors=descriptors)
+            self.assertTrue(same(est.L_, self.cli.models[f"{method}_trial0"]["L"]), method)
+            scores = self.cli_scores("learning", method, "train")
+            for name in names:
+                self.check(scores, name, _Bound(est, name), method)
+        scores = self.cli_scores("zero_shot", "tademtl", "test")
+        for i, name in enumerate(self.split["test"]):
+            self.check(scores, name, ests["tademtl"].zero_shot(test_phi[i][:-1]), "tademtl")
 
     def test_single_task_and_pooled(self):
         c = self.config["base"]["c"]
