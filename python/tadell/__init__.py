@@ -2,7 +2,8 @@
 
 The learners (PgElla, TaDeLL, GoMtl, TaDeMtl), the domains, policy gradient
 and the LASSO of the tadell C++ library, with NumPy arrays in and out and the
-CLI's options, defaults and random streams (docs/python.md).
+CLI's options, defaults and random streams (docs/python.md); the supervised
+family with scikit-learn style estimators in tadell.supervised.
 """
 
 from . import _tadell
@@ -16,7 +17,7 @@ __all__ = [
     "PgElla", "Ella", "TaDeLL", "GoMtl", "TaDeMtl", "Learner", "Domain", "Task",
     "PolicyGradient", "DescriptorMap", "lasso", "domain_names", "domain_specs",
     "method_names", "enac", "reinforce", "hessian_gamma", "learner_seed", "descriptor_map",
-    "lifelong_schedule", "results",
+    "lifelong_schedule", "results", "supervised",
 ]
 
 
@@ -192,3 +193,4 @@ def descriptor_map(domain, train_tasks, **options):
 
 
 from . import results  # noqa: E402
+from . import supervised  # noqa: E402
