@@ -19,7 +19,7 @@ data:
     descriptor_columns: [foliated]
     standardize: true
 split: {train: 0.5, tune: 0.3, samples: 0.5}
-methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest]
+methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge]
 experiments: [learning, zero_shot, sample_efficiency, tasks_seen]
 sample_efficiency: {n: [10, 20, 40, 80]}
 tasks_seen: {fractions: [0.25, 0.5, 0.75, 1]}

@@ -22,7 +22,7 @@ data:
     descriptor: [x22..x27, mean(x4), mean(x5)]
     standardize: true
 split: {train: 0.5, tune: 0.2, samples: 0.5}
-methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest]
+methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge]
 experiments: [learning, zero_shot, sample_efficiency, tasks_seen]
 sample_efficiency: {n: [5, 10, 20, 40]}
 tasks_seen: {fractions: [0.1, 0.25, 0.5, 1]}

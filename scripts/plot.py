@@ -38,6 +38,7 @@ tadell_results.figures.
 usage: plot.py RESULTS_DIR [RESULTS_DIR ...] [--out DIR] [--format png|pdf|svg[,...]]
                [--params I,J] [--interval ci|se]
 """
+import json
 import os
 import sys
 
@@ -148,6 +149,16 @@ def fail(message):
     return 2
 
 
+def supervised_run(d: str) -> bool:
+    """A run of the supervised family: its summary.json says so."""
+    path = os.path.join(d, "summary.json")
+    try:
+        with open(path) as f:
+            return json.load(f).get("family") == "supervised"
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(prog="plot.py", description=__doc__.split("\n")[0])
     ap.add_argument("results_dirs", nargs="+", metavar="RESULTS_DIR",
@@ -172,6 +183,10 @@ def main() -> int:
     if any(runs) and not all(runs):
         return fail("give run directories (with summary.json) or directories of runs, not both: %s" %
                     ", ".join(d for d, r in zip(dirs, runs) if not r))
+    for d in dirs:
+        if supervised_run(d):
+            return fail("%s is a supervised run (family: supervised): its figures are drawn by "
+                        "scripts/supervised_report.py (docs/supervised.md)" % d)
     out = args.out or os.path.join(dirs[0], "plots")
     sources = [figures.Source(lab, i) for i, lab in enumerate(dir_labels(dirs) if len(dirs) > 1 else [""])]
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The tables, claims and figures of the supervised runs (docs/supervised.md).
 
-Reads the summary.json of every run under RESULTS (default
+Reads the summary.json of a run directory RESULTS, or of every run under
+RESULTS (default
 results/supervised/: school, landmine, synthetic_regression,
 synthetic_classification, landmine_ella) and of the noise sweeps
 (synthetic_noise_descriptor/, synthetic_noise_all/, their points'
@@ -95,7 +96,7 @@ def method_table(s):
 
 
 def claims_table(runs):
-    names = [n for n in RUNS if n in runs]
+    names = [n for n in ordered(runs) if n != "landmine_ella"]
     lines = ["| claim | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
     for phase, stat, a, b, kind, text in CLAIMS:
         row = [text]
@@ -147,11 +148,14 @@ def recovery_table(results, sweep, title):
     return lines
 
 
+def ordered(runs):
+    known = [n for n in RUNS + ["landmine_ella"] if n in runs]
+    return known + sorted(n for n in runs if n not in known)
+
+
 def tables(results, runs):
     out = ["<!-- written by scripts/supervised_report.py from the summary.json files -->", ""]
-    for n in RUNS + ["landmine_ella"]:
-        if n not in runs:
-            continue
+    for n in ordered(runs):
         s = runs[n]
         out += ["### %s (%s, %d trials, primary metric %s)" % (n, s["problem"], s["trials"],
                                                                s["primary_metric"]), ""]
@@ -169,7 +173,7 @@ def plots(results, runs):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     os.makedirs(os.path.join(results, "plots"), exist_ok=True)
-    names = [n for n in RUNS if n in runs]
+    names = [n for n in ordered(runs) if n != "landmine_ella"]
     for phase, title in (("sample_efficiency", "learning vs training samples per task"),
                          ("sample_efficiency_zero_shot", "zero-shot vs training samples per task"),
                          ("tasks_seen", "zero-shot vs training tasks seen")):
@@ -223,6 +227,9 @@ def main():
     ap.add_argument("--check", action="store_true")
     args = ap.parse_args()
     runs = {}
+    if os.path.exists(os.path.join(args.results, "summary.json")):  # one run directory
+        s = json.load(open(os.path.join(args.results, "summary.json")))
+        runs[s.get("name", os.path.basename(os.path.normpath(args.results)))] = s
     for n in RUNS + ["landmine_ella"]:
         path = os.path.join(args.results, n, "summary.json")
         if os.path.exists(path):
