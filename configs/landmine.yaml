@@ -30,6 +30,9 @@ tadell: {k: 2, mu: 0.01, lambda: 1e-04}
 go_mtl: {k: 2, mu: 0.01, lambda: 1e-04}
 tademtl: {k: 2, mu: 0.01, lambda: 1e-04}
 base: {c: 1}
+# descriptor_ridge's ridge and weighting, chosen second on the tuning tasks
+# (docs/tuning/landmine_ridge_grid.csv; docs/tuning.md, "Supervised runs"):
+descriptor_ridge: {ridge: 0.0001, gamma_weighted: true}
 # The grid of `tadell tune configs/landmine.yaml` (docs/tuning.md,
 # "Supervised runs"); its table is docs/tuning/landmine_grid.csv.
 tune:

@@ -33,6 +33,9 @@ tadell: {k: 2, mu: 0.1, lambda: 1e-04}
 go_mtl: {k: 2, mu: 0.1, lambda: 1e-04}
 tademtl: {k: 2, mu: 0.1, lambda: 1e-04}
 base: {beta: 0.01}
+# descriptor_ridge's ridge and weighting, chosen second on the tuning tasks
+# (docs/tuning/school_ridge_grid.csv; docs/tuning.md, "Supervised runs"):
+descriptor_ridge: {ridge: 10, gamma_weighted: true}
 # The grid of `tadell tune configs/school.yaml` (docs/tuning.md, "Supervised
 # runs"); its table is docs/tuning/school_grid.csv.
 tune:

@@ -29,6 +29,9 @@ ella: {k: 8, mu: 0.1, lambda: 1e-04}
 tadell: {k: 8, mu: 0.1, lambda: 1e-04}
 go_mtl: {k: 8, mu: 0.1, lambda: 1e-04}
 tademtl: {k: 8, mu: 0.1, lambda: 1e-04}
+# descriptor_ridge's ridge and weighting, chosen second on the tuning tasks
+# (docs/tuning/synthetic_regression_ridge_grid.csv; docs/tuning.md, "Supervised runs"):
+descriptor_ridge: {ridge: 0.01, gamma_weighted: true}
 tune:
   k: [2, 4, 8]
   mu: [0.001, 0.01, 0.1, 1]
