@@ -2,7 +2,9 @@
 # Reruns the paper: every domain config (Figures 1, 3, 4 and the appendix
 # studies, Figures 5-7) and the runtime study (Figure 2) at the paper's scale
 # (7 trials, 40 training, 20 tuning and 40 test tasks), then draws every
-# figure. Installs what is missing and builds (Release) first.
+# figure; then the supervised variant (scripts/reproduce_supervised.sh,
+# docs/supervised.md; `--only` without `supervised`, or --trials, skips it).
+# Installs what is missing and builds (Release) first.
 #
 #   scripts/reproduce.sh [--out DIR] [--threads N] [--only "sm cartpole ..."] [--trials N]
 #
@@ -27,7 +29,7 @@ cd "$(dirname "$0")/.."
 OUT=
 TRIALS=
 THREADS=$(nproc)
-ONLY="sm cartpole bicycle quadrotor runtime runtime_long"
+ONLY="sm cartpole bicycle quadrotor runtime runtime_long supervised"
 RESUME=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -36,7 +38,7 @@ while [ $# -gt 0 ]; do
     --only) ONLY=$2; shift 2 ;;
     --resume) RESUME=1; shift ;;
     --trials) TRIALS=$2; shift 2 ;;
-    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
     *) echo "reproduce.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -51,7 +53,16 @@ OUT=${OUT:-results/paper}
 # Measured on an idle 2-core machine, 2 threads (version 0.2.1): 54 s in all
 # (docs/reproduction.md). The runtime study runs on one thread by design:
 # measurements side by side disturb each other's times.
-declare -A MINUTES=([sm]=0.1 [cartpole]=0.2 [bicycle]=0.1 [quadrotor]=0.35 [runtime]=0.15 [runtime_long]=0.25)
+declare -A MINUTES=([sm]=0.1 [cartpole]=0.2 [bicycle]=0.1 [quadrotor]=0.35 [runtime]=0.15 [runtime_long]=0.25 [supervised]=4)
+# `supervised` is the supervised variant, scripts/reproduce_supervised.sh
+# (docs/supervised.md): at its own configs' trials, into results/supervised/
+# (DIR/supervised/ with --out), not with --trials.
+SUPERVISED=0
+RL_RUNS=
+for d in $ONLY; do
+  if [ "$d" = supervised ]; then SUPERVISED=1; else RL_RUNS="$RL_RUNS $d"; fi
+done
+if [ -n "$TRIALS" ]; then SUPERVISED=0; fi
 total=0
 for d in $ONLY; do
   [ -n "${MINUTES[$d]:-}" ] || { echo "reproduce.sh: unknown run '$d'" >&2; exit 2; }
@@ -68,7 +79,7 @@ cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)" --target tadell
 
 start=$(date +%s)
-for d in $ONLY; do
+for d in $RL_RUNS; do
   dir=$OUT/$d
   threads=$THREADS
   case "$d" in runtime*) threads=1 ;; esac
@@ -91,7 +102,14 @@ for d in $ONLY; do
 done
 echo "reproduce.sh: all runs took $(( $(date +%s) - start )) s"
 
-scripts/plot.py "$OUT"
-# summary.json recomputed independently from the long-format files.
-for d in $ONLY; do python3 scripts/check_summary.py "$OUT/$d" | tail -1; done
+if [ -n "$RL_RUNS" ]; then
+  scripts/plot.py "$OUT"
+  # summary.json recomputed independently from the long-format files.
+  for d in $RL_RUNS; do python3 scripts/check_summary.py "$OUT/$d" | tail -1; done
+fi
+if [ "$SUPERVISED" = 1 ]; then
+  sup_out=results/supervised
+  if [ "$OUT" != results/paper ]; then sup_out=$OUT/supervised; fi
+  scripts/reproduce_supervised.sh --out "$sup_out" --threads "$THREADS"
+fi
 echo "reproduce.sh: done; see $OUT/plots/ and docs/reproduction.md"
