@@ -64,7 +64,9 @@ sweep() {
   fresh "$OUT/$name"
   build/tadell sweep configs/synthetic_regression.yaml "experiments=[learning, zero_shot]" \
     "$@" --out "$OUT/$name" --threads "$THREADS"
-  for p in "$OUT/$name"/points/*/; do compact "$p"; done
+  # A point keeps its summary.json, config.yaml and meta.json (the tables
+  # read only those); its supervised.csv comes back with the command.
+  for p in "$OUT/$name"/points/*/; do compact "$p"; rm -f "$p/supervised.csv.gz"; done
 }
 sweep synthetic_noise_descriptor data.synthetic.descriptor_noise=0,0.03,0.1,0.3,1
 sweep synthetic_noise_all "data.synthetic.noise,data.synthetic.descriptor_noise=0,0.01,0.1,0.5"

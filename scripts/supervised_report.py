@@ -121,7 +121,8 @@ def sweep_points(results, sweep):
     for p in plan["points"]:
         path = os.path.join(d, "points", p["label"], "summary.json")
         if os.path.exists(path):
-            points.append((float(p["values"][0]), json.load(open(path))))
+            # The swept value: the last override's (every key of the axis takes it).
+            points.append((float(p["overrides"][-1].split("=", 1)[1]), json.load(open(path))))
     return sorted(points, key=lambda x: x[0])
 
 
