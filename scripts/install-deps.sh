@@ -10,7 +10,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib zlib1g-dev
-  pybind11-dev python3-dev python3-pandas
+  pybind11-dev python3-dev python3-pandas python3-sklearn python3-yaml
 )
 TEST_PACKAGES=(slurm-wlm munge)
 if [ "${1:-}" = --test ]; then
