@@ -200,6 +200,12 @@ add_test(NAME check_supervised_landmine
     '${TADELL_PLOT_PYTHON}' scripts/check_supervised.py $d/run"
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(check_supervised_landmine PROPERTIES LABELS "e2e;python" TIMEOUT 300)
+# The committed supervised tables and claims recompute from the committed
+# summaries (scripts/supervised_report.py --check).
+add_test(NAME supervised_tables
+  COMMAND ${TADELL_PLOT_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/supervised_report.py
+    ${CMAKE_SOURCE_DIR}/results/supervised --check)
+set_tests_properties(supervised_tables PROPERTIES LABELS "python" TIMEOUT 60)
 add_test(NAME ella_reference_landmine
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
     '$<TARGET_FILE:tadell>' run configs/landmine_ella.yaml trials=4 --out $d/run 2>/dev/null; \
