@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "control/stability.h"
+#include "learners/model_json.h"
 #include "sparse/basis.h"
 
 namespace tadell {
@@ -45,19 +46,6 @@ nlohmann::json Coherence(const LearnedModel& model, int trial) {
   }
   return j;
 }
-
-namespace {
-nlohmann::json VectorJson(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
-}
-nlohmann::json MatrixJson(const Eigen::MatrixXd& m) {  // a list of rows
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(VectorJson(m.row(i).transpose()));
-  return a;
-}
-}  // namespace
 
 nlohmann::json ModelJson(const std::string& method, int trial, const LearnedModel& model,
                          const ExperimentConfig& config, const std::vector<Presentation>& stream,

@@ -8,6 +8,7 @@
 #include "config/loader.h"
 #include "core/check.h"
 #include "core/format.h"
+#include "runs/tune.h"
 #include "learners/learner.h"
 
 namespace tadell {
@@ -49,19 +50,6 @@ bool TuneOptions::IsValid(std::string* error) const {
   return true;
 }
 
-namespace {
-
-// The part of the config that `tadell tune` sets itself: no axis may.
-bool TuneSets(const std::string& key) {
-  for (const char* k : {"tune", "tuning", "experiments", "trials"}) {
-    const std::string t = k;
-    if (key == t || key.rfind(t + ".", 0) == 0) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 SweepPlan TunePlan(const std::string& config_file, const std::vector<std::string>& args,
                    const std::string& grid_file) {
   const SweepPlan user = PlanFromArguments(args, grid_file);
@@ -74,7 +62,7 @@ SweepPlan TunePlan(const std::string& config_file, const std::vector<std::string
                      std::to_string(config.tasks.tune));
   for (const SweepAxis& a : user.axes)
     for (const std::string& k : a.keys)
-      if (TuneSets(k))
+      if (TuneSetsKey(k))
         throw InputError("'" + k + "' cannot be swept by tadell tune, which sets it itself (" +
                          "docs/tuning.md); the grid of k, mu, lambda is tune.k, tune.mu, "
                          "tune.lambda");
@@ -116,25 +104,13 @@ SweepPlan TunePlan(const std::string& config_file, const std::vector<std::string
 
 namespace {
 
-// summary[k0][k1]...: throws InputError naming the missing path.
-const nlohmann::json& At(const nlohmann::json& j, const std::vector<std::string>& path) {
-  const nlohmann::json* cur = &j;
-  std::string where;
-  for (const std::string& key : path) {
-    where += (where.empty() ? "" : ".") + key;
-    if (!cur->is_object() || !cur->contains(key))
-      throw InputError("summary.json has no '" + where + "'");
-    cur = &(*cur)[key];
-  }
-  return *cur;
-}
-
 double AsNumber(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : kNoNumber; }
 
 // Mean over iterations 0..N of a phase's mean curve.
 double CurveMean(const nlohmann::json& summary, const std::string& phase,
                  const std::string& method) {
-  const nlohmann::json& curve = At(summary, {"phases", phase, method, "curve", "mean"});
+  const nlohmann::json& curve =
+      SummaryEntry(summary, {"phases", phase, method, "curve", "mean"});
   if (!curve.is_array() || curve.empty()) return kNoNumber;
   double sum = 0.0;
   for (const auto& v : curve) sum += AsNumber(v);
@@ -158,7 +134,7 @@ TuneScore ScoreSummary(const nlohmann::json& summary, const ExperimentConfig& co
   for (const std::string& m : config.methods) {
     if (!Methods().Get(m).zero_shot) continue;
     s.parts.emplace_back(m + "_zero_shot",
-                         AsNumber(At(summary, {"zero_shot", m, "reward", "mean"})));
+                         AsNumber(SummaryEntry(summary, {"zero_shot", m, "reward", "mean"})));
     s.parts.emplace_back(m + "_warm_start", CurveMean(summary, "warm_start", m));
   }
   TADELL_CHECK(!s.parts.empty());

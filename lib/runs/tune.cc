@@ -17,6 +17,27 @@ namespace tadell {
 
 namespace fs = std::filesystem;
 
+bool TuneSetsKey(const std::string& key) {
+  for (const char* k : {"tune", "tuning", "experiments", "trials"}) {
+    const std::string t = k;
+    if (key == t || key.rfind(t + ".", 0) == 0) return true;
+  }
+  return false;
+}
+
+const nlohmann::json& SummaryEntry(const nlohmann::json& summary,
+                                   const std::vector<std::string>& path) {
+  const nlohmann::json* cur = &summary;
+  std::string where;
+  for (const std::string& key : path) {
+    where += (where.empty() ? "" : ".") + key;
+    if (!cur->is_object() || !cur->contains(key))
+      throw InputError("summary.json has no '" + where + "'");
+    cur = &(*cur)[key];
+  }
+  return *cur;
+}
+
 void SortRows(std::vector<TuneRow>* rows) {
   std::stable_sort(rows->begin(), rows->end(), [](const TuneRow& a, const TuneRow& b) {
     const double x = a.score.score, y = b.score.score;

@@ -17,6 +17,15 @@ namespace tadell {
 
 struct RunOptions;  // runs/runner.h
 
+// What every family's tune plan sets itself, so that no axis may: the keys
+// tune, tuning, experiments, trials and any key below them.
+bool TuneSetsKey(const std::string& key);
+
+// summary[path[0]][path[1]]...; throws InputError "summary.json has no
+// 'a.b.c'" naming the first missing step (a family's Score).
+const nlohmann::json& SummaryEntry(const nlohmann::json& summary,
+                                   const std::vector<std::string>& path);
+
 struct TuneRow {
   SweepPoint point;
   // The columns naming the point before its score (RunConfig::TuneColumns).

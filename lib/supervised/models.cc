@@ -1,20 +1,10 @@
 #include "supervised/models.h"
 
+#include "learners/model_json.h"
+
 namespace tadell {
 
 namespace {
-
-nlohmann::json VectorJson(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
-}
-
-nlohmann::json MatrixJson(const Eigen::MatrixXd& m) {  // a list of rows
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(VectorJson(m.row(i).transpose()));
-  return a;
-}
 
 nlohmann::json Names(const SupervisedData& data, const std::vector<int>& tasks) {
   nlohmann::json a = nlohmann::json::array();

@@ -7,6 +7,7 @@
 
 #include "core/check.h"
 #include "core/format.h"
+#include "runs/tune.h"
 #include "supervised/family.h"
 #include "supervised/methods.h"
 #include "supervised/summary.h"
@@ -21,19 +22,6 @@ constexpr double kNoNumber = std::numeric_limits<double>::quiet_NaN();
 
 double AsNumber(const json& j) { return j.is_number() ? j.get<double>() : kNoNumber; }
 
-// summary[k0][k1]...: throws InputError naming the missing path.
-const json& AtPath(const json& j, const std::vector<std::string>& path) {
-  const json* cur = &j;
-  std::string where;
-  for (const std::string& key : path) {
-    where += (where.empty() ? "" : ".") + key;
-    if (!cur->is_object() || !cur->contains(key))
-      throw InputError("summary.json has no '" + where + "'");
-    cur = &(*cur)[key];
-  }
-  return *cur;
-}
-
 const json* FindPath(const json& j, const std::vector<std::string>& path) {
   const json* cur = &j;
   for (const auto& key : path) {
@@ -41,14 +29,6 @@ const json* FindPath(const json& j, const std::vector<std::string>& path) {
     cur = &(*cur)[key];
   }
   return cur;
-}
-
-bool TuneSets(const std::string& key) {
-  for (const char* k : {"tune", "tuning", "experiments", "trials"}) {
-    const std::string t = k;
-    if (key == t || key.rfind(t + ".", 0) == 0) return true;
-  }
-  return false;
 }
 
 template <class T>
@@ -77,7 +57,7 @@ SweepPlan SupervisedTunePlan(const std::string& config_file, const std::vector<s
   CheckTuneOptions(config.tune);
   for (const SweepAxis& a : user.axes)
     for (const std::string& k : a.keys)
-      if (TuneSets(k))
+      if (TuneSetsKey(k))
         throw InputError("'" + k + "' cannot be swept by tadell tune, which sets it itself (" +
                          "docs/tuning.md); the grid of k, mu, lambda is tune.k, tune.mu, "
                          "tune.lambda");
@@ -116,13 +96,13 @@ TuneScore SupervisedScore(const json& summary, const SupervisedConfig& config) {
   TuneScore s;
   for (const std::string& m : config.methods)
     if (SupervisedMethods().Get(m).learning)
-      s.parts.emplace_back(m + "_learning", AsNumber(AtPath(summary, {"phases", "learning", m, "auc",
-                                                                  "mean"})));
+      s.parts.emplace_back(
+          m + "_learning", AsNumber(SummaryEntry(summary, {"phases", "learning", m, "auc", "mean"})));
   for (const std::string& m : config.methods) {
     const SupervisedMethodInfo& info = SupervisedMethods().Get(m);
     if (info.zero_shot && !info.reference)
-      s.parts.emplace_back(m + "_zero_shot", AsNumber(AtPath(summary, {"zero_shot", m, "reward",
-                                                                   "mean"})));
+      s.parts.emplace_back(m + "_zero_shot",
+                           AsNumber(SummaryEntry(summary, {"zero_shot", m, "reward", "mean"})));
   }
   TADELL_CHECK(!s.parts.empty());
   double sum = 0.0;
