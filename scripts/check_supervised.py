@@ -22,8 +22,9 @@ recomputes with its own code (NumPy; scikit-learn where said):
   * every learning and zero-shot score of supervised.csv (n = all) from the
     saved models and the evaluation rows: RMSE, explained variance, AUC,
     accuracy.
-Synthetic data come from tadell's own random streams; for them only the
-bases, codes and scores are checked. Exits non-zero on any mismatch.
+Synthetic data come from tadell's own random streams; for them the bases,
+the codes and every model's theta_error against models/truth.json are
+checked. Exits non-zero on any mismatch.
 
 usage: check_supervised.py RUN_DIR [--tol 1e-8] [--data-root DIR]
 """
@@ -290,6 +291,31 @@ class Checker:
         for key in want:
             self.problems.append("supervised.csv trial %d has no row %s" % (trial, "/".join(key)))
 
+    def check_truth(self, trial, models):
+        """Synthetic data: supervised.csv's theta_error of the saved models
+        against models/truth.json's theta*."""
+        path = os.path.join(self.run, "models", "truth.json")
+        if not os.path.exists(path):
+            return
+        truth = {t: np.array(v) for t, v in json.load(open(path))["thetas"].items()}
+        want = {}
+        for method, m in models.items():
+            for part, exp in (("train", "learning"), ("test", "zero_shot")):
+                for t in m.get(part, []):
+                    star = truth[t["task_name"]]
+                    want[(exp, method, t["task_name"])] = (
+                        np.linalg.norm(np.array(t["theta"]) - star) / np.linalg.norm(star))
+        with open(os.path.join(self.run, "supervised.csv")) as f:
+            for r in csv.DictReader(f):
+                key = (r["experiment"], r["method"], r["task"])
+                if (int(r["trial"]) == trial and r["n"] == "all" and r["metric"] == "theta_error"
+                        and key in want):
+                    self.expect("theta_error trial %d %s" % (trial, "/".join(key)),
+                                float(r["value"]), want.pop(key), 1e-10)
+        for key in want:
+            self.problems.append("supervised.csv trial %d has no theta_error %s"
+                                 % (trial, "/".join(key)))
+
     def run_all(self):
         splits = sorted(glob.glob(os.path.join(self.run, "models", "split_trial*.json")))
         if not splits:
@@ -307,6 +333,8 @@ class Checker:
                     models[m["method"]] = m
             if self.csv_data:
                 self.check_scores(trial, split, models)
+            else:
+                self.check_truth(trial, models)
         return splits
 
 
@@ -347,7 +375,7 @@ def main():
         print("  " + p)
     print("check_supervised: %s: %d trials, %d comparisons, %d mismatches%s"
           % (args.run_dir, len(splits), c.checked, len(c.problems),
-             "" if c.csv_data else " (synthetic data: bases, codes and scores only)"))
+             "" if c.csv_data else " (synthetic data: bases, codes and theta_error)"))
     return 1 if c.problems else 0
 
 

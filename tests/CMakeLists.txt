@@ -197,7 +197,8 @@ add_test(NAME check_supervised_landmine
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
     '$<TARGET_FILE:tadell>' run configs/landmine.yaml trials=2 'experiments=[learning,zero_shot]' \
       --out $d/run --threads 2 2>/dev/null; \
-    '${TADELL_PLOT_PYTHON}' scripts/check_supervised.py $d/run"
+    '${TADELL_PLOT_PYTHON}' scripts/check_supervised.py $d/run; \
+    '${TADELL_PLOT_PYTHON}' scripts/check_descriptor_ridge.py $d/run"
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(check_supervised_landmine PROPERTIES LABELS "e2e;python" TIMEOUT 300)
 # The committed supervised tables and claims recompute from the committed

@@ -8,6 +8,7 @@
 #include "config/loader.h"
 #include "core/files.h"
 #include "core/rng.h"
+#include "learners/model_json.h"
 #include "results/summary.h"
 #include "supervised/methods.h"
 #include "supervised/protocol.h"
@@ -186,6 +187,21 @@ WrittenResults SupervisedRunConfig::WriteResults(const fs::path& dir,
                      {"samples", samples},
                      {"features", data_.feature_names.size()},
                      {"descriptor", data_.descriptor_names}};
+  if (config_.data.source == DataSource::kSynthetic) {
+    // The generator's truth (docs/supervised_data.md): what theta_error is
+    // measured against, for any later check.
+    fs::create_directories(dir / "models");
+    json codes = json::object(), thetas = json::object();
+    for (std::size_t t = 0; t < data_.tasks.size(); ++t) {
+      codes[data_.tasks[t].name] = VectorJson(truth_.codes[t]);
+      thetas[data_.tasks[t].name] = VectorJson(truth_.thetas[t]);
+    }
+    WriteFileAtomic(dir / "models" / "truth.json",
+                    DumpJson({{"L", MatrixJson(truth_.l)},
+                              {"D", MatrixJson(truth_.d)},
+                              {"codes", codes},
+                              {"thetas", thetas}}));
+  }
   WriteFileAtomic(dir / "summary.json", DumpJson(summary));
   out.meta["timings"] = timings;
   out.summary = std::move(summary);
