@@ -68,7 +68,7 @@ py::dict BaseFitPy(const py::handle& x, const py::handle& y, const py::handle& p
   BaseFit fit;
   {
     py::gil_scoped_release release;
-    fit = p == Problem::kRegression ? FitRidge(xm, yv, options.beta)
+    fit = p == Problem::kRegression ? FitRidge(xm, yv, options.beta, options.penalize_intercept)
                                     : FitLogistic(xm, yv, options.c, options);
   }
   py::dict out;

@@ -13,6 +13,7 @@
 
 #include "core/check.h"
 #include "core/files.h"
+#include "results/report_sanity.h"
 #include "results/summary_schema.h"
 
 namespace tadell {
@@ -417,6 +418,7 @@ std::string TextOrMarkdown(const std::vector<ReportRun>& runs, bool markdown) {
   AppendCellTable(out, runs, rows, iqm, markdown);
   AppendImprovementMatrices(out, runs, markdown);
   AppendComparisons(out, runs, markdown);
+  for (const auto& r : runs) AppendSanity(out, r.summary, runs.size() > 1 ? r.label : "", markdown);
   return out;
 }
 
@@ -453,6 +455,7 @@ std::string Json(const std::vector<ReportRun>& runs) {
     // rliable's P(a > b), as summary.json lists them (direction "a > b").
     if (const json* p = Find(r.summary, {"probability_of_improvement"}); p && p->is_array())
       run["probability_of_improvement"] = *p;
+    if (const json* s = Find(r.summary, {"sanity"}); s && s->is_object()) run["sanity"] = *s;
     out.push_back(run);
   }
   return out.dump(2) + "\n";
@@ -479,13 +482,6 @@ json ReadRunSummary(const std::string& dir) {
     throw InputError(std::string("report: ") + e.what());
   }
   return summary;
-}
-
-ReportFormat ParseReportFormat(const std::string& name) {
-  if (name == "text") return ReportFormat::kText;
-  if (name == "markdown") return ReportFormat::kMarkdown;
-  if (name == "json") return ReportFormat::kJson;
-  throw InputError("--format '" + name + "': expected text, markdown or json");
 }
 
 std::string Report(const std::vector<std::string>& dirs, ReportFormat format) {

@@ -3,17 +3,21 @@
 // Hessian of the task's mean loss at alpha(t). The dictionary learners see
 // only (alpha(t), Gamma(t), descriptor), exactly as in the RL family.
 //
-//   regression      J(theta) = (1/n) ||y - X theta||^2 + beta ||theta||^2             (Eq. S1)
-//                   alpha = (X'X/n + beta I)^(-1) X'y/n,  Gamma = X'X/n + beta I      (Eq. S2)
+//   regression      J(theta) = (1/n) ||y - X theta||^2 + beta theta'P theta           (Eq. S1)
+//                   alpha = (X'X/n + beta P)^(-1) X'y/n,  Gamma = X'X/n + beta P      (Eq. S2)
 //   classification  J(theta) = (1/n) sum_i log(1 + exp(-y~_i theta'x_i))
-//                              + ||theta||^2 / (2 C n),   y~ = 2 y - 1 in {-1, +1}     (Eq. S3)
+//                              + theta'P theta / (2 C n),  y~ = 2 y - 1 in {-1, +1}    (Eq. S3)
 //                   alpha = argmin J by Newton's method,
-//                   Gamma = X' diag(p (1 - p)) X / (2 n) + I / (2 C n),
+//                   Gamma = X' diag(p (1 - p)) X / (2 n) + P / (2 C n),
 //                   p = sigmoid(X alpha)                                              (Eq. S5)
 //
-// The penalty covers all of theta, the intercept entry (the constant feature,
-// x's last column) included, as in the public ELLA implementation's landmine
-// example. C is scikit-learn's LogisticRegression C: it minimises
+// P is the penalty mask: the identity but for a 0 at the intercept entry
+// (the constant feature, x's last column), so the intercept is not shrunk
+// and a column that is constant within a task gets weight exactly 0 there
+// (docs/supervised_method.md, section 1). With base.penalize_intercept P = I,
+// the penalty of the public ELLA implementation's landmine example. Gamma
+// stays positive definite either way: X's constant column makes the
+// intercept direction curved. C is scikit-learn's LogisticRegression C: it minimises
 // C sum log-loss + ||theta||^2 / 2, which is C n J(theta), so both have the
 // same minimiser. The public ELLA implementation's Gamma is X'X/(2n) for
 // regression (ours / 2 at beta = 0) and has I/(2C) for the logistic penalty
@@ -47,6 +51,9 @@ struct BaseLearnerOptions {
   double tolerance = 1e-10;
   // Newton steps at most; not converging by then is an InputError.
   int max_iterations = 100;
+  // false: the intercept entry is not penalised (P of Eqs. S1-S5 has a 0
+  // there); true: P = I, the public ELLA implementation's penalty.
+  bool penalize_intercept = false;
 
   template <class V>
   void Visit(V& v) {
@@ -58,6 +65,8 @@ struct BaseLearnerOptions {
       config::Positive());
     v("max_iterations", max_iterations, "Newton steps at most (logistic base learner)",
       config::AtLeast(1));
+    v("penalize_intercept", penalize_intercept,
+      "penalise the intercept entry too (the public ELLA code's penalty); false: unpenalised");
   }
 };
 
@@ -74,10 +83,16 @@ double Sigmoid(double z);
 // log(1 + exp(z)), evaluated without overflow or loss of precision for any z.
 double Log1pExp(double z);
 
+// The penalty mask P of Eqs. S1-S5 for p entries: ones, and a 0 at the
+// intercept (the last entry) unless penalize_intercept.
+Eigen::VectorXd PenaltyMask(Eigen::Index p, bool penalize_intercept);
+
 // Eqs. S1-S2: the ridge minimiser by a Cholesky solve of the normal equations
-// (X'X/n + beta I) theta = X'y/n, and Gamma = X'X/n + beta I. x is n x p with
-// n >= 1; beta > 0.
-BaseFit FitRidge(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double beta);
+// (X'X/n + beta P) theta = X'y/n, and Gamma = X'X/n + beta P, P =
+// PenaltyMask(p, penalize_intercept). x is n x p with n >= 1, its last column
+// the constant feature; beta > 0.
+BaseFit FitRidge(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, double beta,
+                 bool penalize_intercept);
 
 // Eqs. S3-S5: penalised logistic regression on labels y in {0, 1} with the
 // inverse penalty `c` (not options.c, so a caller can vary C), by Newton's

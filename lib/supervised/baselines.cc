@@ -1,5 +1,6 @@
 #include "supervised/baselines.h"
 
+#include <cmath>
 #include <string>
 
 #include "core/check.h"
@@ -32,6 +33,26 @@ int NearestDescriptor(const std::vector<Eigen::VectorXd>& phis, const Eigen::Vec
   return best;
 }
 
+Eigen::VectorXd ConstantModel(Problem problem, const std::vector<SupervisedTask>& tasks) {
+  TADELL_CHECK(!tasks.empty());
+  double sum = 0.0, n = 0.0;
+  for (const SupervisedTask& t : tasks) {
+    sum += t.y.sum();
+    n += static_cast<double>(t.y.size());
+  }
+  TADELL_CHECK_GT(n, 0.0);
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(tasks.front().x.cols());
+  const double mean = sum / n;
+  if (problem == Problem::kRegression) {
+    theta(theta.size() - 1) = mean;
+  } else {
+    if (!(mean > 0.0 && mean < 1.0))
+      throw InputError("the constant model: the training rows hold one class only");
+    theta(theta.size() - 1) = std::log(mean / (1.0 - mean));
+  }
+  return theta;
+}
+
 BaseFit PooledModel(Problem problem, const std::vector<SupervisedTask>& tasks,
                     const BaseLearnerOptions& options) {
   TADELL_CHECK(!tasks.empty());
@@ -50,7 +71,7 @@ BaseFit PooledModel(Problem problem, const std::vector<SupervisedTask>& tasks,
     at += t.x.rows();
   }
   try {
-    if (problem == Problem::kRegression) return FitRidge(x, y, options.beta);
+    if (problem == Problem::kRegression) return FitRidge(x, y, options.beta, options.penalize_intercept);
     return FitLogistic(x, y, options.c, options);
   } catch (const InputError& e) {
     throw InputError("the pooled model of " + std::to_string(tasks.size()) + " tasks: " + e.what());

@@ -24,6 +24,12 @@ int NearestDescriptor(const std::vector<Eigen::VectorXd>& phis, const Eigen::Vec
 // Eq. S12: one base-learner fit (FitBase) on the union of the tasks' samples,
 // stacked in task order (beta or c from options); an InputError reads "the
 // pooled model of N tasks: ...".
+// Eq. S14: the constant model of the tasks' pooled rows, theta = (0, ..., 0,
+// b): b the mean target (regression) or the log-odds log(r / (1 - r)) of the
+// share r of label 1 (classification; r strictly between 0 and 1) — what a
+// model that learned nothing from the features predicts.
+Eigen::VectorXd ConstantModel(Problem problem, const std::vector<SupervisedTask>& tasks);
+
 BaseFit PooledModel(Problem problem, const std::vector<SupervisedTask>& tasks,
                     const BaseLearnerOptions& options);
 

@@ -12,6 +12,7 @@
 #include "learners/method_options.h"
 #include "supervised/base_learner.h"
 #include "supervised/csv_data.h"
+#include "supervised/preprocess.h"
 #include "supervised/synthetic.h"
 #include "supervised/task.h"
 
@@ -129,6 +130,9 @@ struct SupervisedTuneOptions {
   // and base.c (classification); [] = the config's.
   std::vector<double> beta = {};
   std::vector<double> c = {};
+  // The descriptor coupling's weight: rho_scale of the methods of `methods`
+  // that couple descriptors (tadell, tademtl), one axis; [] = the config's.
+  std::vector<double> rho_scale = {};
   int trials = 0;  // trials per grid point; 0 = the config's trials
 
   template <class V>
@@ -144,6 +148,7 @@ struct SupervisedConfig {
   DataOptions data;
   SplitOptions split;
   SupervisedDescriptorOptions descriptor;
+  PreprocessOptions preprocess;
   BaseLearnerOptions base;
   int passes = 1;  // presentations of each training task in the lifelong stream
   StreamOrder stream_order = StreamOrder::kRandom;
@@ -175,6 +180,10 @@ void SupervisedTuneOptions::Visit(V& v) {
   v("beta", beta, "base.beta values to try (regression); [] = keep the config's",
     config::Positive());
   v("c", c, "base.c values to try (classification); [] = keep the config's", config::Positive());
+  v("rho_scale", rho_scale,
+    "rho_scale values to try for tadell and tademtl (the descriptor coupling); [] = keep the "
+    "config's",
+    config::Positive());
   v("trials", trials, "trials per grid point; 0 = the config's trials", config::AtLeast(0));
 }
 
@@ -191,6 +200,8 @@ void SupervisedConfig::Visit(V& v) {
   v("data", data, "the tasks: their data and descriptors");
   v("split", split, "task and sample splits of every trial");
   v("descriptor", descriptor, "the descriptor features phi(m)");
+  v("preprocess", preprocess,
+    "feature and target transforms fitted on each fit's training rows (docs/supervised.md)");
   v("base", base, "the single-task base learner (ridge or L2-logistic regression)");
   v("passes", passes, "presentations of each training task in the lifelong stream",
     config::AtLeast(1));

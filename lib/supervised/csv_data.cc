@@ -260,7 +260,6 @@ SupervisedData LoadCsvData(const CsvDataOptions& o) {
                                  task_columns.end());
     hashed += *d.bytes;
   }
-  if (o.standardize) StandardizeInputs(&data);
   data.source_hash = ConfigHash(hashed);  // FNV-1a 64, hex (runs/units.h)
   return data;
 }
@@ -340,38 +339,6 @@ bool CsvDataOptions::IsValid(const std::string& prefix, std::string* error) cons
     return fail(e.what());
   }
   return true;
-}
-
-void StandardizeInputs(SupervisedData* data) {
-  TADELL_CHECK(data != nullptr);
-  // z = (v - mean) / std (population std); a constant column becomes 0
-  // (exactly: its computed std would be rounding noise).
-  const auto standardize = [](auto column_of, int count, int entries) {
-    for (int j = 0; j < entries; ++j) {
-      double sum = 0.0, sum_sq = 0.0, n = 0.0;
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (int i = 0; i < count; ++i)
-        for (double v : column_of(i, j)) {
-          sum += v;
-          n += 1.0;
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-        }
-      const double mean = n > 0 ? sum / n : 0.0;
-      for (int i = 0; i < count; ++i)
-        for (double v : column_of(i, j)) sum_sq += (v - mean) * (v - mean);
-      const double scale = lo < hi ? 1.0 / std::sqrt(sum_sq / n) : 0.0;
-      for (int i = 0; i < count; ++i)
-        for (double& v : column_of(i, j)) v = lo < hi ? (v - mean) * scale : 0.0;
-    }
-  };
-  auto& tasks = data->tasks;
-  const int count = static_cast<int>(tasks.size());
-  if (count == 0) return;
-  standardize([&](int i, int j) { return tasks[i].x.col(j); }, count,
-              static_cast<int>(tasks[0].x.cols()) - 1);  // not the constant feature
-  standardize([&](int i, int j) { return tasks[i].descriptor.segment(j, 1); }, count,
-              static_cast<int>(tasks[0].descriptor.size()));
 }
 
 }  // namespace tadell

@@ -35,9 +35,6 @@ struct CsvDataOptions {
   std::vector<std::string> descriptor;  // entries: column, mean(c), std(c), min(c), max(c), rows
   std::string descriptor_file;          // "" = none; else a CSV with one row per task
   std::vector<std::string> descriptor_columns;  // columns of descriptor_file (ranges allowed)
-  // z-score every feature column over all rows and every descriptor entry
-  // over all tasks (uses no targets); the constant feature stays 1.
-  bool standardize = false;
   int min_samples = 10;  // a task with fewer rows is an error
 
   template <class V>
@@ -58,9 +55,6 @@ struct CsvDataOptions {
       config::AnyString{});
     v("descriptor_columns", descriptor_columns, "descriptor columns of descriptor_file",
       config::AnyString{});
-    v("standardize", standardize,
-      "z-score each feature column over all rows and each descriptor entry over all tasks "
-      "(no targets used)");
     v("min_samples", min_samples, "fewest rows a task may have", config::AtLeast(1));
   }
 
@@ -76,11 +70,6 @@ struct CsvDataOptions {
 // entry holds ".." but is not such a range.
 std::vector<std::string> ExpandColumnRanges(const std::vector<std::string>& names,
                                             const std::string& key);
-
-// z-scores every feature column (not the constant one) over all rows of all
-// tasks and every descriptor entry over all tasks, with the population std;
-// a constant column becomes 0. Uses no targets.
-void StandardizeInputs(SupervisedData* data);
 
 // Reads the data set: tasks in order of first appearance in the file, named
 // by the task column's text; x(t) = the feature columns plus a last column

@@ -7,6 +7,7 @@
 
 #include "core/format.h"
 #include "core/text.h"
+#include "results/report_sanity.h"
 #include "supervised/family.h"
 
 namespace tadell {
@@ -129,9 +130,10 @@ std::string SupervisedHeadline(const json& summary, const std::string& dir) {
   std::string claims;
   claims += Comparison(summary, "learning", "auc", "tadell", "ella");
   claims += Comparison(summary, "learning", "auc", "tadell", "tademtl");
-  for (const char* b : {"pooled", "nearest", "mean", "descriptor_ridge", "tademtl"})
+  for (const char* b : {"pooled", "nearest", "mean", "descriptor_ridge", "tademtl", "constant"})
     claims += Comparison(summary, "zero_shot", "reward", "tadell", b);
   if (!claims.empty()) out += "paired differences in " + primary + ":\n" + claims;
+  AppendSanity(out, summary, "", false);
   out += "full report: tadell report " + dir + "\n";
   return out;
 }

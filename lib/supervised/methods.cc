@@ -28,6 +28,9 @@ const SupervisedMethodRegistry& SupervisedMethods() {
           {K::kMean, "", false, true, false});
     r.Add("nearest", "zero-shot: alpha(t) of the training task with the nearest descriptor",
           {K::kNearest, "", false, true, false});
+    r.Add("constant",
+          "zero-shot: the training rows' mean target (regression) or log-odds (classification)",
+          {K::kConstant, "", false, true, false});
     return r;
   }();
   return registry;
@@ -46,19 +49,23 @@ MethodModels FitLearner(const std::string& method, const std::string& name,
   ctx.theta_init = Eigen::VectorXd::Zero(ctx.policy_dim);
   ctx.seed = Rng::ForStream(in.seed, {StreamLabel(method)}).NextU64();
   std::unique_ptr<Learner> learner = info.make(ctx, *in.options);
+  // Eq. P3: the learners see alpha / c (x / 1.0 and 1.0 * x are exact, so
+  // c = 1 changes nothing).
+  const double c = in.coupling_scale;
   for (int pos : in.stream) {
     const auto p = static_cast<std::size_t>(pos);
-    learner->Observe({pos, in.train_fits[p].alpha, in.train_fits[p].gamma, in.train_phi[p]});
+    learner->Observe({pos, in.train_fits[p].alpha / c, in.train_fits[p].gamma, in.train_phi[p]});
   }
   learner->Finish();
   MethodModels out;
   if (info.learning_curve)
     for (std::size_t t = 0; t < in.train_fits.size(); ++t)
-      out.train.push_back(learner->Policy(static_cast<int>(t)));
+      out.train.push_back(c * learner->Policy(static_cast<int>(t)));
   if (info.zero_shot)
     for (const auto& phi : in.test_phi) {
       std::optional<ZeroShotPolicy> z = learner->ZeroShot(phi);
       TADELL_CHECK(z.has_value());
+      z->theta = c * z->theta;
       out.test.push_back(z->theta);
       out.zero_shot.push_back(std::move(*z));
     }
@@ -90,6 +97,9 @@ MethodModels FitMethod(const std::string& method, const MethodInputs& in) {
       out.test.assign(in.test_phi.size(), MeanModel(alphas));
       return out;
     }
+    case SupervisedMethodKind::kConstant:
+      out.test.assign(in.test_phi.size(), ConstantModel(in.problem, in.train_parts));
+      return out;
     case SupervisedMethodKind::kNearest:
       for (const auto& phi : in.test_phi)
         out.test.push_back(

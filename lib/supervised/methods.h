@@ -3,7 +3,7 @@
 // lib/learners fed the supervised alpha(t), Gamma(t), phi(m(t)) (ella =
 // PG-ELLA's update, tadell, go_mtl, tademtl, and descriptor_ridge where it
 // is registered) and the zero-shot baselines that need no learner (pooled,
-// mean, nearest).
+// mean, nearest, constant).
 #pragma once
 
 #include <cstdint>
@@ -18,11 +18,12 @@
 #include "learners/learner.h"
 #include "learners/method_options.h"
 #include "supervised/base_learner.h"
+#include "supervised/preprocess.h"
 #include "supervised/task.h"
 
 namespace tadell {
 
-enum class SupervisedMethodKind { kSingleTask, kLearner, kPooled, kMean, kNearest };
+enum class SupervisedMethodKind { kSingleTask, kLearner, kPooled, kMean, kNearest, kConstant };
 
 struct SupervisedMethodInfo {
   SupervisedMethodKind kind = SupervisedMethodKind::kLearner;
@@ -41,9 +42,15 @@ const SupervisedMethodRegistry& SupervisedMethods();
 // (alpha(t), Gamma(t) from their training parts, in `train` order), their
 // descriptor features, the lifelong stream (positions into the training
 // tasks), the test tasks' descriptor features and own base fits (for the
-// reference), and the training parts themselves (for pooled).
+// reference), and the training parts themselves (for pooled). Parts and fits
+// are of the preprocessed data (supervised/preprocess.h), whose statistics
+// come from the training parts' raw rows.
 struct MethodInputs {
   Problem problem = Problem::kRegression;
+  Preprocess preprocess;  // Eqs. P1-P3 of this fit
+  // c of Eq. P3: the learners observe alpha(t) / c, and their models are
+  // multiplied by c (preprocess.coupling_scale).
+  double coupling_scale = 1.0;
   const MethodOptions* options = nullptr;
   const BaseLearnerOptions* base = nullptr;
   std::vector<SupervisedTask> train_parts;  // the training tasks' training rows

@@ -64,13 +64,13 @@ double Auc(const Eigen::VectorXd& labels01, const Eigen::VectorXd& scores) {
   return wins / (positives * negatives);
 }
 
-double Accuracy(const Eigen::VectorXd& labels01, const Eigen::VectorXd& probabilities) {
-  TADELL_CHECK_EQ(labels01.size(), probabilities.size());
+double Accuracy(const Eigen::VectorXd& labels01, const Eigen::VectorXd& margins) {
+  TADELL_CHECK_EQ(labels01.size(), margins.size());
   if (labels01.size() == 0) return kNoScore;
   double correct = 0.0;
   for (Eigen::Index i = 0; i < labels01.size(); ++i) {
     TADELL_CHECK(IsBinaryLabel(labels01[i]));
-    const double predicted = probabilities[i] >= 0.5 ? 1.0 : 0.0;  // Eq. S9
+    const double predicted = margins[i] > 0.0 ? 1.0 : 0.0;  // Eq. S9: a tie goes to 0
     correct += predicted == labels01[i] ? 1.0 : 0.0;
   }
   return correct / static_cast<double>(labels01.size());
@@ -105,7 +105,7 @@ std::vector<std::pair<Metric, double>> Evaluate(Problem problem, const Eigen::Ma
         v = Auc(y, margin);
         break;
       case Metric::kAccuracy:
-        v = Accuracy(y, out);
+        v = Accuracy(y, margin);
         break;
     }
     scores.emplace_back(m, v);

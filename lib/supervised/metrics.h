@@ -42,10 +42,11 @@ double ExplainedVariance(const Eigen::VectorXd& y, const Eigen::VectorXd& yhat);
 // score is NaN.
 double Auc(const Eigen::VectorXd& labels01, const Eigen::VectorXd& scores);
 
-// Eq. S9: the fraction of samples whose predicted label, 1 when the
-// probability is >= 0.5 and 0 otherwise, equals the label (in {0, 1}); NaN for
-// n = 0.
-double Accuracy(const Eigen::VectorXd& labels01, const Eigen::VectorXd& probabilities);
+// Eq. S9: the fraction of samples whose predicted label, 1 when the margin
+// x theta is > 0 and 0 otherwise (so a margin of exactly 0 predicts the
+// first class, 0, as scikit-learn's predict does), equals the label (in
+// {0, 1}); NaN for n = 0.
+double Accuracy(const Eigen::VectorXd& labels01, const Eigen::VectorXd& margins);
 
 // The metrics of a problem, in report order: regression rmse,
 // explained_variance; classification auc, accuracy.
@@ -55,10 +56,9 @@ std::vector<Metric> MetricsOf(Problem problem);
 bool HigherIsBetter(Metric metric);
 
 // Every metric of MetricsOf(problem) of the model theta on (x, y): RMSE and
-// explained variance of the predictions x theta; accuracy of the
-// probabilities sigmoid(x theta) (Predict, base_learner.h); AUC of the
-// margins x theta (the same order as the probabilities, without the ties of
-// probabilities that round to 0 or 1).
+// explained variance of the predictions x theta; accuracy and AUC of the
+// margins x theta (the same order as the probabilities sigmoid(x theta),
+// without the ties of probabilities that round to 0 or 1).
 std::vector<std::pair<Metric, double>> Evaluate(Problem problem, const Eigen::MatrixXd& x,
                                                 const Eigen::VectorXd& y,
                                                 const Eigen::VectorXd& theta);

@@ -25,6 +25,7 @@ nlohmann::json SupervisedModelJson(const std::string& method, int trial,
     nlohmann::json j = models.report;
     j["method"] = method;
     j["trial"] = trial;
+    j["preprocess"] = PreprocessJson(in.preprocess);
     nlohmann::json test = nlohmann::json::array();
     for (std::size_t t = 0; t < models.zero_shot.size(); ++t)
       test.push_back({{"task", t},
@@ -34,7 +35,8 @@ nlohmann::json SupervisedModelJson(const std::string& method, int trial,
     if (!test.empty()) j["test"] = test;
     return j;
   }
-  nlohmann::json j = {{"method", method}, {"trial", trial}};
+  nlohmann::json j = {
+      {"method", method}, {"trial", trial}, {"preprocess", PreprocessJson(in.preprocess)}};
   const LearnedModel& model = *models.model;
   nlohmann::json train = nlohmann::json::array();
   for (const auto& [task, s] : model.codes) {
@@ -45,7 +47,7 @@ nlohmann::json SupervisedModelJson(const std::string& method, int trial,
                         {"gamma", MatrixJson(in.train_fits.at(p).gamma)},
                         {"phi", VectorJson(in.train_phi.at(p))},
                         {"s", VectorJson(s)},
-                        {"theta", VectorJson(model.l * s)}};
+                        {"theta", VectorJson(in.coupling_scale * (model.l * s))}};
     if (auto it = model.rhos.find(task); it != model.rhos.end()) t["rho"] = it->second;
     train.push_back(t);
   }

@@ -31,6 +31,39 @@ int IterationOf(const SupervisedRow& r, const std::map<std::string, std::set<int
   return static_cast<int>(std::distance(s.begin(), s.find(key)));
 }
 
+// The sanity test of docs/supervised.md ("Sanity"): every zero-shot model
+// learned from the training tasks against the constant model (the training
+// rows' mean target or log-odds), by the paired comparison of their
+// zero-shot scores; "worse" when it scores below the constant model with a
+// sign-flip p < 0.05 (worse than a model that ignores the features, by more
+// than the trials' noise).
+json Sanity(const json& summary) {
+  json methods = json::object();
+  json failed = json::array();
+  if (!summary.contains("comparisons") || !summary["comparisons"].is_array()) return json();
+  for (const auto& c : summary["comparisons"]) {
+    if (c.value("phase", "") != "zero_shot" || c.value("statistic", "") != "reward") continue;
+    const std::string a = c.value("a", ""), b = c.value("b", "");
+    if (a != "constant" && b != "constant") continue;
+    const std::string method = a == "constant" ? b : a;
+    if (method == "single_task" || !c["mean"].is_number()) continue;
+    const double diff = (a == "constant" ? -1.0 : 1.0) * c["mean"].get<double>();
+    const double p = c.contains("sign_flip_p") && c["sign_flip_p"].is_number()
+                         ? c["sign_flip_p"].get<double>()
+                         : 1.0;
+    const bool worse = diff < 0.0 && p < 0.05;
+    methods[method] = {{"difference", diff}, {"sign_flip_p", p}, {"worse", worse}};
+    if (worse) failed.push_back(method);
+  }
+  if (methods.empty()) return json();
+  return {{"reference", "constant"},
+          {"rule",
+           "a zero-shot method fails when its mean zero-shot score minus the constant model's "
+           "is below 0 with a paired sign-flip p < 0.05"},
+          {"methods", methods},
+          {"failed", failed}};
+}
+
 }  // namespace
 
 std::string PrimaryMetric(Problem problem) {
@@ -126,6 +159,7 @@ nlohmann::json SupervisedSummary(const SupervisedConfig& config, Problem problem
     all[m] = entry;
   }
   summary["metrics"] = all;
+  if (json sanity = Sanity(summary); !sanity.is_null()) summary["sanity"] = sanity;
   // The x axis of the curve phases: iteration i is the i-th of these.
   std::set<int> n, seen;
   for (const auto& r : rows) {

@@ -48,18 +48,27 @@ struct TrialData {
 };
 
 // The inputs of the methods from the training tasks at positions `seen`
-// (into split.train; their stream order is kept) with n samples per task.
+// (into split.train; their stream order is kept) with n samples per task:
+// the preprocessing (Eqs. P1-P3) fitted on those tasks' training parts,
+// then every part (the test tasks' own training parts too) transformed by
+// it before its base fit.
 MethodInputs Inputs(const TrialData& td, const std::vector<int>& seen, int n) {
   const SupervisedConfig& c = td.config;
   MethodInputs in;
   in.problem = td.data.problem;
   in.options = &c.method_options;
   in.base = &c.base;
+  const auto part = [&](int task) {
+    return TrainingPart(td.data.tasks[static_cast<std::size_t>(task)],
+                        td.split.train_rows[static_cast<std::size_t>(task)], n);
+  };
+  std::vector<SupervisedTask> raw;
+  for (int pos : seen) raw.push_back(part(td.split.train[static_cast<std::size_t>(pos)]));
+  in.preprocess = FitPreprocess(c.preprocess, in.problem, raw);
+  in.coupling_scale = in.preprocess.coupling_scale;
   std::vector<int> index(td.split.train.size(), -1);  // position in split.train -> in seen
   for (std::size_t i = 0; i < seen.size(); ++i) {
-    const int task = td.split.train[static_cast<std::size_t>(seen[i])];
-    in.train_parts.push_back(TrainingPart(td.data.tasks[static_cast<std::size_t>(task)],
-                                          td.split.train_rows[static_cast<std::size_t>(task)], n));
+    in.train_parts.push_back(ApplyPreprocess(in.preprocess, raw[i]));
     in.train_fits.push_back(Fit(c, in.problem, in.train_parts.back()));
     in.train_phi.push_back(td.train_phi[static_cast<std::size_t>(seen[i])]);
     index[static_cast<std::size_t>(seen[i])] = static_cast<int>(i);
@@ -68,9 +77,7 @@ MethodInputs Inputs(const TrialData& td, const std::vector<int>& seen, int n) {
     if (index[static_cast<std::size_t>(pos)] >= 0)
       in.stream.push_back(index[static_cast<std::size_t>(pos)]);
   for (int task : td.split.test)
-    in.test_fits.push_back(Fit(c, in.problem,
-                               TrainingPart(td.data.tasks[static_cast<std::size_t>(task)],
-                                            td.split.train_rows[static_cast<std::size_t>(task)], n)));
+    in.test_fits.push_back(Fit(c, in.problem, ApplyPreprocess(in.preprocess, part(task))));
   in.test_phi = td.test_phi;
   in.descriptor_constant_features = c.descriptor.constant != 0.0 ? 1 : 0;
   in.seed = Rng::ForStream(c.seed, {static_cast<std::uint64_t>(td.trial), StreamLabel("learners"),
@@ -80,8 +87,9 @@ MethodInputs Inputs(const TrialData& td, const std::vector<int>& seen, int n) {
   return in;
 }
 
-// The scores of `theta` on `task`'s evaluation part, and with synthetic
-// data its relative error against the true theta(t).
+// The scores of `theta` (a model of the raw data, Eq. P4) on `task`'s
+// evaluation part, and with synthetic data its relative error against the
+// true theta(t).
 void Score(TrialData& td, const SupervisedRow& base, int task, const Eigen::VectorXd& theta) {
   const SupervisedTask& e = td.eval[static_cast<std::size_t>(task)];
   for (const auto& [metric, value] : Evaluate(td.data.problem, e.x, e.y, theta)) {
@@ -119,14 +127,14 @@ void ScoreMethods(TrialData& td, const std::string& experiment, const std::vecto
         const int task = td.split.train[static_cast<std::size_t>(seen[i])];
         base.split = "train";
         base.task = td.data.tasks[static_cast<std::size_t>(task)].name;
-        Score(td, base, task, m.train[i]);
+        Score(td, base, task, RawModel(in.preprocess, m.train[i]));
       }
     if (wants_test)
       for (std::size_t i = 0; i < td.split.test.size(); ++i) {
         const int task = td.split.test[i];
         base.split = "test";
         base.task = td.data.tasks[static_cast<std::size_t>(task)].name;
-        Score(td, base, task, m.test[i]);
+        Score(td, base, task, RawModel(in.preprocess, m.test[i]));
       }
     if (models && (m.model || !m.report.is_null()))
       models->emplace_back(method + "_trial" + std::to_string(td.trial) + ".json",

@@ -41,9 +41,9 @@ void CheckTuneOptions(const SupervisedTuneOptions& t) {
     if (v != std::floor(v) || v > 1e9)
       throw InputError("'tune.k' entries must be whole numbers, got " + FormatDouble(v));
   if (HasRepeats(t.k) || HasRepeats(t.mu) || HasRepeats(t.lambda) || HasRepeats(t.beta) ||
-      HasRepeats(t.c))
-    throw InputError("'tune.k', 'tune.mu', 'tune.lambda', 'tune.beta' and 'tune.c' must not "
-                     "repeat a value");
+      HasRepeats(t.c) || HasRepeats(t.rho_scale))
+    throw InputError("'tune.k', 'tune.mu', 'tune.lambda', 'tune.beta', 'tune.c' and "
+                     "'tune.rho_scale' must not repeat a value");
   if (t.methods.empty() || HasRepeats(t.methods))
     throw InputError("'tune.methods' must name at least one method, each once");
 }
@@ -78,6 +78,16 @@ SweepPlan SupervisedTunePlan(const std::string& config_file, const std::vector<s
   add("k", config.tune.k, true);
   add("mu", config.tune.mu, false);
   add("lambda", config.tune.lambda, false);
+  if (!config.tune.rho_scale.empty()) {
+    SweepAxis a;
+    a.name = "rho_scale";
+    for (const std::string& m : config.tune.methods)
+      if (m == "tadell" || m == "tademtl") a.keys.push_back(m + ".rho_scale");
+    if (a.keys.empty())
+      throw InputError("'tune.rho_scale' needs tadell or tademtl among 'tune.methods'");
+    for (double v : config.tune.rho_scale) a.values.push_back(FormatDouble(v));
+    axes.push_back(std::move(a));
+  }
   auto add_base = [&](const char* name, const std::vector<double>& values) {
     if (values.empty()) return;
     SweepAxis a;

@@ -43,7 +43,8 @@ Data MakeData(Problem problem, int n, int d, std::uint64_t seed) {
 }
 
 BaseFit Fit(Problem problem, const Data& data, const BaseLearnerOptions& options) {
-  if (problem == Problem::kRegression) return FitRidge(data.x, data.y, options.beta);
+  if (problem == Problem::kRegression)
+    return FitRidge(data.x, data.y, options.beta, options.penalize_intercept);
   return FitLogistic(data.x, data.y, options.c, options);
 }
 
@@ -85,6 +86,7 @@ struct RangeChecker {
   void operator()(const char* key, T& value, const char*, config::Range range) {
     EXPECT_TRUE(range.Contains(static_cast<double>(value))) << key << " = " << value;
   }
+  void operator()(const char*, bool&, const char*) {}  // a flag has no range
 };
 
 TEST(BaseLearnerOptions, DefaultsAreInTheirRanges) {
@@ -96,22 +98,58 @@ TEST(BaseLearnerOptions, DefaultsAreInTheirRanges) {
 TEST(Ridge, MatchesQrOfTheAugmentedLeastSquaresSystem) {
   const Data data = MakeData(Problem::kRegression, 30, 4, 1);
   const double beta = 0.05, n = 30.0;
-  // argmin ||[X/sqrt(n); sqrt(beta) I] theta - [y/sqrt(n); 0]||^2 is Eq. S1's minimiser.
-  Eigen::MatrixXd a(30 + 5, 5);
-  a << data.x / std::sqrt(n), std::sqrt(beta) * Eigen::MatrixXd::Identity(5, 5);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(35);
-  b.head(30) = data.y / std::sqrt(n);
-  const Eigen::VectorXd expected = a.householderQr().solve(b);
-  const BaseFit fit = FitRidge(data.x, data.y, beta);
-  EXPECT_LE((fit.alpha - expected).norm(), 1e-12 * expected.norm());
-  EXPECT_EQ(fit.iterations, 0);
+  for (bool penalize_intercept : {false, true}) {
+    // argmin ||[X/sqrt(n); sqrt(beta) P] theta - [y/sqrt(n); 0]||^2 is Eq. S1's
+    // minimiser (P = I, or I with a 0 at the intercept).
+    Eigen::MatrixXd p = Eigen::MatrixXd::Identity(5, 5);
+    if (!penalize_intercept) p(4, 4) = 0.0;
+    Eigen::MatrixXd a(30 + 5, 5);
+    a << data.x / std::sqrt(n), std::sqrt(beta) * p;
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(35);
+    b.head(30) = data.y / std::sqrt(n);
+    const Eigen::VectorXd expected = a.householderQr().solve(b);
+    const BaseFit fit = FitRidge(data.x, data.y, beta, penalize_intercept);
+    EXPECT_LE((fit.alpha - expected).norm(), 1e-12 * expected.norm()) << penalize_intercept;
+    EXPECT_EQ(fit.iterations, 0);
+    EXPECT_LE((fit.gamma - (data.x.transpose() * data.x / n + beta * p)).norm(), 1e-14 * n);
+  }
+}
+
+TEST(Ridge, AnUnpenalisedInterceptIsTheMeanOfAnInterceptOnlyFit) {
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Ones(4, 1);
+  const Eigen::Vector4d y(1, 2, 4, 9);
+  EXPECT_NEAR(FitRidge(x, y, 0.5, false).alpha(0), 4.0, 1e-15);
+  EXPECT_NEAR(FitRidge(x, y, 0.5, true).alpha(0), 4.0 / 1.5, 1e-15);  // shrunk by 1 / (1 + beta)
+}
+
+// A column constant within the task (an indicator that one school's students
+// all share) is collinear with the intercept there: with the intercept
+// unpenalised its weight is 0, so it cannot carry the task's level into
+// another task where the column varies; penalising every entry splits the
+// level between the two.
+TEST(BaseLearner, AColumnConstantWithinTheTaskGetsNoWeightWithAnUnpenalisedIntercept) {
+  for (Problem problem : {Problem::kRegression, Problem::kClassification}) {
+    Data data = MakeData(problem, 40, 3, 7);
+    data.x.col(1).setConstant(2.5);
+    if (problem == Problem::kRegression) data.y.array() += 20.0;  // a high level
+    BaseLearnerOptions options;
+    options.beta = 0.1;
+    options.c = 0.5;
+    const BaseFit fit = Fit(problem, data, options);
+    EXPECT_LE(std::abs(fit.alpha(1)), 1e-9 * fit.alpha.norm()) << fit.alpha.transpose();
+    options.penalize_intercept = true;
+    const BaseFit shared = Fit(problem, data, options);
+    EXPECT_GT(std::abs(shared.alpha(1)), 1e-3 * shared.alpha.norm()) << shared.alpha.transpose();
+  }
 }
 
 TEST(Ridge, WithFewerSamplesThanFeaturesTheFitLiesInTheRowSpace) {
   // n = 3 < p = 7: still well posed, and alpha = X'w for some w (the ridge
   // solution has no component in X's null space).
+  // (Every entry penalised: with the intercept free it is the row space of
+  // the centred features plus the intercept.)
   const Data data = MakeData(Problem::kRegression, 3, 6, 2);
-  const BaseFit fit = FitRidge(data.x, data.y, 1e-3);
+  const BaseFit fit = FitRidge(data.x, data.y, 1e-3, true);
   const Eigen::VectorXd w = data.x.transpose().colPivHouseholderQr().solve(fit.alpha);
   EXPECT_LE((data.x.transpose() * w - fit.alpha).norm(), 1e-9 * fit.alpha.norm());
   EXPECT_TRUE(fit.alpha.allFinite());

@@ -65,12 +65,12 @@ TEST(Baseline, PooledRidgeIsTheFitOfTheStackedRows) {
   Eigen::VectorXd y(39);
   x << tasks[2].x, tasks[1].x, tasks[0].x;
   y << tasks[2].y, tasks[1].y, tasks[0].y;
-  const BaseFit expected = FitRidge(x, y, options.beta);
+  const BaseFit expected = FitRidge(x, y, options.beta, options.penalize_intercept);
   EXPECT_LE((pooled.alpha - expected.alpha).norm(), 1e-12 * expected.alpha.norm());
-  // Gamma of the pool = the sample-weighted mean of the tasks' data terms, plus beta I.
+  // Gamma of the pool = the sample-weighted mean of the tasks' data terms, plus beta P.
   Eigen::MatrixXd weighted = Eigen::MatrixXd::Zero(3, 3);
   for (const SupervisedTask& t : tasks)
-    weighted += static_cast<double>(t.x.rows()) * FitRidge(t.x, t.y, options.beta).gamma;
+    weighted += static_cast<double>(t.x.rows()) * FitRidge(t.x, t.y, options.beta, options.penalize_intercept).gamma;
   EXPECT_LE((pooled.gamma - weighted / 39.0).norm(), 1e-12 * pooled.gamma.norm());
 }
 

@@ -231,32 +231,6 @@ TEST_F(CsvDataTest, PlainAndGzipReadAlikeAndTheHashFollowsTheBytes) {
   EXPECT_NE(LoadCsvData(SmallOptions(Write("t.csv", changed))).source_hash, plain.source_hash);
 }
 
-TEST_F(CsvDataTest, StandardizeZScoresFeaturesAndDescriptorsNotTargets) {
-  CsvDataOptions o = SmallOptions(Write("s.csv", kCsvSmall));
-  o.standardize = true;
-  const SupervisedData data = LoadCsvData(o);
-  const SupervisedData raw = LoadCsvData(SmallOptions(o.file));
-  // Each feature over all five rows, from the raw values.
-  for (Eigen::Index j = 0; j < 2; ++j) {
-    std::vector<double> v;
-    for (const auto& t : raw.tasks)
-      for (Eigen::Index i = 0; i < t.x.rows(); ++i) v.push_back(t.x(i, j));
-    double mean = 0.0, var = 0.0;
-    for (double x : v) mean += x / 5.0;
-    for (double x : v) var += (x - mean) * (x - mean) / 5.0;
-    for (std::size_t t = 0; t < raw.tasks.size(); ++t)
-      for (Eigen::Index i = 0; i < raw.tasks[t].x.rows(); ++i)
-        EXPECT_NEAR(data.tasks[t].x(i, j), (raw.tasks[t].x(i, j) - mean) / std::sqrt(var), 1e-14);
-  }
-  for (const auto& t : data.tasks) EXPECT_TRUE((t.x.col(2).array() == 1.0).all());
-  // Each descriptor entry over the two tasks: +-1 (every entry differs here).
-  for (Eigen::Index j = 0; j < 6; ++j) {
-    EXPECT_NEAR(data.tasks[0].descriptor(j) + data.tasks[1].descriptor(j), 0.0, 1e-12);
-    EXPECT_NEAR(std::abs(data.tasks[0].descriptor(j)), 1.0, 1e-12);
-  }
-  for (std::size_t i = 0; i < data.tasks.size(); ++i) EXPECT_EQ(data.tasks[i].y, raw.tasks[i].y);
-}
-
 TEST(CsvData, RangesExpandAndMalformedOnesAreRefused) {
   EXPECT_EQ(ExpandColumnRanges({"a", "x1..x3", "m08..m10"}, "k"),
             (std::vector<std::string>{"a", "x1", "x2", "x3", "m08", "m09", "m10"}));
@@ -405,20 +379,6 @@ TEST_F(CsvDataTest, DescriptorFileAddsTaskColumnsAndChecksItsRows) {
   ExpectCsvError(o, {"descriptor file", "absent.csv", "does not exist"});
 }
 
-TEST_F(CsvDataTest, StandardizeSetsAConstantColumnToZero) {
-  CsvDataOptions o = SmallOptions(Write("k.csv",
-                                        "g,x1,x2,c,y\nb,0.1,1,5,0\nb,0.1,2,5,1\n"
-                                        "a,0.1,3,5,1\na,0.1,4,5,0\n"));
-  o.standardize = true;
-  o.descriptor = {"c", "rows"};  // both the same for the two tasks
-  const SupervisedData data = LoadCsvData(o);
-  for (const auto& t : data.tasks) {
-    EXPECT_TRUE((t.x.col(0).array() == 0.0).all()) << t.x;
-    EXPECT_TRUE((t.descriptor.array() == 0.0).all()) << t.descriptor;
-  }
-  EXPECT_NEAR(data.tasks[0].x(0, 1), -1.5 / std::sqrt(1.25), 1e-15);
-}
-
 TEST_F(CsvDataTest, OptionsReadFromYamlAndWrittenBack) {
   const std::string yaml = Write("c.yaml",
                                  "file: data/x.csv.gz\n"
@@ -426,14 +386,12 @@ TEST_F(CsvDataTest, OptionsReadFromYamlAndWrittenBack) {
                                  "task: field\n"
                                  "features: [x1..x9]\n"
                                  "target: mine\n"
-                                 "descriptor: [rows, mean(x1), x2]\n"
-                                 "standardize: true\n");
+                                 "descriptor: [rows, mean(x1), x2]\n");
   CsvDataOptions o;
   config::Load(yaml, {"min_samples=5"}, o, [](const CsvDataOptions&, config::Context&) {});
   EXPECT_EQ(o.problem, Problem::kClassification);
   EXPECT_EQ(o.features, std::vector<std::string>{"x1..x9"});
   EXPECT_EQ(o.descriptor, (std::vector<std::string>{"rows", "mean(x1)", "x2"}));
-  EXPECT_TRUE(o.standardize);
   EXPECT_EQ(o.min_samples, 5);
   std::string error;
   EXPECT_TRUE(o.IsValid("data", &error)) << error;

@@ -69,11 +69,12 @@ TEST(Auc, HandExamplesAndUndefinedCases) {
   EXPECT_TRUE(std::isnan(Auc(labels, with_nan)));
 }
 
-TEST(Metric, AccuracyThresholdsAtOneHalfInclusive) {
+TEST(Metric, AccuracyThresholdsTheMarginAtZeroWithTiesToTheFirstClass) {
   const Eigen::VectorXd labels = Values({1, 0, 0, 0});
-  // 0.5 predicts 1 (right), 0.49 predicts 0 (right), 0.9 predicts 1 (wrong), 0.1 (right).
-  EXPECT_DOUBLE_EQ(Accuracy(labels, Values({0.5, 0.49, 0.9, 0.1})), 0.75);
-  EXPECT_EQ(Accuracy(labels, Values({0.5, 0.5, 0.5, 0.5})), 0.25);
+  // 1e-300 predicts 1 (right), 0 predicts 0 (right), 2 predicts 1 (wrong), -3 (right).
+  EXPECT_DOUBLE_EQ(Accuracy(labels, Values({1e-300, 0.0, 2.0, -3.0})), 0.75);
+  // A zero model predicts class 0 everywhere, as scikit-learn does.
+  EXPECT_EQ(Accuracy(labels, Values({0.0, 0.0, 0.0, -0.0})), 0.75);
   EXPECT_TRUE(std::isnan(Accuracy(Eigen::VectorXd(0), Eigen::VectorXd(0))));
 }
 
@@ -125,7 +126,7 @@ TEST(Metric, EvaluateAgreesWithTheMetricFunctions) {
   ASSERT_EQ(cls.size(), 2u);
   const Eigen::VectorXd p = Predict(Problem::kClassification, x, theta);
   EXPECT_EQ(cls[0].second, Auc(labels, p));
-  EXPECT_EQ(cls[1].second, Accuracy(labels, p));
+  EXPECT_EQ(cls[1].second, Accuracy(labels, x * theta));
 }
 
 TEST(Metric, EvaluateRanksByMarginsWhereProbabilitiesSaturate) {
