@@ -17,9 +17,12 @@ data:
     target: mine
     descriptor_file: data/landmine_tasks.csv
     descriptor_columns: [foliated]
-    standardize: true
+# Feature standardisation and target centring, fitted on each fit's training
+# rows (docs/supervised.md, "Preprocessing"):
+preprocess: {features: standardize, target: center}
 split: {train: 0.5, tune: 0.3, samples: 0.5}
-methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge]
+methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge,
+  constant]
 experiments: [learning, zero_shot, sample_efficiency, tasks_seen]
 sample_efficiency: {n: [10, 20, 40, 80]}
 tasks_seen: {fractions: [0.25, 0.5, 0.75, 1]}
@@ -40,4 +43,5 @@ tune:
   mu: [0.0001, 0.001, 0.01, 0.1]
   lambda: [0.0001, 0.01, 1]
   methods: [ella, tadell, go_mtl, tademtl]
+  rho_scale: [0.1, 1, 10]
   c: [0.1, 1, 10]

@@ -5,8 +5,9 @@
 # on these very splits):
 #   - k = 1 latent component, every field a training task, one pass over
 #     the fields in their order (fields 1..29);
-#   - logistic regression with C = 1 on the raw features with a constant
-#     feature appended (ours always appends it), the penalty on all of theta;
+#   - logistic regression with C = 1 on the raw features (preprocess: none)
+#     with a constant feature appended (ours always appends it), the penalty
+#     on all of theta, the intercept's entry included (base.penalize_intercept);
 #   - each field's samples split 50/50 into training and evaluation parts
 #     (stratified by class here; the example's split is not), 10 trials;
 #   - its mu = 1 and lam = 1e-5 on our scaling: its L update is ours
@@ -32,9 +33,9 @@ data:
     target: mine
     descriptor_file: data/landmine_tasks.csv
     descriptor_columns: [foliated]
-    standardize: false
 split: {train: 1.0, tune: 0, samples: 0.5}
-base: {c: 1}
+preprocess: {features: none, target: none}
+base: {c: 1, penalize_intercept: true}
 stream_order: data
 passes: 1
 ella: {k: 1, mu: 0.0391, lambda: 0.00001}

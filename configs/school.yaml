@@ -20,9 +20,12 @@ data:
     features: [x1..x3, x6..x21]
     target: score
     descriptor: [x22..x27, mean(x4), mean(x5)]
-    standardize: true
+# Feature standardisation and target centring, fitted on each fit's training
+# rows (docs/supervised.md, "Preprocessing"):
+preprocess: {features: standardize, target: center}
 split: {train: 0.5, tune: 0.2, samples: 0.5}
-methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge]
+methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge,
+  constant]
 experiments: [learning, zero_shot, sample_efficiency, tasks_seen]
 sample_efficiency: {n: [5, 10, 20, 40]}
 tasks_seen: {fractions: [0.1, 0.25, 0.5, 1]}
@@ -43,4 +46,5 @@ tune:
   mu: [0.01, 0.1, 1, 10]
   lambda: [0.0001, 0.01, 1]
   methods: [ella, tadell, go_mtl, tademtl]
+  rho_scale: [0.1, 1, 10]
   beta: [0.01, 0.1, 1]

@@ -18,7 +18,8 @@ data:
     nonzeros: 2
     descriptor_noise: 0.1
 split: {train: 0.5, tune: 0.2, samples: 0.5}
-methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge]
+methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge,
+  constant]
 experiments: [learning, zero_shot, sample_efficiency, tasks_seen]
 sample_efficiency: {n: [10, 20, 40, 100]}
 tasks_seen: {fractions: [0.1, 0.25, 0.5, 1]}
@@ -36,3 +37,4 @@ tune:
   mu: [0.0001, 0.001, 0.01, 0.1]
   lambda: [0.0001, 0.01, 1]
   methods: [ella, tadell, go_mtl, tademtl]
+  rho_scale: [0.1, 1, 10]
