@@ -5,7 +5,7 @@ cmake_minimum_required(VERSION 3.22)
 # 0.3.0 is the faithful reproduction (issue 13): new shipped settings chosen on the
 # tuning tasks, the feature-subset study's k = |subset| + 1, and new result fields
 # (spectral radius, unstable fraction, IQM, probability of improvement).
-project(tadell VERSION 0.4.0 LANGUAGES CXX)
+project(tadell VERSION 0.5.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

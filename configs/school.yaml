@@ -31,14 +31,14 @@ sample_efficiency: {n: [5, 10, 20, 40]}
 tasks_seen: {fractions: [0.1, 0.25, 0.5, 1]}
 # Chosen by `tadell tune configs/school.yaml` on the tuning tasks
 # (docs/tuning/school_grid.csv, best first; docs/tuning.md, "Supervised runs"):
-ella: {k: 2, mu: 0.1, lambda: 1e-04}
-tadell: {k: 2, mu: 0.1, lambda: 1e-04}
-go_mtl: {k: 2, mu: 0.1, lambda: 1e-04}
-tademtl: {k: 2, mu: 0.1, lambda: 1e-04}
-base: {beta: 0.01}
+ella: {k: 4, mu: 1, lambda: 1e-04}
+tadell: {k: 4, mu: 1, lambda: 1e-04, rho_scale: 1}
+go_mtl: {k: 4, mu: 1, lambda: 1e-04}
+tademtl: {k: 4, mu: 1, lambda: 1e-04, rho_scale: 1}
+base: {beta: 0.1}
 # descriptor_ridge's ridge and weighting, chosen second on the tuning tasks
 # (docs/tuning/school_ridge_grid.csv; docs/tuning.md, "Supervised runs"):
-descriptor_ridge: {ridge: 10, gamma_weighted: true}
+descriptor_ridge: {ridge: 10, gamma_weighted: false}
 # The grid of `tadell tune configs/school.yaml` (docs/tuning.md, "Supervised
 # runs"); its table is docs/tuning/school_grid.csv.
 tune:
