@@ -11,8 +11,14 @@ docs/method.md, section 4.9:
 (A_t = Gamma(t) with gamma_weighted, else I; the intercept column is not
 penalised), by NumPy's least squares on the stacked, whitened system (not
 the normal equations the C++ solves), and checks the saved W and every test
-task's zero-shot theta = W [phi; 1] (phi without its constant feature) to
+task's zero-shot theta = c W [phi; 1] (phi without its constant feature) to
 --tol (default 1e-10) in max |difference| / (1 + max |W|).
+
+c is the coupling scale of a supervised run (docs/supervised_method.md,
+Eq. P3; the model file's preprocess.coupling_scale): the learner observes
+alpha~(t) / c, so the saved alpha(t) and W are at that scale and the saved
+zero-shot theta is c W [phi; 1], a model of the transformed data. An RL
+run's file has no preprocess block: c = 1.
 
 usage: check_descriptor_ridge.py RESULTS_DIR [--tol 1e-10]
 """
@@ -64,13 +70,14 @@ def check(path, tol):
     if not err <= tol:
         problems.append("W differs from the NumPy fit by %.3g (relative to 1 + max |W|)" % err)
     constant = int(m.get("descriptor_constant_features", 0))
+    c = float(m.get("preprocess", {}).get("coupling_scale", 1.0))
     for t in m.get("test", []):
         phi = np.array(t["phi"], float)
         phi = phi[:len(phi) - constant]
-        theta = w_ours @ np.append(phi, 1.0)
+        theta = c * (w_ours @ np.append(phi, 1.0))
         e = np.abs(np.array(t["theta"], float) - theta).max() / (1.0 + np.abs(theta).max())
         if not e <= tol:
-            problems.append("test task %d: theta != W [phi; 1] (%.3g)" % (t["task"], e))
+            problems.append("test task %d: theta != c W [phi; 1] (%.3g)" % (t["task"], e))
     return problems, err, len(m["train"]), len(m.get("test", []))
 
 

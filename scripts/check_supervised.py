@@ -1,32 +1,67 @@
 #!/usr/bin/env python3
-"""Independent re-computation of a supervised tadell run from its data.
+"""Independent re-computation of a supervised tadell run from its raw data.
 
 For a run directory of the supervised family (docs/supervised.md) it reads
-config.yaml, the data file it names, models/split_trial<r>.json (each
-task's training and evaluation rows) and models/<method>_trial<r>.json, and
-recomputes with its own code (NumPy; scikit-learn where said):
-  * the data: features, targets and descriptors from the CSV file and the
-    config's column names, ranges, aggregates and standardisation;
-  * alpha(t) and Gamma(t) of every training task from its training rows:
-    ridge in closed form (numpy.linalg.lstsq on the augmented system);
-    L2-logistic regression by iteratively reweighted least squares, and a
-    cross-check of its optimum with scikit-learn's LogisticRegression at C;
-  * phi(m(t)) from the descriptors (standardised over the trial's training
-    tasks, then the constant feature);
-  * the bases in closed form from the saved codes:
-    vec(L) = (sum_t (s s') kron Gamma / T + lambda I)^-1 sum_t vec(Gamma alpha s') / T,
-    and D likewise with phi and rho I;
-  * the zero-shot codes with an independent LASSO (scikit-learn's Lasso,
-    coordinate descent; min ||phi - D s||^2 + mu0 ||s||_1 is its objective
-    with alpha = mu0 / (2 dm)), and theta = L s;
-  * every learning and zero-shot score of supervised.csv (n = all) from the
-    saved models and the evaluation rows: RMSE, explained variance, AUC,
-    accuracy.
-Synthetic data come from tadell's own random streams; for them the bases,
-the codes and every model's theta_error against models/truth.json are
-checked. Exits non-zero on any mismatch.
+config.yaml, the data file it names (relative to --data-root), supervised.csv
+(or supervised.csv.gz), summary.json, models/split_trial<r>.json and
+models/<method>_trial<r>.json, and recomputes with its own code
+(scripts/supervised_check/, NumPy and scikit-learn, written from
+docs/supervised_method.md, sections 0-3, not from the C++):
 
-usage: check_supervised.py RUN_DIR [--tol 1e-8] [--data-root DIR]
+  * the preprocessing of every fit (P1-P3) from the raw training rows of its
+    training tasks only, against every model file's "preprocess" block;
+  * alpha(t) and Gamma(t) of every task on the transformed rows with the
+    penalty mask (intercept unpenalised unless base.penalize_intercept):
+    ridge by least squares on the augmented system, logistic by Newton's
+    method; cross-checked against scikit-learn's Ridge(alpha = n beta,
+    fit_intercept=True) and LogisticRegression(C, fit_intercept=True) on the
+    transformed features (fit_intercept=False with the constant column when
+    the intercept is penalised);
+  * phi(m(t)); rho(t) and the zero-shot mu; the bases L and D in closed form
+    from the saved codes at the coupling scale (alpha~ / c); the zero-shot
+    codes by scikit-learn's Lasso; theta = c L s; descriptor_ridge's W
+    (its normal equations on alpha~ / c) and c W [phi; 1];
+  * every score of supervised.csv that the data determine: every learning
+    and zero-shot row of the saved models, and every row of single_task,
+    pooled, mean, nearest, constant and descriptor_ridge in every fit
+    (learning and zero-shot, each n of sample_efficiency, each count of
+    tasks_seen). Scores are computed by predicting on the transformed rows
+    and undoing the target transform, the run maps its models to the raw
+    data by P4 first: the two agree only if P4 is right. (The learners' rows
+    of sample_efficiency and tasks_seen are counted, not checked: their
+    models are not saved.)
+  * with synthetic data (the generator is tadell's own, so the data cannot
+    be re-drawn): the bases, codes and theta = c L s from the model files,
+    and every theta_error that the saved models determine (learners,
+    single_task, mean, nearest, descriptor_ridge, constant) against
+    models/truth.json through P4.
+
+Tolerances (max |a - b| / max(1, max |b|), unless said): preprocessing
+1e-12 (means relative to the column's s.d.); alpha, Gamma 1e-9; phi, rho,
+zero-shot mu, theta = c L s 1e-12; L, D in closed form 1e-6 (their normal
+equations can be ill-conditioned); zero-shot codes 1e-7; W 1e-8; every
+score and theta_error 1e-10; summary.json's sanity block 1e-12; against
+scikit-learn's Ridge 1e-8, its LogisticRegression 1e-6.
+
+The sanity check (docs/supervised.md, "Checks"): the zero-shot scores of
+supervised.csv, per trial the mean over the test tasks of the primary metric
+(explained variance, AUC), of every zero-shot method but single_task minus
+the constant model's; a method FAILS when the mean difference over the
+trials is below 0 with a two-sided sign-flip p < 0.05 (exact up to 20
+trials), its noise the standard error of the mean difference. The same rule
+runs on summary.json (its `sanity` block is recomputed, and a non-empty
+`sanity.failed` fails the run) and on the zero-shot baselines fitted again
+by scikit-learn pipelines from the raw data along a preprocessing path of
+their own (supervised_check/baselines.py: standardised features and a
+centred target fitted on the training tasks' training rows, Ridge or
+LogisticRegression with an intercept): pooled, mean, nearest, direct (an
+unweighted descriptor ridge) and constant; their scores are reported beside
+the run's. With fewer than 6 trials no p reaches 0.05 and the rule cannot
+fire (said in the output).
+
+Exits 1 on any mismatch or sanity failure, 2 on bad input.
+
+usage: check_supervised.py RUN_DIR [--data-root DIR] [--no-sklearn-baselines]
 """
 import argparse
 import csv
@@ -34,353 +69,502 @@ import glob
 import gzip
 import json
 import os
-import re
 import sys
 
 try:
     import numpy as np
+    import sklearn  # noqa: F401
     import yaml
-except ImportError as e:  # pragma: no cover
-    sys.exit("check_supervised: needs numpy and PyYAML (Debian: python3-numpy python3-yaml; "
-             "run with /usr/bin/python3): %s" % e)
+except ImportError as e:  # the first python3 on PATH may lack them: rerun with the system's
+    if os.path.exists("/usr/bin/python3") and sys.executable != "/usr/bin/python3":
+        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
+    sys.exit("check_supervised: needs numpy, scikit-learn and PyYAML (Debian: python3-numpy "
+             "python3-sklearn python3-yaml): %s" % e)
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from supervised_check import baselines as bl  # noqa: E402
+from supervised_check import protocol as pr  # noqa: E402
+from supervised_check.data import Data, phis  # noqa: E402
+from supervised_check.fit import DETERMINISTIC, Fit, first_seen, tasks_seen_counts  # noqa: E402
 
-def expand(names):
-    """x1..x3 -> x1, x2, x3 (keeping the width of the first number)."""
-    out = []
-    for n in names:
-        m = re.fullmatch(r"(.*?)(\d+)\.\.(.*?)(\d+)", n)
-        if m and m.group(1) == m.group(3):
-            width = len(m.group(2)) if m.group(2).startswith("0") else 1
-            for i in range(int(m.group(2)), int(m.group(4)) + 1):
-                out.append("%s%0*d" % (m.group(1), width, i))
-        else:
-            agg = re.fullmatch(r"(mean|std|min|max)\((.*)\)", n)
-            if agg and ".." in agg.group(2):
-                out += ["%s(%s)" % (agg.group(1), c) for c in expand([agg.group(2)])]
-            else:
-                out.append(n)
-    return out
-
-
-def read_csv(path):
-    opener = gzip.open if open(path, "rb").read(2) == b"\x1f\x8b" else open
-    with opener(path, "rt") as f:
-        rows = [r for r in csv.reader(f) if r and any(c.strip() for c in r)]
-    header = [h.strip() for h in rows[0]]
-    return header, [[c.strip() for c in r] for r in rows[1:]]
-
-
-def load_data(cfg, root):
-    """tasks: name -> (X with the constant column, y, descriptor), in file order."""
-    c = cfg["data"]["csv"]
-    header, rows = read_csv(os.path.join(root, c["file"]))
-    col = {h: i for i, h in enumerate(header)}
-    features = expand(c["features"])
-    tasks = {}
-    for r in rows:
-        tasks.setdefault(r[col[c["task"]]], []).append(r)
-    x = {t: np.array([[float(r[col[f]]) for f in features] for r in rs]) for t, rs in tasks.items()}
-    y = {t: np.array([float(r[col[c["target"]]]) for r in rs]) for t, rs in tasks.items()}
-    desc = {t: [] for t in tasks}
-    for entry in expand(c["descriptor"]):
-        agg = re.fullmatch(r"(mean|std|min|max)\((.*)\)", entry)
-        for t, rs in tasks.items():
-            if entry == "rows":
-                desc[t].append(float(len(rs)))
-            elif agg:
-                v = np.array([float(r[col[agg.group(2)]]) for r in rs])
-                desc[t].append(float({"mean": np.mean, "std": np.std, "min": np.min,
-                                      "max": np.max}[agg.group(1)](v)))
-            else:
-                desc[t].append(float(rs[0][col[entry]]))
-    if c.get("descriptor_file"):
-        dh, drows = read_csv(os.path.join(root, c["descriptor_file"]))
-        dcol = {h: i for i, h in enumerate(dh)}
-        by_task = {r[dcol[c["task"]]]: r for r in drows}
-        for t in tasks:
-            for name in expand(c["descriptor_columns"]):
-                desc[t].append(float(by_task[t][dcol[name]]))
-    desc = {t: np.array(v) for t, v in desc.items()}
-    if c.get("standardize"):
-        allx = np.vstack([x[t] for t in tasks])
-        mean, std = allx.mean(axis=0), allx.std(axis=0)
-        std[std == 0] = 1.0
-        x = {t: (v - mean) / std for t, v in x.items()}
-        alld = np.vstack([desc[t] for t in tasks])
-        dmean, dstd = alld.mean(axis=0), alld.std(axis=0)
-        dstd[dstd == 0] = 1.0
-        desc = {t: (v - dmean) / dstd for t, v in desc.items()}
-    x = {t: np.hstack([v, np.ones((v.shape[0], 1))]) for t, v in x.items()}
-    return x, y, desc
-
-
-def ridge(x, y, beta):
-    n, d = x.shape
-    a = np.vstack([x / np.sqrt(n), np.sqrt(beta) * np.eye(d)])
-    b = np.concatenate([y / np.sqrt(n), np.zeros(d)])
-    alpha = np.linalg.lstsq(a, b, rcond=None)[0]
-    return alpha, x.T @ x / n + beta * np.eye(d)
-
-
-def logistic(x, y, c):
-    """IRLS for (1/n) sum log(1 + exp(-y~ theta'x)) + ||theta||^2 / (2 C n)."""
-    n, d = x.shape
-    theta = np.zeros(d)
-    for _ in range(200):
-        p = 1.0 / (1.0 + np.exp(-(x @ theta)))
-        grad = x.T @ (p - y) / n + theta / (c * n)
-        hess = (x.T * (p * (1 - p))) @ x / n + np.eye(d) / (c * n)
-        step = np.linalg.solve(hess, grad)
-        theta -= step
-        if np.max(np.abs(step)) < 1e-15 * (1 + np.max(np.abs(theta))):
-            break
-    p = 1.0 / (1.0 + np.exp(-(x @ theta)))
-    return theta, (x.T * (p * (1 - p))) @ x / (2 * n) + np.eye(d) / (2 * c * n)
-
-
-def phis(cfg, desc, names, train_names):
-    d = cfg["descriptor"]
-    tr = np.vstack([desc[t] for t in train_names])
-    mean, std = np.zeros(tr.shape[1]), np.ones(tr.shape[1])
-    if d["transform"] == "standardize":
-        mean, std = tr.mean(axis=0), tr.std(axis=0)
-        std[std == 0] = 1.0
-    out = [(desc[t] - mean) / std for t in names]
-    if d["constant"] != 0:
-        out = [np.append(v, d["constant"]) for v in out]
-    return out
-
-
-def closed_form(triples, rows, k, lam):
-    t = len(triples)
-    a = lam * np.eye(rows * k)
-    b = np.zeros(rows * k)
-    for s, beta, w in triples:
-        s, beta, w = np.asarray(s), np.asarray(beta), np.asarray(w)
-        a += np.kron(np.outer(s, s), w) / t
-        b += (w @ np.outer(beta, s)).reshape(-1, order="F") / t
-    return np.linalg.solve(a, b).reshape(rows, k, order="F")
-
-
-def lasso(dmat, phi, mu0):
-    dm = dmat.shape[0]
-    try:
-        from sklearn.linear_model import Lasso
-    except ImportError:
-        return coordinate_descent(dmat, phi, mu0)
-    if mu0 == 0:
-        return np.linalg.lstsq(dmat, phi, rcond=None)[0]
-    import warnings
-    m = Lasso(alpha=mu0 / (2 * dm), fit_intercept=False, tol=1e-14, max_iter=200000)
-    with warnings.catch_warnings():  # a duality gap of 1e-15 is "not converged" at tol 1e-14
-        warnings.simplefilter("ignore")
-        m.fit(dmat, phi)
-    return m.coef_
-
-
-def coordinate_descent(dmat, phi, mu0):
-    s = np.zeros(dmat.shape[1])
-    col = (dmat ** 2).sum(axis=0)
-    for _ in range(100000):
-        old = s.copy()
-        for j in range(len(s)):
-            r = phi - dmat @ s + dmat[:, j] * s[j]
-            z = 2 * dmat[:, j] @ r
-            s[j] = np.sign(z) * max(abs(z) - mu0, 0) / (2 * col[j]) if col[j] > 0 else 0
-        if np.max(np.abs(s - old)) < 1e-16:
-            break
-    return s
-
-
-def scores(problem, x, y, theta):
-    if problem == "regression":
-        yhat = x @ theta
-        mse = np.mean((y - yhat) ** 2)
-        var = np.var(y)
-        return {"rmse": np.sqrt(mse), "explained_variance": 1 - mse / var if var > 0 else np.nan}
-    p = 1.0 / (1.0 + np.exp(-(x @ theta)))
-    pos, neg = p[y > 0.5], p[y <= 0.5]
-    wins = sum(np.sum(q > neg) + 0.5 * np.sum(q == neg) for q in pos)
-    auc = wins / (len(pos) * len(neg)) if len(pos) and len(neg) else np.nan
-    return {"auc": auc, "accuracy": np.mean((p >= 0.5) == (y > 0.5))}
+TOL = {"preprocess": 1e-12, "alpha (ridge)": 1e-9, "alpha (logistic)": 1e-8, "Gamma": 1e-12, "phi": 1e-12, "rho, zero-shot mu": 1e-12,
+       "theta = c L s": 1e-12, "L, D closed form": 1e-6, "zero-shot code": 1e-7, "W": 1e-8,
+       "score": 1e-10, "theta_error": 1e-10, "sanity block": 1e-12, "sklearn Ridge": 1e-8,
+       "sklearn LogisticRegression": 1e-6, "|grad J(saved alpha)|": None}
+LEARNING = {"single_task", "ella", "tadell", "go_mtl", "tademtl"}
+ZERO_SHOT = {"single_task", "tadell", "tademtl", "descriptor_ridge", "pooled", "mean", "nearest",
+             "constant"}
 
 
 def rel(a, b):
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if a.shape != b.shape:
+        return np.inf
+    if a.size == 0:
+        return 0.0
+    both_nan = np.isnan(a) & np.isnan(b)
+    a, b = np.where(both_nan, 0.0, a), np.where(both_nan, 0.0, b)
     return float(np.max(np.abs(a - b)) / max(1.0, float(np.max(np.abs(b)))))
 
 
+def read_table(run):
+    path = os.path.join(run, "supervised.csv")
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        f = gzip.open(path + ".gz", "rt")
+    else:
+        f = open(path)
+    with f:
+        return {(r["experiment"], int(r["trial"]), r["split"], r["task"], r["method"], r["n"],
+                 int(r["train_tasks"]), r["metric"]): float(r["value"]) for r in csv.DictReader(f)}
+
+
 class Checker:
-    def __init__(self, run, tol, root):
-        self.run, self.tol, self.problems, self.checked = run, tol, [], 0
+    def __init__(self, run, root):
+        self.run, self.problems, self.notes = run, [], []
+        self.stats = {k: [0, 0.0] for k in TOL}  # category -> [comparisons, max error]
         self.cfg = yaml.safe_load(open(os.path.join(run, "config.yaml")))
         self.csv_data = self.cfg["data"]["source"] == "csv"
-        self.problem = (self.cfg["data"]["csv"] if self.csv_data
-                        else self.cfg["data"]["synthetic"])["problem"]
-        if self.csv_data:
-            self.x, self.y, self.desc = load_data(self.cfg, root)
+        src = self.cfg["data"]["csv" if self.csv_data else "synthetic"]
+        self.problem = src["problem"]
+        self.data = Data(self.cfg, root) if self.csv_data else None
+        self.table = read_table(run)
+        self.summary = json.load(open(os.path.join(run, "summary.json")))
+        self.checked_rows = set()
+        # Newton stops at |grad| <= base.tolerance; up to rounding of our own evaluation
+        self.tol = dict(TOL, **{"|grad J(saved alpha)|": 1.5 * float(self.cfg["base"]["tolerance"])})
 
-    def expect(self, what, got, want, tol=None):
-        self.checked += 1
+    def expect(self, category, what, got, want):
         e = rel(got, want)
-        if not e <= (tol or self.tol):
-            self.problems.append("%s: differs by %.3g" % (what, e))
+        s = self.stats[category]
+        s[0] += 1
+        s[1] = max(s[1], e) if np.isfinite(e) else np.inf
+        if not e <= self.tol[category]:
+            self.problems.append("%s: differs by %.3g (tolerance %.0e)" % (what, e, self.tol[category]))
 
-    def base_fit(self, name, rows):
-        x, y = self.x[name][rows], self.y[name][rows]
-        b = self.cfg["base"]
-        return ridge(x, y, b["beta"]) if self.problem == "regression" else logistic(x, y, b["c"])
+    def at_most(self, category, what, value):
+        s = self.stats[category]
+        s[0] += 1
+        s[1] = max(s[1], value)
+        if not value <= self.tol[category]:
+            self.problems.append("%s = %.3g > %.3g" % (what, value, self.tol[category]))
 
-    def check_model(self, path, split):
-        m = json.load(open(path))
-        where = os.path.basename(path)
-        if "L" not in m:
-            return
+    # ---- model files ----
+    def check_preprocess(self, where, saved, stats):
+        want = stats.as_saved()
+        fm, fs = np.asarray(saved["feature_mean"]), np.asarray(saved["feature_scale"])
+        self.expect("preprocess", where + " feature_mean (per s.d.)", fm / want["feature_scale"],
+                    want["feature_mean"] / want["feature_scale"])
+        self.expect("preprocess", where + " feature_scale", fs / want["feature_scale"],
+                    np.ones_like(fs))
+        self.expect("preprocess", where + " target_mean (per s.d.)",
+                    (saved["target_mean"] - want["target_mean"]) / max(stats.c * stats.ys, 1e-300),
+                    0.0)
+        for k in ("target_scale", "coupling_scale"):
+            self.expect("preprocess", where + " " + k, saved[k] / want[k], 1.0)
+        if pr.scale_exactly_one(self.cfg, self.problem) and saved["coupling_scale"] != 1.0:
+            self.problems.append("%s coupling_scale %r is not exactly 1" % (where, saved["coupling_scale"]))
+
+    def check_learner(self, where, m, fit):
+        """A learner's model file against the fit (None: synthetic data, the
+        file's own alpha, Gamma and phi)."""
+        c = fit.stats.c if fit else m["preprocess"]["coupling_scale"]
+        if fit:
+            self.check_preprocess(where, m["preprocess"], fit.stats)
+        method = m["method"]
+        opts = self.cfg.get(method, {})
         lmat = np.array(m["L"])
-        train_names = split["train"]
-        if self.csv_data:
-            want_phi = phis(self.cfg, self.desc, train_names, train_names)
+        pos = {t: i for i, t in enumerate(fit.train)} if fit else {}
+        rhos = []
         for t in m["train"]:
             name = t["task_name"]
-            if self.csv_data:
-                alpha, gamma = self.base_fit(name, split["rows"][name]["train"])
-                self.expect("%s train %s alpha" % (where, name), t["alpha"], alpha)
-                self.expect("%s train %s Gamma" % (where, name), t["gamma"], gamma)
-                self.expect("%s train %s phi" % (where, name), t["phi"],
-                            want_phi[train_names.index(name)])
-            self.expect("%s train %s theta = L s" % (where, name), t["theta"], lmat @ t["s"])
-        triples = [(t["s"], t["alpha"], t["gamma"]) for t in m["train"]]
-        self.expect("%s L (closed form)" % where, lmat,
-                    closed_form(triples, lmat.shape[0], m["k"], m["lambda"]), 1e-6)
-        if "D" in m:
-            dmat = np.array(m["D"])
-            dtriples = [(t["s"], t["phi"], t["rho"] * np.eye(len(t["phi"]))) for t in m["train"]]
-            self.expect("%s D (closed form)" % where, dmat,
-                        closed_form(dtriples, dmat.shape[0], m["k"], m["lambda"]), 1e-6)
-            if self.csv_data:
-                want_test = phis(self.cfg, self.desc, split["test"], train_names)
-            for t in m.get("test", []):
-                name = t["task_name"]
-                if self.csv_data:
-                    self.expect("%s test %s phi" % (where, name), t["phi"],
-                                want_test[split["test"].index(name)])
-                s = lasso(dmat, np.array(t["phi"]), m["zero_shot_mu"])
-                self.expect("%s test %s zero-shot code (independent LASSO)" % (where, name),
-                            t["s"], s)
-                self.expect("%s test %s zero-shot theta = L s" % (where, name), t["theta"],
-                            lmat @ np.array(t["s"]))
-
-    def check_scores(self, trial, split, models):
-        """supervised.csv's learning and zero-shot scores of the saved models."""
-        want = {}
-        for method, m in models.items():
-            for part, exp in (("train", "learning"), ("test", "zero_shot")):
-                for t in m.get(part, []):
-                    name = t["task_name"]
-                    rows = split["rows"][name]["eval"]
-                    for metric, v in scores(self.problem, self.x[name][rows], self.y[name][rows],
-                                            np.array(t["theta"])).items():
-                        want[(exp, method, name, metric)] = v
-        with open(os.path.join(self.run, "supervised.csv")) as f:
-            for r in csv.DictReader(f):
-                key = (r["experiment"], r["method"], r["task"], r["metric"])
-                if int(r["trial"]) == trial and r["n"] == "all" and key in want:
-                    self.expect("supervised.csv trial %d %s" % (trial, "/".join(key)),
-                                float(r["value"]), want.pop(key), 1e-10)
-        for key in want:
-            self.problems.append("supervised.csv trial %d has no row %s" % (trial, "/".join(key)))
-
-    def check_truth(self, trial, models):
-        """Synthetic data: supervised.csv's theta_error of the saved models
-        against models/truth.json's theta*."""
-        path = os.path.join(self.run, "models", "truth.json")
-        if not os.path.exists(path):
+            if fit:
+                self.check_base("%s train %s" % (where, name), fit, pos[name], t["alpha"],
+                                t["gamma"], 1.0)
+                self.expect("phi", "%s train %s phi" % (where, name), t["phi"], fit.phi[pos[name]])
+            self.expect("theta = c L s", "%s train %s theta = c L s" % (where, name), t["theta"],
+                        c * lmat @ np.array(t["s"]))
+            if "rho" in t:
+                rho = opts.get("rho", "auto")
+                base = np.mean(np.diag(np.array(t["gamma"]))) if rho == "auto" else float(rho)
+                self.expect("rho, zero-shot mu", "%s train %s rho" % (where, name), t["rho"],
+                            float(opts.get("rho_scale", 1)) * base)
+                rhos.append(t["rho"])
+        triples = [(t["s"], np.array(t["alpha"]) / c, t["gamma"]) for t in m["train"]]
+        self.expect("L, D closed form", where + " L", lmat,
+                    pr.closed_form(triples, lmat.shape[0], m["k"], m["lambda"]))
+        if "D" not in m:
             return
-        truth = {t: np.array(v) for t, v in json.load(open(path))["thetas"].items()}
+        dmat = np.array(m["D"])
+        dtriples = [(t["s"], t["phi"], t["rho"] * np.eye(len(t["phi"]))) for t in m["train"]]
+        self.expect("L, D closed form", where + " D", dmat,
+                    pr.closed_form(dtriples, dmat.shape[0], m["k"], m["lambda"]))
+        if opts.get("zero_shot_mu", "auto") == "auto" and rhos:
+            self.expect("rho, zero-shot mu", where + " zero_shot_mu", m["zero_shot_mu"],
+                        float(opts["mu"]) / np.mean(rhos))
+        for t in m.get("test", []):
+            name = t["task_name"]
+            if fit:
+                self.expect("phi", "%s test %s phi" % (where, name), t["phi"],
+                            fit.test_phi[fit.test.index(name)])
+            if opts.get("zero_shot_guard", "none") == "none":
+                self.expect("zero-shot code", "%s test %s zero-shot code (LASSO)" % (where, name),
+                            t["s"], pr.lasso(dmat, np.array(t["phi"]), m["zero_shot_mu"]))
+            self.expect("theta = c L s", "%s test %s theta = c L s" % (where, name), t["theta"],
+                        c * lmat @ np.array(t["s"]))
+
+    def check_base(self, what, fit, i, alpha, gamma, c):
+        """A saved alpha (c alpha~ / c for descriptor_ridge) and Gamma against the fit
+        of training task i. A logistic alpha is Newton's to a gradient norm of
+        base.tolerance, so it is compared to 1e-8, its gradient is required to be
+        at most that tolerance (up to rounding), and its Gamma is the Hessian's half
+        at the saved alpha itself."""
+        mine, my_gamma = fit.fits[i]
+        if self.problem == "regression":
+            self.expect("alpha (ridge)", what + " alpha", alpha, mine)
+            self.expect("Gamma", what + " Gamma", gamma, my_gamma)
+            return
+        self.expect("alpha (logistic)", what + " alpha", alpha, mine)
+        b = self.cfg["base"]
+        x, y = fit.parts[i]
+        grad, at_saved = pr.logistic_at(x, y, float(b["c"]), bool(b.get("penalize_intercept")),
+                                        np.asarray(alpha, float))
+        self.expect("Gamma", what + " Gamma (at the saved alpha)", gamma, at_saved)
+        self.at_most("|grad J(saved alpha)|", what + " |grad J(alpha)|", float(np.linalg.norm(grad)))
+
+    def check_ridge_file(self, where, m, fit):
+        """descriptor_ridge's file: alpha~ / c, Gamma, phi, W, c W [phi; 1]."""
+        self.check_preprocess(where, m["preprocess"], fit.stats)
+        c = fit.stats.c
+        w, const = fit.ridge_w()
+        for t in m["train"]:
+            i = int(t["task"])
+            self.check_base("%s train %s (alpha / c)" % (where, fit.train[i]), fit, i,
+                            np.array(t["alpha"]) * c, t["gamma"], c)
+            self.expect("phi", "%s train %s features" % (where, fit.train[i]), t["features"],
+                        fit.phi[i][:len(fit.phi[i]) - const])
+        self.expect("W", where + " W", m["W"], w)
+        saved = np.array(m["W"])
+        for t in m.get("test", []):
+            q = fit.test_phi[fit.test.index(t["task_name"])]
+            self.expect("theta = c L s", "%s test %s theta = c W [phi; 1]" % (where, t["task_name"]),
+                        t["theta"], c * (saved @ np.append(q[:len(q) - const], 1.0)))
+
+    def sklearn_cross_check(self, fit):
+        """Our base fits are scikit-learn's on the same transformed rows."""
+        from sklearn.linear_model import LogisticRegression, Ridge
+        b = self.cfg["base"]
+        pen = bool(b.get("penalize_intercept", False))
+        for (x, y), (alpha, _), name in zip(fit.parts, fit.fits, fit.train):
+            xs = x if pen else x[:, :-1]
+            if self.problem == "regression":
+                m = Ridge(alpha=len(y) * float(b["beta"]), fit_intercept=not pen, tol=1e-14,
+                          solver="cholesky")
+                cat = "sklearn Ridge"
+            else:
+                m = LogisticRegression(C=float(b["c"]), fit_intercept=not pen, tol=1e-12,
+                                       max_iter=1000, solver="newton-cholesky")
+                cat = "sklearn LogisticRegression"
+            m.fit(xs, y)
+            theta = np.ravel(m.coef_)
+            if not pen:
+                theta = np.append(theta, np.ravel(m.intercept_)[0])
+            self.expect(cat, "task %s: alpha against scikit-learn" % name, alpha, theta)
+
+    # ---- supervised.csv ----
+    def want_rows(self, trial, fit, experiment, n_text, learning, zero_shot, files):
+        out = {}
+        for method in self.cfg["methods"]:
+            for split, names, on, models in (
+                    ("train", fit.train, learning and method in LEARNING, fit.learning(method)),
+                    ("test", fit.test, zero_shot and method in ZERO_SHOT, fit.zero_shot(method))):
+                if not on or not names:
+                    continue
+                if models is None:
+                    if method not in files:
+                        continue
+                    by_name = {t["task_name"]: np.array(t["theta"]) for t in files[method].get(split, [])}
+                    models = [by_name[t] for t in names]
+                exp = experiment or ("learning" if split == "train" else "zero_shot")
+                for name, theta in zip(names, models):
+                    for metric, v in fit.scores(name, theta).items():
+                        out[(exp, trial, split, name, method, n_text, len(fit.train), metric)] = v
+        return out
+
+    def compare_rows(self, want):
+        for key, v in want.items():
+            if key not in self.table:
+                self.problems.append("supervised.csv has no row %s" % (key,))
+                continue
+            self.checked_rows.add(key)
+            cat = "theta_error" if key[-1] == "theta_error" else "score"
+            self.expect(cat, "supervised.csv %s" % "/".join(map(str, key)), self.table[key], v)
+
+    def trial_files(self, trial):
+        files = {}
+        for path in sorted(glob.glob(os.path.join(self.run, "models", "*_trial%d.json" % trial))):
+            if not os.path.basename(path).startswith("split_"):
+                m = json.load(open(path))
+                files[m["method"]] = m
+        return files
+
+    def check_trial(self, split):
+        trial, cfg = split["trial"], self.cfg
+        files = self.trial_files(trial)
+        exps = cfg["experiments"]
+        if not self.csv_data:
+            return self.check_synthetic(trial, files)
+        data = self.data
+        phi = phis(cfg, data.desc, split["train"] + split["test"], split["train"])
+        everyone = list(range(len(split["train"])))
+        fit = Fit(cfg, self.problem, data, split, phi, everyone, None)
+        for method, m in files.items():
+            where = "%s_trial%d.json" % (method, trial)
+            if "L" in m:
+                self.check_learner(where, m, fit)
+            elif "W" in m:
+                self.check_ridge_file(where, m, fit)
+        if trial == 0:
+            self.sklearn_cross_check(fit)
+        self.compare_rows(self.want_rows(trial, fit, None, "all", "learning" in exps,
+                                         "zero_shot" in exps, files))
+        det = {m: f for m, f in files.items() if m in DETERMINISTIC}
+        if "sample_efficiency" in exps:
+            for n in cfg["sample_efficiency"]["n"]:
+                f = Fit(cfg, self.problem, data, split, phi, everyone, int(n))
+                self.compare_rows(self.want_rows(trial, f, "sample_efficiency", str(int(n)),
+                                                 True, True, det))
+        if "tasks_seen" in exps:
+            for count in tasks_seen_counts(cfg["tasks_seen"]["fractions"], len(everyone)):
+                f = Fit(cfg, self.problem, data, split, phi, first_seen(split["stream"], count), None)
+                self.compare_rows(self.want_rows(trial, f, "tasks_seen", "all", False, True, det))
+
+    def check_synthetic(self, trial, files):
+        """Synthetic data: the model files and the theta_error they determine."""
+        truth = json.load(open(os.path.join(self.run, "models", "truth.json")))["thetas"]
+        learners = [m for m in files.values() if "L" in m]
+        for m in learners:
+            self.check_learner("%s_trial%d.json" % (m["method"], trial), m, None)
+        if not learners:
+            self.notes.append("trial %d: no learner's model file, no theta_error checked" % trial)
+            return
+        ref = learners[0]
+        stats = pr.Stats.from_saved(ref["preprocess"])
+        alphas = {t["task_name"]: np.array(t["alpha"]) for t in ref["train"]}
+        phi = {t["task_name"]: np.array(t["phi"]) for t in ref["train"]}
+        models = {m["method"]: ({t["task_name"]: np.array(t["theta"]) for t in m["train"]}
+                                if "L" in m else {},
+                                {t["task_name"]: np.array(t["theta"]) for t in m.get("test", [])})
+                  for m in files.values()}
+        if "descriptor_ridge" in files:
+            self.check_ridge_synthetic(files["descriptor_ridge"], stats.c, trial)
+        for m in files.values():
+            self.check_preprocess_equal(m, ref)
+        test = [t["task_name"] for t in learners[0].get("test", [])]
+        if not test and "descriptor_ridge" in files:
+            test = [t["task_name"] for t in files["descriptor_ridge"]["test"]]
+        mean = np.mean(list(alphas.values()), axis=0)
+        names = list(alphas)
+        zero = {"mean": {t: mean for t in test}}
+        if test and "test" in learners[0]:
+            test_phi = {t["task_name"]: np.array(t["phi"]) for t in learners[0]["test"]}
+            zero["nearest"] = {t: alphas[names[pr.nearest([phi[n] for n in names], test_phi[t])]]
+                               for t in test}
+        if self.problem == "regression" and pr.preprocess_options(self.cfg)[1] != "none":
+            const = np.zeros(len(mean))  # the mean of y~ is 0 up to rounding
+            zero["constant"] = {t: const for t in test}
         want = {}
-        for method, m in models.items():
-            for part, exp in (("train", "learning"), ("test", "zero_shot")):
-                for t in m.get(part, []):
-                    star = truth[t["task_name"]]
-                    want[(exp, method, t["task_name"])] = (
-                        np.linalg.norm(np.array(t["theta"]) - star) / np.linalg.norm(star))
-        with open(os.path.join(self.run, "supervised.csv")) as f:
-            for r in csv.DictReader(f):
-                key = (r["experiment"], r["method"], r["task"])
-                if (int(r["trial"]) == trial and r["n"] == "all" and r["metric"] == "theta_error"
-                        and key in want):
-                    self.expect("theta_error trial %d %s" % (trial, "/".join(key)),
-                                float(r["value"]), want.pop(key), 1e-10)
-        for key in want:
-            self.problems.append("supervised.csv trial %d has no theta_error %s"
-                                 % (trial, "/".join(key)))
+
+        def add(exp, split, method, by_name):
+            for name, theta in by_name.items():
+                raw = pr.raw_model(stats, theta)
+                star = np.array(truth[name])
+                want[(exp, trial, split, name, method, "all", len(names), "theta_error")] = (
+                    np.linalg.norm(raw - star) / np.linalg.norm(star))
+
+        exps = self.cfg["experiments"]
+        for method, (train, tst) in models.items():
+            if "learning" in exps and method in LEARNING:
+                add("learning", "train", method, train)
+            if "zero_shot" in exps:
+                add("zero_shot", "test", method, tst)
+        if "learning" in exps and "single_task" in self.cfg["methods"]:
+            add("learning", "train", "single_task", alphas)
+        for method, by_name in zero.items():
+            if "zero_shot" in exps and method in self.cfg["methods"]:
+                add("zero_shot", "test", method, by_name)
+        self.compare_rows(want)
+
+    def check_ridge_synthetic(self, m, c, trial):
+        """descriptor_ridge's W refit from its own saved alpha~ / c, Gamma, phi."""
+        o = self.cfg["descriptor_ridge"]
+        w = pr.descriptor_ridge([np.array(t["alpha"]) for t in m["train"]],
+                                [np.array(t["gamma"]) for t in m["train"]],
+                                [np.array(t["features"]) for t in m["train"]],
+                                float(o["ridge"]), bool(o["gamma_weighted"]))
+        where = "descriptor_ridge_trial%d.json" % trial
+        self.expect("W", where + " W", m["W"], w)
+        const = int(m.get("descriptor_constant_features", 0))
+        for t in m.get("test", []):
+            q = np.array(t["phi"])
+            self.expect("theta = c L s", "%s test %s theta = c W [phi; 1]" % (where, t["task_name"]),
+                        t["theta"], c * (np.array(m["W"]) @ np.append(q[:len(q) - const], 1.0)))
+
+    def check_preprocess_equal(self, m, ref):
+        for k in ("feature_mean", "feature_scale", "target_mean", "target_scale", "coupling_scale"):
+            if m["preprocess"][k] != ref["preprocess"][k]:
+                self.problems.append("trial %s: %s's preprocess %s differs from %s's" % (
+                    m["trial"], m["method"], k, ref["method"]))
+        self.stats["preprocess"][0] += 1
 
     def run_all(self):
         splits = sorted(glob.glob(os.path.join(self.run, "models", "split_trial*.json")))
         if not splits:
-            raise ValueError("no models/split_trial*.json under %s" % self.run)
+            raise ValueError("no models/split_trial*.json under %s (a committed run keeps none: "
+                             "scripts/recreate_models.sh recreates them)" % self.run)
         for sp in splits:
-            split = json.load(open(sp))
-            trial = split["trial"]
-            models = {}
-            for path in sorted(glob.glob(os.path.join(self.run, "models", "*_trial%d.json" % trial))):
-                if os.path.basename(path).startswith("split_"):
-                    continue
-                self.check_model(path, split)
-                m = json.load(open(path))
-                if "L" in m:
-                    models[m["method"]] = m
-            if self.csv_data:
-                self.check_scores(trial, split, models)
-            else:
-                self.check_truth(trial, models)
+            self.check_trial(json.load(open(sp)))
+        rest = [k for k in self.table if k not in self.checked_rows]
+        learners = [k for k in rest if k[4] not in DETERMINISTIC and k[0] in (
+            "sample_efficiency", "tasks_seen")]
+        if self.csv_data:
+            other = [k for k in rest if k not in learners]
+            for k in other[:5]:
+                self.problems.append("supervised.csv row not re-computed: %s" % (k,))
+            if len(other) > 5:
+                self.problems.append("... %d rows more not re-computed" % (len(other) - 5))
+        self.notes.append("%d of %d rows of supervised.csv re-computed%s" % (
+            len(self.checked_rows), len(self.table),
+            "; the other %d are the learners' sample_efficiency and tasks_seen rows (their models "
+            "are not saved)" % len(learners) if self.csv_data else
+            " (synthetic data: the theta_error rows the saved models determine)"))
         return splits
 
 
-def sklearn_cross_check(checker):
-    """Our logistic optimum is scikit-learn's at the same C (the scaling of docs/supervised.md)."""
-    if checker.problem != "classification" or not checker.csv_data:
-        return
-    try:
-        from sklearn.linear_model import LogisticRegression
-    except ImportError:
-        print("check_supervised: scikit-learn missing, its cross-check skipped")
-        return
-    split = json.load(open(sorted(glob.glob(os.path.join(checker.run, "models",
-                                                         "split_trial*.json")))[0]))
-    name = split["train"][0]
-    rows = split["rows"][name]["train"]
-    ours, _ = checker.base_fit(name, rows)
-    lr = LogisticRegression(C=checker.cfg["base"]["c"], fit_intercept=False, tol=1e-10,
-                            max_iter=1000, solver="newton-cholesky")
-    lr.fit(checker.x[name][rows], checker.y[name][rows])
-    checker.expect("logistic optimum vs scikit-learn (task %s)" % name, ours, lr.coef_[0], 1e-5)
+def per_trial_means(table, metric, split_filter=None):
+    """method -> {trial: mean over the test tasks of the zero-shot metric}."""
+    acc = {}
+    for (exp, trial, _, task, method, n, _, m), v in table.items():
+        if exp == "zero_shot" and n == "all" and m == metric:
+            acc.setdefault(method, {}).setdefault(trial, []).append(v)
+    return {m: {r: float(np.nanmean(v)) for r, v in by.items()} for m, by in acc.items()}
+
+
+def print_sanity(label, result, metric):
+    bad = []
+    for m, s in sorted(result.items()):
+        print("    %-17s %s - constant %+.4f (s.e. %.4f over %d trials, sign-flip p %.3f)%s" % (
+            m, metric, s["difference"], s["se"], s["n"], s["p"], ": WORSE" if s["worse"] else ""))
+        if s["worse"]:
+            bad.append("SANITY FAILED (%s): zero-shot %s scores worse than the constant model in %s: "
+                       "difference %+.4f, noise (s.e.) %.4f over %d trials, sign-flip p %.3g < %.2f"
+                       % (label, m, metric, s["difference"], s["se"], s["n"], s["p"], bl.SANITY_P))
+    return bad
+
+
+def check_sanity(c, use_sklearn):
+    """The sanity rule on the run's scores, on summary.json and on the
+    scikit-learn baselines; returns the failures."""
+    metric = pr.primary_metric(c.problem)
+    failures = []
+    if "constant" not in c.cfg["methods"] or "zero_shot" not in c.cfg["experiments"]:
+        print("  sanity: no constant model or no zero-shot experiment in this run: not tested")
+        return failures
+    ours = bl.sanity(per_trial_means(c.table, metric))
+    print("  sanity, the run's zero-shot scores (supervised.csv):")
+    failures += print_sanity("the run's scores", ours, metric)
+    saved = c.summary.get("sanity")
+    if not isinstance(saved, dict):
+        c.problems.append("summary.json has no sanity block")
+    else:
+        for m, s in ours.items():
+            got = saved["methods"].get(m)
+            if got is None:
+                c.problems.append("summary.json's sanity has no %s" % m)
+                continue
+            c.expect("sanity block", "sanity %s difference" % m, got["difference"], s["difference"])
+            if s["n"] <= 20:
+                c.expect("sanity block", "sanity %s sign-flip p" % m, got["sign_flip_p"], s["p"])
+            if bool(got["worse"]) != s["worse"]:
+                c.problems.append("summary.json's sanity says %s worse = %s" % (m, got["worse"]))
+        for m in saved.get("failed", []):
+            failures.append("SANITY FAILED (summary.json): sanity.failed lists %s" % m)
+    n = max((s["n"] for s in ours.values()), default=0)
+    if n < 6:
+        print("  note: with %d trials no sign-flip p is below %.3f: the sanity rule cannot fire "
+              "(it needs 6 trials or more)" % (n, 2.0 / 2 ** n if n else 1.0))
+    if use_sklearn and c.csv_data:
+        failures += sklearn_report(c, metric)
+    return failures
+
+
+def sklearn_report(c, metric):
+    splits = sorted(glob.glob(os.path.join(c.run, "models", "split_trial*.json")))
+    per_trial, diffs = {}, {}
+    for sp in splits:
+        split = json.load(open(sp))
+        r = split["trial"]
+        scores = bl.sklearn_zero_shot(c.cfg, c.problem, c.data, split)
+        for m, by_task in scores.items():
+            per_trial.setdefault(m, {})[r] = float(np.nanmean([s[metric] for s in by_task.values()]))
+            run_m = "descriptor_ridge" if m == "direct" else m
+            for t, s in by_task.items():
+                for k, v in s.items():
+                    key = ("zero_shot", r, "test", t, run_m, "all", len(split["train"]), k)
+                    if key in c.table:
+                        d = diffs.setdefault((m, k), [])
+                        d.append(abs(v - c.table[key]))
+    run = per_trial_means(c.table, metric)
+    print("  zero-shot baselines by scikit-learn from the raw data (own preprocessing; "
+          "'direct' is unweighted, the run's descriptor_ridge %s):" % (
+              "Gamma-weighted" if (c.cfg.get("descriptor_ridge") or {}).get("gamma_weighted")
+              else "unweighted"))
+    for m in ("pooled", "mean", "nearest", "direct", "constant"):
+        run_m = "descriptor_ridge" if m == "direct" else m
+        mine = np.mean(list(per_trial[m].values()))
+        theirs = np.mean(list(run[run_m].values())) if run_m in run else np.nan
+        gaps = ", ".join("max |diff| %s %.2g" % (k, max(v)) for (mm, k), v in sorted(diffs.items())
+                         if mm == m)
+        print("    %-9s %s: sklearn %.6f, run (%s) %.6f; per test task %s" % (
+            m, metric, mine, run_m, theirs, gaps or "-"))
+    print("  sanity, the scikit-learn baselines:")
+    return print_sanity("scikit-learn baselines", bl.sanity(per_trial), metric)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("run_dir")
-    ap.add_argument("--tol", type=float, default=1e-8)
     ap.add_argument("--data-root", default=".",
                     help="directory the config's data paths are relative to (default: .)")
+    ap.add_argument("--no-sklearn-baselines", action="store_true",
+                    help="skip the zero-shot baselines refitted by scikit-learn pipelines")
     args = ap.parse_args()
     if not os.path.isdir(args.run_dir):
         print("check_supervised: %s: no such directory" % args.run_dir, file=sys.stderr)
         return 2
-    c = Checker(args.run_dir, args.tol, args.data_root)
+    c = Checker(args.run_dir, args.data_root)
     splits = c.run_all()
-    sklearn_cross_check(c)
+    print("check_supervised: %s (%s, %s data, %d trials)" % (
+        args.run_dir, c.problem, "csv" if c.csv_data else "synthetic", len(splits)))
+    print("  %-27s %11s %10s %9s" % ("comparison", "count", "max error", "tolerance"))
+    for k, (n, e) in c.stats.items():
+        if n:
+            print("  %-27s %11d %10.1e %9.1e" % (k, n, e, c.tol[k]))
+    for note in c.notes:
+        print("  " + note)
+    failures = check_sanity(c, not args.no_sklearn_baselines)
     for p in c.problems[:50]:
-        print("  " + p)
-    print("check_supervised: %s: %d trials, %d comparisons, %d mismatches%s"
-          % (args.run_dir, len(splits), c.checked, len(c.problems),
-             "" if c.csv_data else " (synthetic data: bases, codes and theta_error)"))
-    return 1 if c.problems else 0
+        print("  MISMATCH " + p)
+    for f in failures:
+        print("  " + f)
+    total = sum(n for n, _ in c.stats.values())
+    print("check_supervised: %s: %d comparisons, %d mismatches, %d sanity failures" % (
+        args.run_dir, total, len(c.problems), len(failures)))
+    return 1 if c.problems or failures else 0
 
 
 if __name__ == "__main__":
     try:
         sys.exit(main())
     except (OSError, ValueError, KeyError) as e:
-        sys.exit("check_supervised: %s" % e)
+        print("check_supervised: %s" % e, file=sys.stderr)
+        sys.exit(2)

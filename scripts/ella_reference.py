@@ -43,7 +43,7 @@ except ImportError as e:  # pragma: no cover
              "python3-scipy python3-yaml python3-sklearn; run with /usr/bin/python3): %s" % e)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_supervised import load_data  # noqa: E402  (the data as the config names it)
+from supervised_check.data import Data  # noqa: E402  (the raw data as the config names them)
 
 
 class PublicElla:
@@ -98,7 +98,9 @@ def main():
                     help="largest allowed |mean AUC difference| over trials")
     args = ap.parse_args()
     cfg = yaml.safe_load(open(os.path.join(args.run_dir, "config.yaml")))
-    x, y, _ = load_data(cfg, args.data_root)
+    data = Data(cfg, args.data_root)  # the raw features, the constant one appended (as the public code)
+    x = {t: np.hstack([v, np.ones((v.shape[0], 1))]) for t, v in data.x.items()}
+    y = data.y
     k, c = cfg["ella"]["k"], cfg["base"]["c"]
     diffs = []
     print("trial  public-ELLA AUC  tadell ELLA AUC  difference")

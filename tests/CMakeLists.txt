@@ -187,12 +187,18 @@ add_test(NAME check_models_options
     '${TADELL_PLOT_PYTHON}' '${CMAKE_SOURCE_DIR}/scripts/check_descriptor_ridge.py' $d/run")
 set_tests_properties(check_models_options PROPERTIES LABELS "e2e;python" TIMEOUT 120)
 
-# A supervised run re-computed from its data (scripts/check_supervised.py,
-# NumPy and scikit-learn): alpha, Gamma, phi, the bases in closed form, the
-# zero-shot codes by an independent LASSO and every score of supervised.csv,
-# to 1e-8; and our ELLA on the public ELLA implementation's landmine protocol
-# against an independent re-implementation of that code on the same splits
-# (scripts/ella_reference.py; mean AUC within 0.01).
+# A supervised run re-computed from its raw data (scripts/check_supervised.py,
+# NumPy and scikit-learn, docs/supervised.md "Checks"): the preprocessing of
+# every fit against the models' preprocess blocks, alpha, Gamma (against
+# scikit-learn's LogisticRegression / Ridge too), phi, the bases in closed form,
+# the zero-shot codes by an independent LASSO and every score of supervised.csv
+# the data determine (1e-10); the sanity rule on the run, summary.json and
+# scikit-learn's own zero-shot baselines; and descriptor_ridge's W refit by
+# NumPy (scripts/check_descriptor_ridge.py). Landmine (classification) and
+# school (regression, a centred target: the coupling scale c is not 1), each
+# two trials of learning and zero_shot; and our ELLA on the public ELLA
+# implementation's landmine protocol against an independent re-implementation
+# of that code on the same splits (scripts/ella_reference.py; mean AUC within 0.01).
 add_test(NAME check_supervised_landmine
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
     '$<TARGET_FILE:tadell>' run configs/landmine.yaml trials=2 'experiments=[learning,zero_shot]' \
@@ -201,6 +207,33 @@ add_test(NAME check_supervised_landmine
     '${TADELL_PLOT_PYTHON}' scripts/check_descriptor_ridge.py $d/run"
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(check_supervised_landmine PROPERTIES LABELS "e2e;python" TIMEOUT 300)
+add_test(NAME check_supervised_school
+  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+    '$<TARGET_FILE:tadell>' run configs/school.yaml trials=2 'experiments=[learning,zero_shot]' \
+      --out $d/run --threads 2 2>/dev/null; \
+    '${TADELL_PLOT_PYTHON}' scripts/check_supervised.py $d/run; \
+    '${TADELL_PLOT_PYTHON}' scripts/check_descriptor_ridge.py $d/run"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(check_supervised_school PROPERTIES LABELS "e2e;python" TIMEOUT 300)
+# The sanity check fails a run whose zero-shot models of the training tasks
+# score below the constant model: school with the raw target and a penalised
+# intercept (the preprocessing of version 0.4.0, fitted on the training rows),
+# six trials (the fewest at which a sign-flip p can be below 0.05). The mean
+# and nearest models must fail by the run's scores and by summary.json, with
+# no mismatch, while scikit-learn's own baselines (standardised features, a
+# centred target, an unpenalised intercept) must not.
+add_test(NAME check_supervised_sanity_school
+  COMMAND bash -c "d=$(mktemp -d); trap 'rm -rf $d' EXIT; set -e; \
+    '$<TARGET_FILE:tadell>' run configs/school.yaml trials=6 'experiments=[learning,zero_shot]' \
+      preprocess.target=none base.penalize_intercept=true --out $d/run --threads 2 >/dev/null 2>&1; \
+    set +e; '${TADELL_PLOT_PYTHON}' scripts/check_supervised.py $d/run > $d/out; rc=$?; set -e; \
+    cat $d/out; test $rc -eq 1; grep -q ' 0 mismatches' $d/out; \
+    grep -q 'SANITY FAILED (the run.s scores): zero-shot mean ' $d/out; \
+    grep -q 'SANITY FAILED (the run.s scores): zero-shot nearest ' $d/out; \
+    grep -q 'SANITY FAILED (summary.json): sanity.failed lists mean' $d/out; \
+    ! grep -q 'SANITY FAILED (scikit-learn' $d/out"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(check_supervised_sanity_school PROPERTIES LABELS "e2e;python" TIMEOUT 300)
 # The committed supervised tables and claims recompute from the committed
 # summaries (scripts/supervised_report.py --check).
 add_test(NAME supervised_tables
