@@ -61,7 +61,12 @@ fire (said in the output).
 
 Exits 1 on any mismatch or sanity failure, 2 on bad input.
 
+A method named in --allow-worse (e.g. pooled,mean on synthetic tasks, whose
+models share no component: there they truly do worse than the constant) is
+still tested and printed, as ALLOWED, but does not fail the run.
+
 usage: check_supervised.py RUN_DIR [--data-root DIR] [--no-sklearn-baselines]
+                           [--allow-worse M1,M2]
 """
 import argparse
 import csv
@@ -82,8 +87,8 @@ except ImportError as e:  # the first python3 on PATH may lack them: rerun with 
              "python3-sklearn python3-yaml): %s" % e)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from supervised_check import baselines as bl  # noqa: E402
 from supervised_check import protocol as pr  # noqa: E402
+from supervised_check.sanity import check_sanity  # noqa: E402
 from supervised_check.data import Data, phis  # noqa: E402
 from supervised_check.fit import DETERMINISTIC, Fit, first_seen, tasks_seen_counts  # noqa: E402
 
@@ -440,96 +445,6 @@ class Checker:
         return splits
 
 
-def per_trial_means(table, metric, split_filter=None):
-    """method -> {trial: mean over the test tasks of the zero-shot metric}."""
-    acc = {}
-    for (exp, trial, _, task, method, n, _, m), v in table.items():
-        if exp == "zero_shot" and n == "all" and m == metric:
-            acc.setdefault(method, {}).setdefault(trial, []).append(v)
-    return {m: {r: float(np.nanmean(v)) for r, v in by.items()} for m, by in acc.items()}
-
-
-def print_sanity(label, result, metric):
-    bad = []
-    for m, s in sorted(result.items()):
-        print("    %-17s %s - constant %+.4f (s.e. %.4f over %d trials, sign-flip p %.3f)%s" % (
-            m, metric, s["difference"], s["se"], s["n"], s["p"], ": WORSE" if s["worse"] else ""))
-        if s["worse"]:
-            bad.append("SANITY FAILED (%s): zero-shot %s scores worse than the constant model in %s: "
-                       "difference %+.4f, noise (s.e.) %.4f over %d trials, sign-flip p %.3g < %.2f"
-                       % (label, m, metric, s["difference"], s["se"], s["n"], s["p"], bl.SANITY_P))
-    return bad
-
-
-def check_sanity(c, use_sklearn):
-    """The sanity rule on the run's scores, on summary.json and on the
-    scikit-learn baselines; returns the failures."""
-    metric = pr.primary_metric(c.problem)
-    failures = []
-    if "constant" not in c.cfg["methods"] or "zero_shot" not in c.cfg["experiments"]:
-        print("  sanity: no constant model or no zero-shot experiment in this run: not tested")
-        return failures
-    ours = bl.sanity(per_trial_means(c.table, metric))
-    print("  sanity, the run's zero-shot scores (supervised.csv):")
-    failures += print_sanity("the run's scores", ours, metric)
-    saved = c.summary.get("sanity")
-    if not isinstance(saved, dict):
-        c.problems.append("summary.json has no sanity block")
-    else:
-        for m, s in ours.items():
-            got = saved["methods"].get(m)
-            if got is None:
-                c.problems.append("summary.json's sanity has no %s" % m)
-                continue
-            c.expect("sanity block", "sanity %s difference" % m, got["difference"], s["difference"])
-            if s["n"] <= 20:
-                c.expect("sanity block", "sanity %s sign-flip p" % m, got["sign_flip_p"], s["p"])
-            if bool(got["worse"]) != s["worse"]:
-                c.problems.append("summary.json's sanity says %s worse = %s" % (m, got["worse"]))
-        for m in saved.get("failed", []):
-            failures.append("SANITY FAILED (summary.json): sanity.failed lists %s" % m)
-    n = max((s["n"] for s in ours.values()), default=0)
-    if n < 6:
-        print("  note: with %d trials no sign-flip p is below %.3f: the sanity rule cannot fire "
-              "(it needs 6 trials or more)" % (n, 2.0 / 2 ** n if n else 1.0))
-    if use_sklearn and c.csv_data:
-        failures += sklearn_report(c, metric)
-    return failures
-
-
-def sklearn_report(c, metric):
-    splits = sorted(glob.glob(os.path.join(c.run, "models", "split_trial*.json")))
-    per_trial, diffs = {}, {}
-    for sp in splits:
-        split = json.load(open(sp))
-        r = split["trial"]
-        scores = bl.sklearn_zero_shot(c.cfg, c.problem, c.data, split)
-        for m, by_task in scores.items():
-            per_trial.setdefault(m, {})[r] = float(np.nanmean([s[metric] for s in by_task.values()]))
-            run_m = "descriptor_ridge" if m == "direct" else m
-            for t, s in by_task.items():
-                for k, v in s.items():
-                    key = ("zero_shot", r, "test", t, run_m, "all", len(split["train"]), k)
-                    if key in c.table:
-                        d = diffs.setdefault((m, k), [])
-                        d.append(abs(v - c.table[key]))
-    run = per_trial_means(c.table, metric)
-    print("  zero-shot baselines by scikit-learn from the raw data (own preprocessing; "
-          "'direct' is unweighted, the run's descriptor_ridge %s):" % (
-              "Gamma-weighted" if (c.cfg.get("descriptor_ridge") or {}).get("gamma_weighted")
-              else "unweighted"))
-    for m in ("pooled", "mean", "nearest", "direct", "constant"):
-        run_m = "descriptor_ridge" if m == "direct" else m
-        mine = np.mean(list(per_trial[m].values()))
-        theirs = np.mean(list(run[run_m].values())) if run_m in run else np.nan
-        gaps = ", ".join("max |diff| %s %.2g" % (k, max(v)) for (mm, k), v in sorted(diffs.items())
-                         if mm == m)
-        print("    %-9s %s: sklearn %.6f, run (%s) %.6f; per test task %s" % (
-            m, metric, mine, run_m, theirs, gaps or "-"))
-    print("  sanity, the scikit-learn baselines:")
-    return print_sanity("scikit-learn baselines", bl.sanity(per_trial), metric)
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("run_dir")
@@ -537,6 +452,9 @@ def main():
                     help="directory the config's data paths are relative to (default: .)")
     ap.add_argument("--no-sklearn-baselines", action="store_true",
                     help="skip the zero-shot baselines refitted by scikit-learn pipelines")
+    ap.add_argument("--allow-worse", default="", metavar="M1,M2",
+                    help="zero-shot methods whose sanity failure is expected (printed as ALLOWED, "
+                         "not counted): e.g. pooled,mean on tasks without a shared model")
     args = ap.parse_args()
     if not os.path.isdir(args.run_dir):
         print("check_supervised: %s: no such directory" % args.run_dir, file=sys.stderr)
@@ -551,7 +469,13 @@ def main():
             print("  %-27s %11d %10.1e %9.1e" % (k, n, e, c.tol[k]))
     for note in c.notes:
         print("  " + note)
-    failures = check_sanity(c, not args.no_sklearn_baselines)
+    allowed = {m for m in args.allow_worse.split(",") if m}
+    failures = []
+    for m, text in check_sanity(c, not args.no_sklearn_baselines):
+        if m in allowed:
+            print("  ALLOWED (--allow-worse) " + text)
+        else:
+            failures.append(text)
     for p in c.problems[:50]:
         print("  MISMATCH " + p)
     for f in failures:
