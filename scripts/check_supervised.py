@@ -37,11 +37,15 @@ docs/supervised_method.md, sections 0-3, not from the C++):
     models/truth.json through P4.
 
 Tolerances (max |a - b| / max(1, max |b|), unless said): preprocessing
-1e-12 (means relative to the column's s.d.); alpha, Gamma 1e-9; phi, rho,
+1e-12 (means relative to the column's s.d.); ridge alpha 1e-9; logistic
+alpha 1e-8 (Newton stops at a gradient norm of base.tolerance, 1e-10: the
+saved alpha's gradient norm must be at most 1.5 times that, and its Gamma
+the Hessian's half at the saved alpha to 1e-12); every Gamma, phi, rho, the
 zero-shot mu, theta = c L s 1e-12; L, D in closed form 1e-6 (their normal
-equations can be ill-conditioned); zero-shot codes 1e-7; W 1e-8; every
-score and theta_error 1e-10; summary.json's sanity block 1e-12; against
-scikit-learn's Ridge 1e-8, its LogisticRegression 1e-6.
+equations can be ill-conditioned); zero-shot codes 1e-7; W 1e-8; every score
+and theta_error 1e-10; summary.json's sanity block 1e-12; against
+scikit-learn's Ridge 1e-8, its LogisticRegression 1e-6 (the first trial's
+training tasks). The output lists the count and the largest error of each.
 
 The sanity check (docs/supervised.md, "Checks"): the zero-shot scores of
 supervised.csv, per trial the mean over the test tasks of the primary metric
@@ -56,8 +60,12 @@ their own (supervised_check/baselines.py: standardised features and a
 centred target fitted on the training tasks' training rows, Ridge or
 LogisticRegression with an intercept): pooled, mean, nearest, direct (an
 unweighted descriptor ridge) and constant; their scores are reported beside
-the run's. With fewer than 6 trials no p reaches 0.05 and the rule cannot
-fire (said in the output).
+the run's with the largest per-task difference. Under the default protocol
+(standardised features, a centred target, an unpenalised intercept) pooled,
+mean, nearest and constant agree with the run to 1e-12 or better; with
+`preprocess: none` or a penalised intercept they differ by design, and the
+direct ridge differs from a Gamma-weighted descriptor_ridge. With fewer than
+6 trials no p reaches 0.05 and the rule cannot fire (said in the output).
 
 Exits 1 on any mismatch or sanity failure, 2 on bad input.
 
@@ -69,9 +77,11 @@ usage: check_supervised.py RUN_DIR [--data-root DIR] [--no-sklearn-baselines]
                            [--allow-worse M1,M2]
 """
 import argparse
+import contextlib
 import csv
 import glob
 import gzip
+import io
 import json
 import os
 import sys
@@ -461,6 +471,9 @@ def main():
         return 2
     c = Checker(args.run_dir, args.data_root)
     splits = c.run_all()
+    sanity_text = io.StringIO()  # printed after the table, which counts its comparisons
+    with contextlib.redirect_stdout(sanity_text):
+        results = check_sanity(c, not args.no_sklearn_baselines)
     print("check_supervised: %s (%s, %s data, %d trials)" % (
         args.run_dir, c.problem, "csv" if c.csv_data else "synthetic", len(splits)))
     print("  %-27s %11s %10s %9s" % ("comparison", "count", "max error", "tolerance"))
@@ -469,9 +482,10 @@ def main():
             print("  %-27s %11d %10.1e %9.1e" % (k, n, e, c.tol[k]))
     for note in c.notes:
         print("  " + note)
+    sys.stdout.write(sanity_text.getvalue())
     allowed = {m for m in args.allow_worse.split(",") if m}
     failures = []
-    for m, text in check_sanity(c, not args.no_sklearn_baselines):
+    for m, text in results:
         if m in allowed:
             print("  ALLOWED (--allow-worse) " + text)
         else:
