@@ -15,8 +15,9 @@
 # sweep's sweep.json) is removed first (rm -rf): this script regenerates
 # those directories by name. supervised.csv is gzip-compressed and the
 # saved models (models/, tens of MB) and units/ are removed once checked, so
-# the directory is small enough to commit; a rerun of a config regenerates
-# them.
+# the directory is small enough to commit; scripts/recreate_models.sh DIR/<name>
+# brings the models back (a rerun, required to equal the run byte for byte)
+# and checks them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,7 +27,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT=$2; shift 2 ;;
     --threads) THREADS=$2; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "reproduce_supervised.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done

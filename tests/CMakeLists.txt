@@ -199,22 +199,16 @@ set_tests_properties(check_models_options PROPERTIES LABELS "e2e;python" TIMEOUT
 # two trials of learning and zero_shot; and our ELLA on the public ELLA
 # implementation's landmine protocol against an independent re-implementation
 # of that code on the same splits (scripts/ella_reference.py; mean AUC within 0.01).
-add_test(NAME check_supervised_landmine
-  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
-    '$<TARGET_FILE:tadell>' run configs/landmine.yaml trials=2 'experiments=[learning,zero_shot]' \
-      --out $d/run --threads 2 2>/dev/null; \
-    '${TADELL_PLOT_PYTHON}' scripts/check_supervised.py $d/run; \
-    '${TADELL_PLOT_PYTHON}' scripts/check_descriptor_ridge.py $d/run"
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(check_supervised_landmine PROPERTIES LABELS "e2e;python" TIMEOUT 300)
-add_test(NAME check_supervised_school
-  COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
-    '$<TARGET_FILE:tadell>' run configs/school.yaml trials=2 'experiments=[learning,zero_shot]' \
-      --out $d/run --threads 2 2>/dev/null; \
-    '${TADELL_PLOT_PYTHON}' scripts/check_supervised.py $d/run; \
-    '${TADELL_PLOT_PYTHON}' scripts/check_descriptor_ridge.py $d/run"
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(check_supervised_school PROPERTIES LABELS "e2e;python" TIMEOUT 300)
+foreach(data landmine school)
+  add_test(NAME check_supervised_${data}
+    COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+      '$<TARGET_FILE:tadell>' run configs/${data}.yaml trials=2 'experiments=[learning,zero_shot]' \
+        --out $d/run --threads 2 2>/dev/null; \
+      '${TADELL_PLOT_PYTHON}' scripts/check_supervised.py $d/run; \
+      '${TADELL_PLOT_PYTHON}' scripts/check_descriptor_ridge.py $d/run"
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(check_supervised_${data} PROPERTIES LABELS "e2e;python" TIMEOUT 300)
+endforeach()
 # The sanity check fails a run whose zero-shot models of the training tasks
 # score below the constant model: school with the raw target and a penalised
 # intercept (the preprocessing of version 0.4.0, fitted on the training rows),
