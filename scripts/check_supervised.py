@@ -102,8 +102,8 @@ from supervised_check.sanity import check_sanity  # noqa: E402
 from supervised_check.data import Data, phis  # noqa: E402
 from supervised_check.fit import DETERMINISTIC, Fit, first_seen, tasks_seen_counts  # noqa: E402
 
-TOL = {"preprocess": 1e-12, "alpha (ridge)": 1e-9, "alpha (logistic)": 1e-8, "Gamma": 1e-12, "phi": 1e-12, "rho, zero-shot mu": 1e-12,
-       "theta = c L s": 1e-12, "L, D closed form": 1e-6, "zero-shot code": 1e-7, "W": 1e-8,
+TOL = {"preprocess": 1e-12, "alpha (ridge)": 1e-9, "alpha (logistic)": 1e-8, "Gamma": 1e-12,
+       "phi": 1e-12, "rho, zero-shot mu": 1e-12, "theta = c L s": 1e-12, "L, D closed form": 1e-6, "zero-shot code": 1e-7, "W": 1e-8,
        "score": 1e-10, "theta_error": 1e-10, "sanity block": 1e-12, "sklearn Ridge": 1e-8,
        "sklearn LogisticRegression": 1e-6, "|grad J(saved alpha)|": None}
 LEARNING = {"single_task", "ella", "tadell", "go_mtl", "tademtl"}
@@ -194,7 +194,7 @@ class Checker:
             name = t["task_name"]
             if fit:
                 self.check_base("%s train %s" % (where, name), fit, pos[name], t["alpha"],
-                                t["gamma"], 1.0)
+                                t["gamma"])
                 self.expect("phi", "%s train %s phi" % (where, name), t["phi"], fit.phi[pos[name]])
             self.expect("theta = c L s", "%s train %s theta = c L s" % (where, name), t["theta"],
                         c * lmat @ np.array(t["s"]))
@@ -227,8 +227,8 @@ class Checker:
             self.expect("theta = c L s", "%s test %s theta = c L s" % (where, name), t["theta"],
                         c * lmat @ np.array(t["s"]))
 
-    def check_base(self, what, fit, i, alpha, gamma, c):
-        """A saved alpha (c alpha~ / c for descriptor_ridge) and Gamma against the fit
+    def check_base(self, what, fit, i, alpha, gamma):
+        """A saved alpha (c times descriptor_ridge's alpha~ / c) and Gamma against the fit
         of training task i. A logistic alpha is Newton's to a gradient norm of
         base.tolerance, so it is compared to 1e-8, its gradient is required to be
         at most that tolerance (up to rounding), and its Gamma is the Hessian's half
@@ -254,7 +254,7 @@ class Checker:
         for t in m["train"]:
             i = int(t["task"])
             self.check_base("%s train %s (alpha / c)" % (where, fit.train[i]), fit, i,
-                            np.array(t["alpha"]) * c, t["gamma"], c)
+                            np.array(t["alpha"]) * c, t["gamma"])
             self.expect("phi", "%s train %s features" % (where, fit.train[i]), t["features"],
                         fit.phi[i][:len(fit.phi[i]) - const])
         self.expect("W", where + " W", m["W"], w)
@@ -342,16 +342,16 @@ class Checker:
             self.sklearn_cross_check(fit)
         self.compare_rows(self.want_rows(trial, fit, None, "all", "learning" in exps,
                                          "zero_shot" in exps, files))
-        det = {m: f for m, f in files.items() if m in DETERMINISTIC}
+        # the other fits save no models: only the methods the data determine
         if "sample_efficiency" in exps:
             for n in cfg["sample_efficiency"]["n"]:
                 f = Fit(cfg, self.problem, data, split, phi, everyone, int(n))
                 self.compare_rows(self.want_rows(trial, f, "sample_efficiency", str(int(n)),
-                                                 True, True, det))
+                                                 True, True, {}))
         if "tasks_seen" in exps:
             for count in tasks_seen_counts(cfg["tasks_seen"]["fractions"], len(everyone)):
                 f = Fit(cfg, self.problem, data, split, phi, first_seen(split["stream"], count), None)
-                self.compare_rows(self.want_rows(trial, f, "tasks_seen", "all", False, True, det))
+                self.compare_rows(self.want_rows(trial, f, "tasks_seen", "all", False, True, {}))
 
     def check_synthetic(self, trial, files):
         """Synthetic data: the model files and the theta_error they determine."""
@@ -374,19 +374,17 @@ class Checker:
             self.check_ridge_synthetic(files["descriptor_ridge"], stats.c, trial)
         for m in files.values():
             self.check_preprocess_equal(m, ref)
-        test = [t["task_name"] for t in learners[0].get("test", [])]
-        if not test and "descriptor_ridge" in files:
-            test = [t["task_name"] for t in files["descriptor_ridge"]["test"]]
+        # the test tasks' phi from any file with zero-shot models
+        with_test = [m for m in files.values() if m.get("test")]
+        test_phi = {t["task_name"]: np.array(t["phi"]) for t in with_test[0]["test"]} if with_test else {}
         mean = np.mean(list(alphas.values()), axis=0)
         names = list(alphas)
-        zero = {"mean": {t: mean for t in test}}
-        if test and "test" in learners[0]:
-            test_phi = {t["task_name"]: np.array(t["phi"]) for t in learners[0]["test"]}
-            zero["nearest"] = {t: alphas[names[pr.nearest([phi[n] for n in names], test_phi[t])]]
-                               for t in test}
+        zero = {"mean": {t: mean for t in test_phi},
+                "nearest": {t: alphas[names[pr.nearest([phi[n] for n in names], q)]]
+                            for t, q in test_phi.items()}}
         if self.problem == "regression" and pr.preprocess_options(self.cfg)[1] != "none":
             const = np.zeros(len(mean))  # the mean of y~ is 0 up to rounding
-            zero["constant"] = {t: const for t in test}
+            zero["constant"] = {t: const for t in test_phi}
         want = {}
 
         def add(exp, split, method, by_name):
