@@ -228,6 +228,20 @@ class Summary:
         c = self._comparisons.get((phase, statistic, b, a))
         return c.reversed() if c is not None else None
 
+    def stored_swapped(self, phase: str, statistic: str, a: str, b: str) -> bool:
+        """Whether summary.json stores the paired test of a and b as b - a."""
+        return (phase, statistic, a, b) not in self._comparisons and (phase, statistic, b, a) in self._comparisons
+
+    def improvement(self, phase: str, a: str, b: str) -> Optional[tuple[float, float, float]]:
+        """probability_of_improvement's P(a > b) of the phase (a curve phase's
+        auc scores, or zero_shot's rewards) with its interval, (p, lo, hi);
+        None when summary.json has no such entry."""
+        for e in self.data.get("probability_of_improvement", []):
+            if e.get("phase") == phase and e.get("a") == a and e.get("b") == b:
+                ci = e.get("ci") or [None, None]
+                return _number(e.get("p")), _number(ci[0]), _number(ci[1])
+        return None
+
     def _require(self, key: str) -> None:
         if key not in self.data:
             raise SummaryFieldMissing(self.source, key)
