@@ -25,11 +25,13 @@ from collections import defaultdict
 from dataclasses import dataclass
 from typing import Iterable, Optional, Sequence
 
+from tadell_results import task_scores, verdicts as v
 from tadell_results.io import Cell, Comparison, RunDir, domain_runs
 
-ALPHA = 0.05
-HEADER = ("| claim | figure | domain | ours (mean ± s.e. over trials; paired sign-flip test) | holds? |\n"
-          "|---|---|---|---|---|\n")
+HEADER = ("| claim | figure | domain | ours (mean ± s.e. over trials; paired sign-flip test) "
+          "| robust (per-trial IQM over tasks: difference ± s.e., sign-flip test; P(a > b) [95% interval]) "
+          "| holds? |\n"
+          "|---|---|---|---|---|---|\n")
 BEGIN, END = "<!-- claims:begin -->\n", "<!-- claims:end -->"
 
 
@@ -39,6 +41,7 @@ class ClaimRow:
     figure: str
     domain: str
     numbers: str
+    robust: str
     holds: str
 
 
@@ -50,29 +53,16 @@ def fmt(c: Cell) -> str:
     return "%.3f ± %.3f" % (c.mean, c.se)
 
 
-def fmt_p(p: float) -> str:
-    return "p = %.3f" % p if p >= 0.001 else "p < 0.001"
-
-
 def diff_text(c: Comparison) -> str:
     """A paired difference and its sign-flip p-value, as the table prints it."""
-    text = ("%+.3f ± %.3f" % (c.mean, c.se)) if abs(c.mean) >= 0.001 else ("%+.1e ± %.1e" % (c.mean, c.se))
-    return "%s (%s)" % (text, fmt_p(c.sign_flip_p))
+    return v.fmt_diff(v.Test(c.mean, c.se, c.sign_flip_p, c.n))
 
 
-def verdict(c: Comparison, ref: Optional[float] = None) -> str:
-    """`ref`: the size of the compared quantity; a significant difference
-    below 1% of it is reported as negligible."""
-    diff, p = c.mean, c.sign_flip_p
-    if diff > 0 and p < ALPHA:
-        if ref is not None and abs(diff) < 0.01 * abs(ref):
-            return "holds, but negligible (< 1%)"
-        return "holds"
-    if diff > 0:
-        return "not shown"
-    if diff < 0 and p < ALPHA:
-        return "does not hold"
-    return "does not hold (n.s.)"
+def verdict(c: Comparison, r: v.Test, ref: Optional[float] = None) -> str:
+    """The rule's verdict of "a - b > 0" from the mean test `c` and the robust
+    test `r`; `ref`: the size of the compared quantity (a "holds" below 1% of
+    it is negligible)."""
+    return v.beats(c.mean, c.sign_flip_p, r.mean, r.p, ref)
 
 
 def _sum(xs: Iterable[float]) -> float:
@@ -95,11 +85,14 @@ def within_5pct_count(zero_shot: Cell, trained: Cell, pair: Comparison) -> int:
 
 
 class _Domain:
-    """One domain's run and the summary.json lookups the table makes."""
+    """One domain's run, the summary.json lookups the table makes and the
+    robust tests on its per-task scores (task_scores.read, loaded once)."""
 
     def __init__(self, run: RunDir):
         self.run = run
         self.summary = run.summary
+        self.seed = int(self.summary.data.get("bootstrap", {}).get("seed", 1))
+        self._scores: Optional[task_scores.Scores] = None
 
     def has(self, phase: str, method: str) -> bool:
         return self.summary.curve(phase, method) is not None
@@ -126,6 +119,55 @@ class _Domain:
         return self._found(self.summary.study_comparison(study, method, a, b),
                            "study_comparisons entry %s/%s %s - %s" % (study, method, a, b))
 
+    def scores(self, key: task_scores.Key) -> v.TaskScores:
+        if self._scores is None:
+            self._scores = task_scores.read(self.run.directory)
+        if key not in self._scores:
+            raise KeyError("%s has no per-task scores %s (curves.csv, zero_shot.csv, studies.csv or %s)"
+                           % (self.run.directory, "/".join(key), task_scores.FILE))
+        return self._scores[key]
+
+    def iqm_mean(self, key: task_scores.Key) -> float:
+        """The across-trial mean of the per-trial IQMs of KEY's scores."""
+        t = v.per_trial(self.scores(key))
+        return _sum(t.values()) / len(t)
+
+    def robust(self, phase: str, statistic: str, a: str, b: str,
+               keys: Optional[tuple[task_scores.Key, task_scores.Key]] = None) -> v.Test:
+        """The robust test of a - b of summary.json's test (phase, statistic,
+        a, b); `keys`: the two score keys when they are not (phase,
+        statistic, a) and (phase, statistic, b)."""
+        ka, kb = keys or ((phase, statistic, a), (phase, statistic, b))
+        swapped = self.summary.stored_swapped(phase, statistic, a, b)
+        return v.robust_test(self.scores(ka), self.scores(kb), self.seed, phase, statistic, (a, b), swapped)
+
+    def improvement(self, phase: str, a: str, b: str, keys: Optional[tuple[task_scores.Key, task_scores.Key]] = None,
+                    stream_phase: Optional[str] = None) -> v.Improvement:
+        """P(a > b): summary.json's entry when it has one, else computed the same way."""
+        stored = self.summary.improvement(phase, a, b) if keys is None else None
+        if stored is not None:
+            return v.Improvement(*stored)
+        ka, kb = keys or ((phase, "auc" if phase != "zero_shot" else "reward", a),
+                          (phase, "auc" if phase != "zero_shot" else "reward", b))
+        return v.improvement(self.scores(ka), self.scores(kb), self.seed, stream_phase or phase, a, b)
+
+    def robust_text(self, label: str, r: v.Test, i: Optional[v.Improvement]) -> str:
+        return "%s %s%s" % (label, v.fmt_diff(r), ", " + v.fmt_improvement(i) if i is not None else "")
+
+
+def _name(m: str) -> str:
+    return {"tadell": "TaDeLL", "pg_ella": "PG-ELLA", "pg": "PG", "tademtl": "TaDeMTL", "sinapov": "Sinapov",
+            "descriptor_ridge": "ridge"}.get(m, m)
+
+
+def _beats(run: _Domain, phase: str, statistic: str, a: str, b: str, ref: float) -> tuple[Comparison, str, str]:
+    """summary.json's test of a - b, the robust text and the verdict."""
+    d = run.diff(phase, statistic, a, b)
+    r = run.robust(phase, statistic, a, b)
+    i = run.improvement(phase, a, b)
+    label = "%s − %s" % (_name(a), _name(b)) if phase != "zero_shot" or b != "pg" else "TaDeLL − theta_init"
+    return d, run.robust_text(label, r, i), verdict(d, r, ref)
+
 
 def rows(results: str) -> list[ClaimRow]:
     # One run per domain: each subdirectory named after its run's domain
@@ -133,18 +175,19 @@ def rows(results: str) -> list[ClaimRow]:
     runs = {os.path.basename(d): _Domain(RunDir(d)) for d in domain_runs(results)}
     out: list[ClaimRow] = []
 
-    def add(claim: str, fig: str, domain: str, numbers: str, holds: str) -> None:
-        out.append(ClaimRow(claim, fig, domain, numbers, holds))
+    def add(claim: str, fig: str, domain: str, numbers: str, robust: str, holds: str) -> None:
+        out.append(ClaimRow(claim, fig, domain, numbers, robust, holds))
 
     c1 = "TaDeLL's learning curve lies above PG-ELLA's, which lies above single-task PG"
     for d, run in runs.items():
         if not (run.has("learning", "tadell") and run.has("learning", "pg_ella") and run.has("learning", "pg")):
             continue
         t, e, p = run.auc("learning", "tadell"), run.auc("learning", "pg_ella"), run.auc("learning", "pg")
-        d1, d2 = run.diff("learning", "auc", "tadell", "pg_ella"), run.diff("learning", "auc", "pg_ella", "pg")
+        d1, r1, v1 = _beats(run, "learning", "auc", "tadell", "pg_ella", e.mean)
+        d2, r2, v2 = _beats(run, "learning", "auc", "pg_ella", "pg", p.mean)
         add(c1, "1", d, "mean reward over iterations 0-30: TaDeLL %s, PG-ELLA %s, PG %s; TaDeLL − PG-ELLA %s; "
-            "PG-ELLA − PG %s" % (fmt(t), fmt(e), fmt(p), diff_text(d1), diff_text(d2)),
-            "TaDeLL > PG-ELLA: %s; PG-ELLA > PG: %s" % (verdict(d1, e.mean), verdict(d2, p.mean)))
+            "PG-ELLA − PG %s" % (fmt(t), fmt(e), fmt(p), diff_text(d1), diff_text(d2)), "%s; %s" % (r1, r2),
+            "TaDeLL > PG-ELLA: %s; PG-ELLA > PG: %s" % (v1, v2))
 
     c2 = "TaDeLL is close to TaDeMTL (except possibly cart-pole)"
     for d, run in runs.items():
@@ -152,9 +195,13 @@ def rows(results: str) -> list[ClaimRow]:
             continue
         t, b = run.auc("learning", "tadell"), run.auc("learning", "tademtl")
         diff = run.diff("learning", "auc", "tadell", "tademtl")
-        close = abs(diff.mean) <= 0.05 * abs(b.mean)
+        r = run.robust("learning", "auc", "tadell", "tademtl")
+        b_iqm = run.iqm_mean(("learning", "auc", "tademtl"))
         add(c2, "1", d, "TaDeLL %s, TaDeMTL %s; TaDeLL − TaDeMTL %s" % (fmt(t), fmt(b), diff_text(diff)),
-            ("holds" if close else "does not hold") + " (criterion: the difference is at most 5% of TaDeMTL's value)")
+            run.robust_text("TaDeMTL %.3f; TaDeLL − TaDeMTL" % b_iqm, r,
+                            run.improvement("learning", "tadell", "tademtl")),
+            v.criterion(abs(diff.mean) <= 0.05 * abs(b.mean), abs(r.mean) <= 0.05 * abs(b_iqm))
+            + " (criterion: the difference is at most 5% of TaDeMTL's value)")
 
     c3 = "TaDeLL's zero-shot policies beat theta_init and Sinapov et al. (most clearly on cart-pole)"
     for d, run in runs.items():
@@ -163,17 +210,18 @@ def rows(results: str) -> list[ClaimRow]:
             continue
         # theta_init is zero-shot method pg
         t, p0 = zs["tadell"], zs["pg"]
-        d1 = run.diff("zero_shot", "reward", "tadell", "pg")
+        d1, r1, v1 = _beats(run, "zero_shot", "reward", "tadell", "pg", p0.mean)
         text = "zero-shot reward: TaDeLL %s, theta_init %s" % (fmt(t), fmt(p0))
-        holds = "vs theta_init: %s" % verdict(d1, p0.mean)
+        robust, holds = r1, "vs theta_init: %s" % v1
         if "sinapov" in zs:
-            d2 = run.diff("zero_shot", "reward", "tadell", "sinapov")
+            d2, r2, v2 = _beats(run, "zero_shot", "reward", "tadell", "sinapov", zs["sinapov"].mean)
             text += ", Sinapov %s; TaDeLL − theta_init %s; TaDeLL − Sinapov %s" % (
                 fmt(zs["sinapov"]), diff_text(d1), diff_text(d2))
-            holds += "; vs Sinapov: %s" % verdict(d2, zs["sinapov"].mean)
+            robust += "; " + r2
+            holds += "; vs Sinapov: %s" % v2
         else:
             text += "; TaDeLL − theta_init %s" % diff_text(d1)
-        add(c3, "3a", d, text, holds)
+        add(c3, "3a", d, text, robust, holds)
 
     c9 = "TaDeLL's zero-shot beats a direct regression from descriptors (not a claim of the paper)"
     for d, run in runs.items():
@@ -181,20 +229,21 @@ def rows(results: str) -> list[ClaimRow]:
         if not ("tadell" in zs and "descriptor_ridge" in zs):
             continue
         t, r = zs["tadell"], zs["descriptor_ridge"]
-        diff = run.diff("zero_shot", "reward", "tadell", "descriptor_ridge")
+        diff, robust, holds = _beats(run, "zero_shot", "reward", "tadell", "descriptor_ridge", r.mean)
         add(c9, "3a", d, "zero-shot reward: TaDeLL %s, descriptor_ridge %s; TaDeLL − descriptor_ridge %s" % (
-            fmt(t), fmt(r), diff_text(diff)), verdict(diff, r.mean))
+            fmt(t), fmt(r), diff_text(diff)), robust, holds)
 
     c4 = "Warm starts from TaDeLL's zero-shot policies learn faster than PG"
     for d, run in runs.items():
         if not (run.has("warm_start", "tadell") and run.has("warm_start", "pg")):
             continue
         t, p = run.auc("warm_start", "tadell"), run.auc("warm_start", "pg")
-        diff = run.diff("warm_start", "auc", "tadell", "pg")
+        diff, robust, holds = _beats(run, "warm_start", "auc", "tadell", "pg", p.mean)
         diff_last = run.diff("warm_start", "last", "tadell", "pg")
+        r_last = run.robust("warm_start", "last", "tadell", "pg")
         add(c4, "3b-d, 4", d, "mean warm-start reward over iterations: TaDeLL %s, PG %s; TaDeLL − PG %s; "
             "at the last iteration TaDeLL − PG %s" % (fmt(t), fmt(p), diff_text(diff), diff_text(diff_last)),
-            verdict(diff, p.mean))
+            "%s; at the last iteration %s" % (robust, v.fmt_diff(r_last)), holds)
 
     c5 = "On the quadrotor, TaDeLL's zero-shot policy is about as good as PG trained on the task"
     quad = runs.get("quadrotor")
@@ -203,11 +252,31 @@ def rows(results: str) -> list[ClaimRow]:
         pg = quad.summary.curve("warm_start", "pg")
         diff = quad.vs_trained("tadell")
         trials_ok = within_5pct_count(t, pg.last, diff)
-        close = diff.mean >= -0.05 * abs(pg.last.mean)
+        keys = (("zero_shot", "reward", "tadell"), ("warm_start", "last", "pg"))
+        r = quad.robust("zero_shot_vs_trained", "reward-last", "tadell", "pg", keys)
+        pg_iqm = quad.iqm_mean(keys[1])
+        i = quad.improvement("zero_shot_vs_trained", "tadell", "pg", keys)
         add(c5, "4", "quadrotor", "TaDeLL zero-shot %s; PG after %d iterations %s; difference %s; within 5%% of PG "
             "in %d of %d trials" % (fmt(t), pg.iterations, fmt(pg.last), diff_text(diff), trials_ok, t.n),
-            ("holds" if close else "does not hold") + " (criterion: mean at most 5% below PG's)")
+            quad.robust_text("PG after %d iterations %.3f; difference" % (pg.iterations, pg_iqm), r, i),
+            v.criterion(diff.mean >= -0.05 * abs(pg.last.mean), r.mean >= -0.05 * abs(pg_iqm))
+            + " (criterion: mean at most 5% below PG's)")
 
+    _runtime_rows(results, add)
+    _study_rows(runs, add)
+
+    # Not a claim of the paper: how far the learners are from the model-based reference.
+    for d, run in runs.items():
+        if run.has("learning", "lqr") and run.has("learning", "tadell") and run.has("learning", "pg"):
+            s = run.summary
+            add("(reference) LQR controller of each task's linearisation", "1 (dashed)", d,
+                "LQR %s; after 30 iterations TaDeLL %s, PG %s" % (
+                    fmt(s.curve("learning", "lqr").first), fmt(s.curve("learning", "tadell").last),
+                    fmt(s.curve("learning", "pg").last)), "—", "—")
+    return out
+
+
+def _runtime_rows(results: str, add) -> None:
     c6 = "TaDeLL's per-task runtime is flat in T, Sinapov's grows; ~100x apart at 40 tasks"
     # runtime/ (10-iteration probes) and, when present, runtime_long/ (longer
     # probes: the ratio is about probe iterations x T / (session iterations + 1)).
@@ -224,57 +293,63 @@ def rows(results: str) -> list[ClaimRow]:
         ratio = runtime.sinapov_over_tadell[hi]
         add(c6, "2", label, "ms per task at %d → %d tasks: TaDeLL %.2f → %.2f, Sinapov %.1f → %.1f; "
             "Sinapov / TaDeLL at %d tasks: %.0f" % (lo, hi, 1e3 * tl, 1e3 * th, 1e3 * sl, 1e3 * sh, hi, ratio),
-            "flat / grows: %s; two orders of magnitude: %s" % (
+            "—", "flat / grows: %s; two orders of magnitude: %s" % (
                 "holds" if th <= 1.25 * tl and sh >= 2 * sl else "does not hold",
                 "holds" if ratio >= 50 else "does not hold (%.0fx)" % ratio))
 
+
+def _study_rows(runs: dict, add) -> None:
     c7 = "More descriptor features give better zero-shot policies"
     for d, run in runs.items():
         study = run.summary.study("feature_subsets")
-        subsets = sorted(v for v, methods in study.items() if "tadell" in methods)
+        subsets = sorted(x for x, methods in study.items() if "tadell" in methods)
         if not subsets:
             continue
         by_size: dict[int, list[str]] = defaultdict(list)
-        for v in subsets:
-            by_size[len(v.split("+"))].append(v)
+        for x in subsets:
+            by_size[len(x.split("+"))].append(x)
         sizes = sorted(by_size)
-        means = {k: _sum(study[v]["tadell"].mean for v in by_size[k]) / len(by_size[k]) for k in sizes}
+        phase = "feature_subsets/tadell"
+        means = {k: _sum(study[x]["tadell"].mean for x in by_size[k]) / len(by_size[k]) for k in sizes}
+        iqms = {k: _sum(run.iqm_mean((phase, "reward", x)) for x in by_size[k]) / len(by_size[k]) for k in sizes}
         full = by_size[sizes[-1]][0]
-        parts, verdicts = [], []
-        for v in by_size[sizes[0]]:
-            diff = run.study_diff("feature_subsets", "tadell", full, v)
-            parts.append("%s − %s %s" % (full, v, diff_text(diff)))
-            verdicts.append(verdict(diff, study[v]["tadell"].mean))
+        parts, robust, verdicts = [], [], []
+        for x in by_size[sizes[0]]:
+            diff = run.study_diff("feature_subsets", "tadell", full, x)
+            r = run.robust(phase, "reward", full, x)
+            i = run.improvement(phase, full, x, ((phase, "reward", full), (phase, "reward", x)))
+            parts.append("%s − %s %s" % (full, x, diff_text(diff)))
+            robust.append(run.robust_text("%s − %s" % (full, x), r, i))
+            verdicts.append(verdict(diff, r, study[x]["tadell"].mean))
         monotone = all(means[a] < means[b] for a, b in zip(sizes, sizes[1:]))
+        monotone_iqm = all(iqms[a] < iqms[b] for a, b in zip(sizes, sizes[1:]))
         add(c7, "5", d, "TaDeLL zero-shot reward, mean over subsets of 1, 2, 3 features: %s; %s" % (
             ", ".join("%.3f" % means[k] for k in sizes), "; ".join(parts)),
+            "IQM, mean over subsets of 1, 2, 3 features: %s; %s" % (
+                ", ".join("%.3f" % iqms[k] for k in sizes), "; ".join(robust)),
             "monotone in the number of features: %s; all features vs each single one: %s" % (
-                "holds" if monotone else "does not hold", ", ".join(verdicts)))
+                v.criterion(monotone, monotone_iqm), ", ".join(verdicts)))
 
     c8 = "More training tasks give better zero-shot policies"
     for d, run in runs.items():
         study = run.summary.study("train_tasks")
-        ns = sorted(int(v) for v, methods in study.items() if "tadell" in methods)
+        ns = sorted(int(x) for x, methods in study.items() if "tadell" in methods)
         if len(ns) < 2:
             continue
         vals = {n: study[str(n)]["tadell"] for n in ns}
-        diff = run.study_diff("train_tasks", "tadell", str(ns[-1]), str(ns[0]))
+        phase = "train_tasks/tadell"
+        hi, lo = str(ns[-1]), str(ns[0])
+        diff = run.study_diff("train_tasks", "tadell", hi, lo)
+        r = run.robust(phase, "reward", hi, lo)
+        i = run.improvement(phase, hi, lo, ((phase, "reward", hi), (phase, "reward", lo)))
         text = "TaDeLL zero-shot reward at %s tasks: %s; %d − %d tasks %s" % (
             ", ".join(str(n) for n in ns), ", ".join("%.3f" % vals[n].mean for n in ns), ns[-1], ns[0],
             diff_text(diff))
         if all("tademtl" in study[str(n)] for n in ns):
             text += "; TaDeMTL: %s" % ", ".join("%.3f" % study[str(n)]["tademtl"].mean for n in ns)
-        add(c8, "6", d, text, verdict(diff, vals[ns[0]].mean))
-
-    # Not a claim of the paper: how far the learners are from the model-based reference.
-    for d, run in runs.items():
-        if run.has("learning", "lqr") and run.has("learning", "tadell") and run.has("learning", "pg"):
-            s = run.summary
-            add("(reference) LQR controller of each task's linearisation", "1 (dashed)", d,
-                "LQR %s; after 30 iterations TaDeLL %s, PG %s" % (
-                    fmt(s.curve("learning", "lqr").first), fmt(s.curve("learning", "tadell").last),
-                    fmt(s.curve("learning", "pg").last)), "—")
-    return out
+        add(c8, "6", d, text, run.robust_text("IQM at %s tasks: %s; %s − %s tasks" % (
+            ", ".join(str(n) for n in ns), ", ".join("%.3f" % run.iqm_mean((phase, "reward", str(n))) for n in ns),
+            hi, lo), r, i), verdict(diff, r, vals[ns[0]].mean))
 
 
 def render(claim_rows: Sequence[ClaimRow], more: Optional[Sequence[str]] = None, more_trials: int = 0) -> str:
@@ -282,11 +357,12 @@ def render(claim_rows: Sequence[ClaimRow], more: Optional[Sequence[str]] = None,
     with `more`, a last column of the verdicts of the same rows from a run
     with `more_trials` trials."""
     if more is None:
-        lines = ["| %s | %s | %s | %s | %s |" % (r.claim, r.figure, r.domain, r.numbers, r.holds) for r in claim_rows]
+        lines = ["| %s | %s | %s | %s | %s | %s |" % (r.claim, r.figure, r.domain, r.numbers, r.robust, r.holds)
+                 for r in claim_rows]
         return HEADER + "".join(line + "\n" for line in lines)
     header = (HEADER.split("\n")[0] + " holds at %d trials? |\n" % more_trials
               + HEADER.split("\n")[1] + "---|\n")
-    lines = ["| %s | %s | %s | %s | %s | %s |" % (r.claim, r.figure, r.domain, r.numbers, r.holds, m)
+    lines = ["| %s | %s | %s | %s | %s | %s | %s |" % (r.claim, r.figure, r.domain, r.numbers, r.robust, r.holds, m)
              for r, m in zip(claim_rows, more)]
     return header + "".join(line + "\n" for line in lines)
 
@@ -321,13 +397,17 @@ def changes(base: Sequence[ClaimRow], verdicts: Sequence[str], trials: int, more
 def table(results: str, more: Optional[str] = None) -> str:
     """The claim table of the reproduction in RESULTS (one run per domain
     subdirectory, and runtime/); with MORE, the same protocol with more
-    trials, its verdicts as a last column and the list of those that change."""
+    trials: its verdicts as a last column, the list of those that change,
+    and its own table."""
     base = rows(results)
     if more is None:
         return render(base)
-    verdicts = more_trials_verdicts(base, rows(more))
+    more_rows = rows(more)
+    verdicts = more_trials_verdicts(base, more_rows)
     n, n_more = _trials(results), _trials(more)
-    return render(base, verdicts, n_more) + changes(base, verdicts, n, n_more)
+    return (render(base, verdicts, n_more) + changes(base, verdicts, n, n_more)
+            + "\nThe same claims at %d trials (`%s`):\n\n" % (n_more, os.path.basename(os.path.normpath(more)))
+            + render(more_rows))
 
 
 def check(results: str, doc_path: str, more: Optional[str] = None) -> tuple[bool, str]:

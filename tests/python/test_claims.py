@@ -215,6 +215,124 @@ class PaperTableTest(unittest.TestCase):
         self.assertAlmostEqual(got.se, se(v), delta=1e-12)
 
 
+def iqm(v):
+    """The mean of the middle half: without floor(n/4) sorted values at each end."""
+    s = sorted(v)
+    cut = len(s) // 4
+    return math.fsum(s[cut:len(s) - cut]) / (len(s) - 2 * cut)
+
+
+@unittest.skipIf(PAPER_LACKS, PAPER_LACKS)
+class RobustColumnTest(unittest.TestCase):
+    """The robust tests of the claim table against an independent
+    recomputation from curves.csv and zero_shot.csv (own reading, own IQM,
+    own exact sign-flip enumeration)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.rows = claims.rows(PAPER)
+
+    def per_trial_iqm(self, d, phase, method):
+        if phase == "zero_shot":
+            by = defaultdict(list)
+            for r in read(os.path.join(PAPER, d), "zero_shot.csv"):
+                if r["method"] == method:
+                    by[int(r["trial"])].append(float(r["reward"]))
+            return [iqm(by[t]) for t in sorted(by)]
+        curves = defaultdict(lambda: defaultdict(list))
+        for r in read(os.path.join(PAPER, d), "curves.csv"):
+            if r["phase"] == phase and r["method"] == method:
+                curves[int(r["trial"])][int(r["task"])].append(float(r["reward"]))
+        return [iqm([mean(x) for x in curves[t].values()]) for t in sorted(curves)]
+
+    def robust_text(self, a, b):
+        dd = [x - y for x, y in zip(a, b)]
+        m, e, p = mean(dd), se(dd), sign_flip_p(dd)
+        text = ("%+.3f ± %.3f" % (m, e)) if abs(m) >= 0.001 else ("%+.1e ± %.1e" % (m, e))
+        return m, p, "%s (%s)" % (text, "p = %.3f" % p if p >= 0.001 else "p < 0.001")
+
+    def test_learning_rows(self):
+        for d in ("quadrotor", "bicycle"):
+            t, e = (self.per_trial_iqm(d, "learning", m) for m in ("tadell", "pg_ella"))
+            m, p, text = self.robust_text(t, e)
+            r = row(self.rows, "TaDeLL's learning curve", d)
+            self.assertTrue(r.robust.startswith("TaDeLL − PG-ELLA %s, P = " % text), (d, r.robust))
+            run = Recomputed(os.path.join(PAPER, d))
+            mean_d, mean_p, _ = diff(run.auc("learning", "tadell"), run.auc("learning", "pg_ella"))
+
+            def outcome(x, q):
+                return "not shown" if q >= 0.05 else "holds" if x > 0 else "does not hold"
+            a, b = outcome(mean_d, mean_p), outcome(m, p)
+            verdict = a if a == b else "mixed: mean %s, robust %s" % (a, b)
+            self.assertTrue(r.holds.startswith("TaDeLL > PG-ELLA: %s;" % verdict), (d, r.holds))
+
+    def test_zero_shot_row(self):
+        t, s = (self.per_trial_iqm("sm", "zero_shot", m) for m in ("tadell", "sinapov"))
+        text = self.robust_text(t, s)[2]
+        self.assertIn("; TaDeLL − Sinapov %s, P = 0.56 [0.46, 0.66]" % text, row(self.rows, "TaDeLL's zero-shot policies",
+                                                                              "sm").robust)
+
+
+class VerdictRuleTest(unittest.TestCase):
+    """docs/reproduction.md, "Verdicts: the rule"."""
+
+    def test_outcomes_and_their_combination(self):
+        from tadell_results import verdicts as v
+        self.assertEqual(v.beats(0.1, 0.01, 0.2, 0.02), "holds")
+        self.assertEqual(v.beats(-0.1, 0.01, -0.2, 0.02), "does not hold")
+        self.assertEqual(v.beats(0.1, 0.2, -0.2, 0.9), "not shown")
+        self.assertEqual(v.beats(-0.1, 0.5, 0.2, 0.016), "mixed: mean not shown, robust holds")
+        self.assertEqual(v.beats(-0.1, 0.01, 0.2, 0.016), "mixed: mean does not hold, robust holds")
+        self.assertEqual(v.beats(0.001, 0.01, 0.2, 0.016, ref=1.0), "holds, but negligible (< 1%)")
+        self.assertEqual(v.beats(0.1, 0.05, 0.1, 0.049), "mixed: mean not shown, robust holds")
+        self.assertEqual(v.beats(0.1, math.nan, 0.1, 0.01), "mixed: mean not shown, robust holds")
+        self.assertEqual(v.criterion(True, False), "mixed: mean holds, robust does not hold")
+        self.assertEqual(v.close_outcome(0.01, 0.5), "holds")
+        self.assertEqual(v.close_outcome(0.03, 0.01), "does not hold")
+        self.assertEqual(v.close_outcome(0.01, 0.01), "not shown")
+
+    def test_iqm_is_scipy_trim_mean(self):
+        from tadell_results import verdicts as v
+        x = [5.0, -100.0, 1.0, 2.0, 3.0, 4.0, 1e6]  # n = 7: one value cut at each end
+        self.assertEqual(v.iqm(x), iqm(x))
+        self.assertEqual(v.iqm(x), (1.0 + 2.0 + 3.0 + 4.0 + 5.0) / 5)
+
+
+@unittest.skipIf(PAPER_LACKS, PAPER_LACKS)
+class TaskScoresTest(unittest.TestCase):
+    """results/paper_trials30/*/task_scores.csv.gz, the per-task scores the
+    30-trial robust tests read (its curves are not committed): per trial
+    they average to summary.json's auc and study values, and their first 7
+    trials are the 7-trial runs' scores, value for value."""
+
+    def test_against_the_summaries_and_the_7_trial_curves(self):
+        from tadell_results import task_scores
+        for d in PAPER_DOMAIN_ORDER:
+            run30 = os.path.join(PAPER30, d)
+            scores = task_scores.read(run30)
+            self.assertTrue(os.path.exists(os.path.join(run30, task_scores.FILE)))
+            s = RunDir(run30).summary
+            checked = 0
+            for (phase, statistic, name), trials in scores.items():
+                if statistic == "auc":
+                    cell = s.curve(phase, name).auc
+                elif "/" in phase and statistic == "reward":
+                    study, method = phase.split("/")
+                    cell = s.study(study)[name][method]
+                else:
+                    continue
+                got = [math.fsum(trials[t].values()) / len(trials[t]) for t in sorted(trials)]
+                self.assertEqual(len(got), 30, (d, phase, name))
+                for g, w in zip(got, cell.values):
+                    self.assertAlmostEqual(g, w, delta=1e-12 * max(1.0, abs(w)), msg=(d, phase, name))
+                checked += 1
+            self.assertGreater(checked, 10, d)
+            seven = task_scores.from_curves_and_studies(os.path.join(PAPER, d))
+            self.assertEqual(set(seven), {k for k in scores if k[0] != "zero_shot"}, d)
+            for key, trials in seven.items():
+                self.assertEqual(trials, {t: scores[key][t] for t in range(7)}, (d, key))
+
+
 class Within5PctTest(unittest.TestCase):
     """The one count claims.py makes: on the per-trial values of the cells
     the comparison pairs."""
