@@ -15,12 +15,16 @@ summary.json), and writes
                          tasks seen, recovery against noise (with --plots).
 Nothing is recomputed: every number is a summary.json's.
 
-Verdicts (the rule, fixed before the runs): a claim "a beats b" is
-"shown" when the paired difference of the primary metric (explained
-variance, AUC) over trials is positive with the sign-flip p < 0.05,
-"reversed" when it is negative with p < 0.05, else "not shown"; "a is close
-to b" is "shown" when |mean difference| < 0.02 and the sign-flip p >= 0.05,
-else "not shown".
+Verdicts: the rule of docs/reproduction.md, "Verdicts: the rule"
+(tadell_results/verdicts.py, shared with scripts/claims.py). A claim "a
+beats b" gets the sign-flip test of the primary metric's per-trial means
+(summary.json) and the same test of its per-trial IQMs over tasks (from
+supervised.csv); each is "holds" (a better, p < 0.05), "does not hold" (b
+better, p < 0.05) or "not shown"; the verdict is their common outcome, else
+"mixed: mean X, robust Y". "a is close to b" holds when |difference| < 0.02
+and p >= 0.05, does not hold when |difference| >= 0.02 and p < 0.05, else
+is not shown, on each test. For RMSE (lower is better) the differences are
+b - a. P(a > b) with its interval is summary.json's.
 
 usage: supervised_report.py [RESULTS] [--plots] [--check]
   --check: exit non-zero when tables.md differs from what the summaries give
@@ -29,6 +33,8 @@ import argparse
 import json
 import os
 import sys
+
+from tadell_results import supervised_claims
 
 RUNS = ["school", "landmine", "synthetic_regression", "synthetic_classification"]
 SWEEPS = {"synthetic_noise_descriptor": "descriptor noise (std of the noise on phi)",
@@ -49,28 +55,6 @@ CLAIMS = [
     ("zero_shot", "reward", "tadell", "tademtl", "close",
      "TaDeLL is close to TaDeMTL on zero-shot"),
 ]
-
-
-def comparison(summary, phase, stat, a, b):
-    """(mean of a - b, sign-flip p, n) from summary.json's comparisons, or None."""
-    for c in summary.get("comparisons", []):
-        if c.get("phase") != phase or c.get("statistic") != stat or c.get("mean") is None:
-            continue
-        if (c["a"], c["b"]) == (a, b):
-            return c["mean"], c.get("sign_flip_p"), c["n"]
-        if (c["a"], c["b"]) == (b, a):
-            return -c["mean"], c.get("sign_flip_p"), c["n"]
-    return None
-
-
-def verdict(kind, mean, p):
-    if p is None:
-        return "not shown"
-    if kind == "beats":
-        if p < 0.05:
-            return "shown" if mean > 0 else "reversed"
-        return "not shown"
-    return "shown" if abs(mean) < 0.02 and p >= 0.05 else "not shown"
 
 
 def cell(c):
@@ -95,19 +79,15 @@ def method_table(s):
     return lines
 
 
-def claims_table(runs):
+def claims_table(results, runs):
     names = [n for n in ordered(runs) if n != "landmine_ella"]
     lines = ["| claim | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
+    sruns = {n: supervised_claims.run_for(results, n, runs[n]) for n in names}
     for phase, stat, a, b, kind, text in CLAIMS:
         row = [text]
         for n in names:
-            c = comparison(runs[n], phase, stat, a, b)
-            if c is None:
-                row.append("–")
-                continue
-            mean, p, trials = c
-            row.append("%s (%+.4f, p %s)" % (verdict(kind, mean, p), mean,
-                                              "%.3g" % p if p is not None else "–"))
+            c = supervised_claims.claim(sruns[n], phase, stat, a, b, kind)
+            row.append("–" if c is None else c)
         lines.append("| " + " | ".join(row) + " |")
     return lines
 
@@ -161,7 +141,7 @@ def tables(results, runs):
         out += ["### %s (%s, %d trials, primary metric %s)" % (n, s["problem"], s["trials"],
                                                                s["primary_metric"]), ""]
         out += method_table(s) + [""]
-    out += ["### Claims", ""] + claims_table(runs) + [""]
+    out += ["### Claims", ""] + claims_table(results, runs) + [""]
     for sweep, title in SWEEPS.items():
         t = recovery_table(results, sweep, title)
         if t:
