@@ -98,6 +98,9 @@ for d in $RL_RUNS; do
   for f in curves.csv studies.csv policies.csv; do
     if [ -f "$dir/$f" ]; then gzip -9 -n -f "$dir/$f"; fi
   done
+  # The per-task scores of the robust verdicts (docs/reproduction.md), kept
+  # where the curves are not (results/paper_trials30/).
+  case "$d" in runtime*) ;; *) python3 scripts/task_scores.py "$dir" ;; esac
   rm -rf "$dir/units" "$dir/shards"
 done
 echo "reproduce.sh: all runs took $(( $(date +%s) - start )) s"
