@@ -264,6 +264,11 @@ add_test(NAME reproduction_claims
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/claims.py ${CMAKE_SOURCE_DIR}/results/paper
     --more ${CMAKE_SOURCE_DIR}/results/paper_trials30 --check ${CMAKE_SOURCE_DIR}/docs/reproduction.md)
 set_tests_properties(reproduction_claims PROPERTIES LABELS python TIMEOUT 120)
+# Every number README.md, docs/reproduction.md and docs/results.md quote from
+# a committed result file, recomputed from that file (scripts/check_doc_numbers.py).
+add_test(NAME doc_numbers
+  COMMAND ${TADELL_PLOT_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/check_doc_numbers.py)
+set_tests_properties(doc_numbers PROPERTIES LABELS python TIMEOUT 120)
 add_test(NAME reproduction_plots
   COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; export MPLCONFIGDIR=$d/mpl; \
     '${TADELL_PLOT_PYTHON}' '${CMAKE_SOURCE_DIR}/scripts/plot.py' '${CMAKE_SOURCE_DIR}/results/paper' --out $d/plots >/dev/null; \
