@@ -26,6 +26,9 @@ def main() -> int:
     ap.add_argument("run")
     ap.add_argument("--out")
     args = ap.parse_args()
+    if not os.path.isdir(args.run):
+        print("task_scores.py: %s: no such directory" % args.run, file=sys.stderr)
+        return 2
     if not any(os.path.exists(os.path.join(args.run, n)) for n in ("curves.csv", "curves.csv.gz")):
         print("task_scores.py: %s has no curves.csv(.gz)" % args.run, file=sys.stderr)
         return 2

@@ -11,7 +11,7 @@ import unittest
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPTS = os.path.join(REPO, "scripts")
-SCRIPT_NAMES = ["check_summary.py", "check_models.py", "claims.py", "plot.py"]
+SCRIPT_NAMES = ["check_summary.py", "check_models.py", "claims.py", "plot.py", "task_scores.py"]
 
 
 def run(script, *args):
