@@ -15,7 +15,7 @@ import os
 import re
 import subprocess
 from dataclasses import dataclass
-from typing import Callable, List
+from typing import Callable, List, Optional
 
 class Results:
     """Cached readers of the committed runs, by path under results/."""
@@ -143,6 +143,15 @@ def spaced(pattern: str) -> str:
     return re.sub(r"(?<!\\) ", r"\\s+", pattern)
 
 
+def _computed(entry, r: Results, what: str) -> Optional[List[str]]:
+    """entry.compute(r), or None (and a line saying why) when the files cannot give it."""
+    try:
+        return entry.compute(r)
+    except (LookupError, OSError, ValueError, AttributeError, subprocess.CalledProcessError) as e:
+        print("%s: %s: cannot compute it from the files: %s" % (entry.doc, what, e))
+        return None
+
+
 def check(r: Results, docs: List[str], show: bool, TABLES: List["Table"], QUOTES: List["Quote"]) -> int:
     """Check DOCS against the entries (print what they compute, with show); 1 on any mismatch."""
     texts = {}
@@ -153,10 +162,8 @@ def check(r: Results, docs: List[str], show: bool, TABLES: List["Table"], QUOTES
     for t in TABLES:
         if t.doc not in texts:
             continue
-        try:
-            want = t.compute(r)
-        except (LookupError, OSError, ValueError, subprocess.CalledProcessError) as e:
-            print("%s: table %r: cannot compute it from the files: %s" % (t.doc, t.header[:40], e))
+        want = _computed(t, r, "table %r" % t.header[:40])
+        if want is None:
             failures += 1
             continue
         if show:
@@ -178,10 +185,8 @@ def check(r: Results, docs: List[str], show: bool, TABLES: List["Table"], QUOTES
     for q in QUOTES:
         if q.doc not in texts:
             continue
-        try:
-            want = q.compute(r)
-        except (LookupError, OSError, ValueError, AttributeError) as e:
-            print("%s: %r: cannot compute it from the files: %s" % (q.doc, q.pattern[:60], e))
+        want = _computed(q, r, repr(q.pattern[:60]))
+        if want is None:
             failures += 1
             continue
         if show:

@@ -35,24 +35,24 @@ class DocNumbersTest(unittest.TestCase):
         with open(path, "w") as f:
             f.write(text.replace(old, new, 1))
 
+    def assert_fails(self, doc, messages):
+        p = self.run_check(doc)
+        self.assertEqual(p.returncode, 1, p.stdout)
+        for m in messages:
+            self.assertIn(m, p.stdout)
+
     def test_a_stale_table_number_fails(self):
         self.edit("docs/results.md", "| `sm` | -1.626 ± 0.051 |", "| `sm` | -1.648 ± 0.051 |")
-        p = self.run_check("docs/results.md")
-        self.assertEqual(p.returncode, 1, p.stdout)
-        self.assertIn("doc:   | `sm` | -1.648 ± 0.051", p.stdout)
-        self.assertIn("files: | `sm` | -1.626 ± 0.051", p.stdout)
-        self.assertIn(", 1 mismatches", p.stdout)
+        self.assert_fails("docs/results.md", ["doc:   | `sm` | -1.648 ± 0.051", "files: | `sm` | -1.626 ± 0.051",
+                                              ", 1 mismatches"])
 
     def test_a_stale_quote_and_an_edited_sentence_fail(self):
         # (The committed docs passing is ctest doc_numbers.)
         self.edit("docs/reproduction.md", "stabilises 5 of its 20", "stabilises 3 of its 20")
         self.edit("docs/reproduction.md", "beats PG trained for\n  100 iterations", "beats PG trained\n  100 times")
-        p = self.run_check("docs/reproduction.md")
-        self.assertEqual(p.returncode, 1, p.stdout)
-        self.assertIn("doc:   3, 20, 2, 17", p.stdout)
-        self.assertIn("files: 5, 20, 2, 17", p.stdout)
-        self.assertIn("0 matches (expected 1) of 'beats PG trained for 100 iterations", p.stdout)
-        self.assertIn(", 2 mismatches", p.stdout)
+        self.assert_fails("docs/reproduction.md", ["doc:   3, 20, 2, 17", "files: 5, 20, 2, 17",
+                                                   "0 matches (expected 1) of 'beats PG trained for 100 iterations",
+                                                   ", 2 mismatches"])
 
 
 if __name__ == "__main__":
