@@ -293,6 +293,10 @@ def protocol(r: Results, run: str) -> List[str]:
 
 
 QUOTES = [
+    # The committed supervised runs' own wall times (the idle estimate of the reproduction's time).
+    Quote(REPRO, r"\(`meta.json` `wall_seconds`, (\d+) s for the five data-set runs",
+          lambda r: ["%.0f" % sum(r.json("supervised/%s/meta.json" % n)["wall_seconds"] for n in (
+              "school", "landmine", "synthetic_regression", "synthetic_classification", "landmine_ella"))]),
     Quote("README.md", r"the paper's protocol: (\d+) training, (\d+) tuning, (\d+) test tasks, (\d+) trials,",
           lambda r: protocol(r, "paper/quadrotor")),
     # The guard on the quadrotor: unstable before and after, stabilised, destabilised.

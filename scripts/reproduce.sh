@@ -50,10 +50,13 @@ if [ -n "$TRIALS" ]; then
 fi
 OUT=${OUT:-results/paper}
 
-# Measured on an idle 2-core machine, 2 threads (version 0.2.1): 54 s in all
-# (docs/reproduction.md). The runtime study runs on one thread by design:
-# measurements side by side disturb each other's times.
-declare -A MINUTES=([sm]=0.1 [cartpole]=0.2 [bicycle]=0.1 [quadrotor]=0.35 [runtime]=0.15 [runtime_long]=0.25 [supervised]=4)
+# Expected minutes per run on 2 idle cores, 2 threads (docs/reproduction.md,
+# "Rerun it"): the RL runs as measured for 0.3.0 (80 s in all, plus about
+# 40 s of figures and checks, not counted here); the supervised variant with
+# its checks, tables and figures estimated from 224 s measured under load for
+# 0.4.0. The runtime study runs on one thread by design: measurements side by
+# side disturb each other's times.
+declare -A MINUTES=([sm]=0.15 [cartpole]=0.3 [bicycle]=0.1 [quadrotor]=0.4 [runtime]=0.15 [runtime_long]=0.25 [supervised]=1.5)
 # `supervised` is the supervised variant, scripts/reproduce_supervised.sh
 # (docs/supervised.md): at its own configs' trials, into results/supervised/
 # (DIR/supervised/ with --out), not with --trials.
