@@ -305,6 +305,21 @@ class TaskScoresTest(unittest.TestCase):
     they average to summary.json's auc and study values, and their first 7
     trials are the 7-trial runs' scores, value for value."""
 
+    def test_the_robust_test_draws_the_mean_tests_sign_patterns(self):
+        # Beyond 20 trials the sign-flip test is Monte Carlo: run on the
+        # per-trial means instead of the IQMs, the robust test's code and
+        # stream give summary.json's own p exactly.
+        from tadell_results import task_scores, verdicts
+        run = os.path.join(PAPER30, "quadrotor")
+        s, scores = RunDir(run).summary, task_scores.read(run)
+        for a, b in (("tadell", "pg_ella"), ("pg_ella", "pg")):
+            t = verdicts.robust_test(scores[("learning", "auc", a)], scores[("learning", "auc", b)], 1, "learning",
+                                     "auc", (a, b), s.stored_swapped("learning", "auc", a, b),
+                                     aggregate=lambda x: math.fsum(x) / len(x))
+            c = s.comparison("learning", "auc", a, b)
+            self.assertEqual(t.p, c.sign_flip_p, (a, b))
+            self.assertAlmostEqual(t.mean, c.mean, delta=1e-12)
+
     def test_against_the_summaries_and_the_7_trial_curves(self):
         from tadell_results import task_scores
         for d in PAPER_DOMAIN_ORDER:
