@@ -29,10 +29,10 @@ tasks_seen: {fractions: [0.25, 0.5, 0.75, 1]}
 # Chosen by `tadell tune configs/landmine.yaml` on the tuning tasks
 # (docs/tuning/landmine_grid.csv, best first; docs/tuning.md, "Supervised runs"):
 ella: {k: 2, mu: 0.01, lambda: 1e-04}
-tadell: {k: 2, mu: 0.01, lambda: 1e-04}
+tadell: {k: 2, mu: 0.01, lambda: 1e-04, rho_scale: 1}
 go_mtl: {k: 2, mu: 0.01, lambda: 1e-04}
-tademtl: {k: 2, mu: 0.01, lambda: 1e-04}
-base: {c: 1}
+tademtl: {k: 2, mu: 0.01, lambda: 1e-04, rho_scale: 1}
+base: {c: 0.1}
 # descriptor_ridge's ridge and weighting, chosen second on the tuning tasks
 # (docs/tuning/landmine_ridge_grid.csv; docs/tuning.md, "Supervised runs"):
 descriptor_ridge: {ridge: 0.0001, gamma_weighted: true}
