@@ -26,9 +26,9 @@ tasks_seen: {fractions: [0.1, 0.25, 0.5, 1]}
 # Chosen by `tadell tune configs/synthetic_classification.yaml` on the tuning tasks
 # (docs/tuning/synthetic_classification_grid.csv, best first; docs/tuning.md, "Supervised runs"):
 ella: {k: 8, mu: 0.1, lambda: 1e-04}
-tadell: {k: 8, mu: 0.1, lambda: 1e-04}
+tadell: {k: 8, mu: 0.1, lambda: 1e-04, rho_scale: 1}
 go_mtl: {k: 8, mu: 0.1, lambda: 1e-04}
-tademtl: {k: 8, mu: 0.1, lambda: 1e-04}
+tademtl: {k: 8, mu: 0.1, lambda: 1e-04, rho_scale: 1}
 # descriptor_ridge's ridge and weighting, chosen second on the tuning tasks
 # (docs/tuning/synthetic_classification_ridge_grid.csv; docs/tuning.md, "Supervised runs"):
 descriptor_ridge: {ridge: 0.001, gamma_weighted: true}
