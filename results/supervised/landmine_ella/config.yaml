@@ -25,7 +25,6 @@ data:  # the tasks: their data and descriptors
     descriptor: []  # descriptor entries: a column constant within each task, mean(c), std(c), min(c), max(c), or rows (the task's sample count)
     descriptor_file: "data/landmine_tasks.csv"  # optional CSV with one row per task, keyed by the column named as `task`; "" = none
     descriptor_columns: [foliated]  # descriptor columns of descriptor_file
-    standardize: false  # z-score each feature column over all rows and each descriptor entry over all tasks (no targets used)
     min_samples: 10  # fewest rows a task may have
 split:  # task and sample splits of every trial
   train: 1  # share of the tasks that are training tasks
@@ -34,11 +33,15 @@ split:  # task and sample splits of every trial
 descriptor:  # the descriptor features phi(m)
   transform: "standardize"  # standardize: (m - mean) / std over the trial's training tasks; raw: m
   constant: 1  # constant feature c appended to phi (an intercept for D); 0 = none
+preprocess:  # feature and target transforms fitted on each fit's training rows (docs/supervised.md)
+  features: "none"  # standardize: z-score each feature with the fit's training rows' mean and s.d.; none
+  target: "none"  # regression target: center (minus the training rows' mean), standardize (also divided by their s.d.) or none
 base:  # the single-task base learner (ridge or L2-logistic regression)
   beta: 0.001  # ridge weight of the regression base learner (mean-loss scale)
   c: 1  # inverse penalty C of the logistic base learner (as in scikit-learn)
   tolerance: 1e-10  # Newton's method stops at gradient norm <= tolerance
   max_iterations: 100  # Newton steps at most (logistic base learner)
+  penalize_intercept: true  # penalise the intercept entry too (the public ELLA code's penalty); false: unpenalised
 passes: 1  # presentations of each training task in the lifelong stream
 stream_order: "data"  # random: each pass in a fresh random order; data: in the data's task order
 ella:  # ELLA options (the online learner without descriptors)
@@ -99,6 +102,7 @@ tune:  # the k, mu, lambda grid of `tadell tune` (docs/tuning.md)
   methods: [ella, tadell, go_mtl, tademtl]  # methods whose k, mu, lambda every grid point sets
   beta: []  # base.beta values to try (regression); [] = keep the config's
   c: []  # base.c values to try (classification); [] = keep the config's
+  rho_scale: []  # rho_scale values to try for tadell and tademtl (the descriptor coupling); [] = keep the config's
   trials: 0  # trials per grid point; 0 = the config's trials
 methods: [single_task, ella]  # methods to compare
 experiments: [learning]  # experiments to run

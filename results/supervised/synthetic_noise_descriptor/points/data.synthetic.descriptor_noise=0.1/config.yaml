@@ -25,7 +25,6 @@ data:  # the tasks: their data and descriptors
     descriptor: []  # descriptor entries: a column constant within each task, mean(c), std(c), min(c), max(c), or rows (the task's sample count)
     descriptor_file: ""  # optional CSV with one row per task, keyed by the column named as `task`; "" = none
     descriptor_columns: []  # descriptor columns of descriptor_file
-    standardize: false  # z-score each feature column over all rows and each descriptor entry over all tasks (no targets used)
     min_samples: 10  # fewest rows a task may have
 split:  # task and sample splits of every trial
   train: 0.5  # share of the tasks that are training tasks
@@ -34,16 +33,20 @@ split:  # task and sample splits of every trial
 descriptor:  # the descriptor features phi(m)
   transform: "standardize"  # standardize: (m - mean) / std over the trial's training tasks; raw: m
   constant: 1  # constant feature c appended to phi (an intercept for D); 0 = none
+preprocess:  # feature and target transforms fitted on each fit's training rows (docs/supervised.md)
+  features: "standardize"  # standardize: z-score each feature with the fit's training rows' mean and s.d.; none
+  target: "center"  # regression target: center (minus the training rows' mean), standardize (also divided by their s.d.) or none
 base:  # the single-task base learner (ridge or L2-logistic regression)
   beta: 0.001  # ridge weight of the regression base learner (mean-loss scale)
   c: 1  # inverse penalty C of the logistic base learner (as in scikit-learn)
   tolerance: 1e-10  # Newton's method stops at gradient norm <= tolerance
   max_iterations: 100  # Newton steps at most (logistic base learner)
+  penalize_intercept: false  # penalise the intercept entry too (the public ELLA code's penalty); false: unpenalised
 passes: 1  # presentations of each training task in the lifelong stream
 stream_order: "random"  # random: each pass in a fresh random order; data: in the data's task order
 ella:  # ELLA options (the online learner without descriptors)
   k: 8  # basis size (latent components)
-  mu: 0.1  # sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)
+  mu: 1  # sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)
   lambda: 1e-04  # ridge lambda on the bases
   init_scale: 1  # std of the random initial bases
   lasso:  # sparse-coding solver
@@ -51,11 +54,11 @@ ella:  # ELLA options (the online learner without descriptors)
     max_iterations: 100000  # coordinate-descent sweeps at most
 tadell:  # TaDeLL options
   k: 8  # basis size (latent components)
-  mu: 0.1  # sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)
+  mu: 1  # sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)
   lambda: 1e-04  # ridge lambda on the bases
   init_scale: 1  # std of the random initial bases
   rho: auto  # descriptor weight: auto = mean(diag(Gamma(t))), or a number
-  rho_scale: 1  # multiplier on rho(t), auto or fixed: rho(t) = rho_scale * rho
+  rho_scale: 10  # multiplier on rho(t), auto or fixed: rho(t) = rho_scale * rho
   zero_shot_mu: auto  # mu of the zero-shot LASSO: auto = mu / mean(rho(t)), or a number
   zero_shot_guard: "none"  # keep the zero-shot code in the training codes' box: none (Alg. 2), clip, or shrink toward the nearest training code
   lasso:  # sparse-coding solver
@@ -63,7 +66,7 @@ tadell:  # TaDeLL options
     max_iterations: 100000  # coordinate-descent sweeps at most
 go_mtl:  # GO-MTL options
   k: 8  # basis size (latent components)
-  mu: 0.1  # sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)
+  mu: 1  # sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)
   lambda: 1e-04  # ridge lambda on the bases
   init_scale: 1  # std of the random initial bases
   lasso:  # sparse-coding solver
@@ -73,11 +76,11 @@ go_mtl:  # GO-MTL options
   max_iterations: 100  # alternations (codes, then bases) at most
 tademtl:  # TaDeMTL options
   k: 8  # basis size (latent components)
-  mu: 0.1  # sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)
+  mu: 1  # sparsity weight mu of ||s||_1 (our scaling: docs/lasso.md)
   lambda: 1e-04  # ridge lambda on the bases
   init_scale: 1  # std of the random initial bases
   rho: auto  # descriptor weight: auto = mean(diag(Gamma(t))), or a number
-  rho_scale: 1  # multiplier on rho(t), auto or fixed: rho(t) = rho_scale * rho
+  rho_scale: 10  # multiplier on rho(t), auto or fixed: rho(t) = rho_scale * rho
   zero_shot_mu: auto  # mu of the zero-shot LASSO: auto = mu / mean(rho(t)), or a number
   zero_shot_guard: "none"  # keep the zero-shot code in the training codes' box: none (Alg. 2), clip, or shrink toward the nearest training code
   lasso:  # sparse-coding solver
@@ -99,6 +102,7 @@ tune:  # the k, mu, lambda grid of `tadell tune` (docs/tuning.md)
   methods: [ella, tadell, go_mtl, tademtl]  # methods whose k, mu, lambda every grid point sets
   beta: []  # base.beta values to try (regression); [] = keep the config's
   c: []  # base.c values to try (classification); [] = keep the config's
+  rho_scale: [0.1, 1, 10]  # rho_scale values to try for tadell and tademtl (the descriptor coupling); [] = keep the config's
   trials: 0  # trials per grid point; 0 = the config's trials
-methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge]  # methods to compare
+methods: [single_task, ella, tadell, go_mtl, tademtl, pooled, mean, nearest, descriptor_ridge, constant]  # methods to compare
 experiments: [learning, zero_shot]  # experiments to run
