@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Every number the docs quote from a committed result file, recomputed from that file.
 
-README.md, docs/reproduction.md and docs/results.md quote numbers from the
-committed runs (results/paper/, results/paper_trials30/, results/ablation/,
-results/runtime/). This check recomputes each quoted number from its file
+README.md, docs/reproduction.md, docs/results.md and docs/supervised.md
+quote numbers from the committed runs (results/paper/, results/paper_trials30/,
+results/ablation/, results/runtime/, results/supervised/; docs/supervised.md's
+entries are in tadell_results/doc_supervised.py). This check recomputes each quoted number from its file
 and fails when one differs, so that a number cannot go stale unnoticed.
 The claim table between docs/reproduction.md's claims markers is checked
 by `scripts/claims.py --check` (ctest reproduction_claims) and
@@ -56,7 +57,7 @@ import check_summary as cs  # noqa: E402  (the C++ statistics' Python re-impleme
 from tadell_results.doc_check import (Quote, Results, Table, after, check, f3, interval, p2, pct, pm,  # noqa: E402
                                       spm, table_lines)
 
-DOCS = ["README.md", "docs/reproduction.md", "docs/results.md"]
+DOCS = ["README.md", "docs/reproduction.md", "docs/results.md", "docs/supervised.md"]
 DOMAINS = ["sm", "cartpole", "bicycle", "quadrotor"]
 
 
@@ -473,6 +474,11 @@ QUOTES += [
     Quote(REPRO, r"by the robust test \(they are even, P = (\S+)\)",
           lambda r: ["%.2f" % r.improvement("paper/sm", "zero_shot", "tadell", "sinapov")["p"]]),
 ]
+
+
+from tadell_results import doc_supervised  # noqa: E402  (docs/supervised.md's entries)
+TABLES += doc_supervised.TABLES
+QUOTES += doc_supervised.QUOTES
 
 
 def main() -> int:
