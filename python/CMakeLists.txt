@@ -15,7 +15,8 @@ set(package_dir ${CMAKE_BINARY_DIR}/python/tadell)
 set_target_properties(_tadell PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir}
   UNITY_BUILD OFF CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tadell/*.py)
+file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tadell/*.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/tadell/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/tadell/py.typed)
 set(copied)
 foreach(file IN LISTS package_files)
   get_filename_component(name ${file} NAME)

@@ -10,6 +10,7 @@
 #include <set>
 #include <string>
 
+#include <Eigen/Eigenvalues>
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -22,6 +23,24 @@
 namespace tadell::python {
 
 namespace {
+
+// Gamma(t) must be symmetric positive semi-definite (docs/method.md, Eq. 4):
+// asymmetry above 1e-10 of its largest entry, or an eigenvalue below -1e-10 d
+// times it, is refused, naming the task.
+void CheckGamma(const Eigen::MatrixXd& g, int task) {
+  const double scale = g.size() > 0 ? g.cwiseAbs().maxCoeff() : 0.0;
+  const std::string who = "gamma of task " + std::to_string(task);
+  if (scale == 0.0) return;
+  const double asym = (g - g.transpose()).cwiseAbs().maxCoeff();
+  if (asym > 1e-10 * scale)
+    throw py::value_error(who + " must be symmetric (|G - G'| up to " + std::to_string(asym) +
+                          ")");
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(g, Eigen::EigenvaluesOnly);
+  const double lowest = eig.eigenvalues().minCoeff();
+  if (lowest < -1e-10 * static_cast<double>(g.rows()) * scale)
+    throw py::value_error(who + " must be positive semi-definite (an eigenvalue " +
+                          std::to_string(lowest) + ")");
+}
 
 class PyLearner {
  public:
@@ -58,6 +77,7 @@ class PyLearner {
     const int t = static_cast<int>(Whole(task, "task", 0, 1 << 30));
     const Eigen::VectorXd a = Vector(alpha, "alpha", ctx_.policy_dim);
     const Eigen::MatrixXd g = Matrix(gamma, "gamma", ctx_.policy_dim, ctx_.policy_dim);
+    CheckGamma(g, t);
     Eigen::VectorXd p;
     if (info_.uses_descriptors) {
       if (phi.is_none()) throw py::value_error(method_ + " needs the descriptor phi of the task");

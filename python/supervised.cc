@@ -17,9 +17,11 @@
 #include "core/rng.h"
 #include "options.h"
 #include "supervised/base_learner.h"
+#include "supervised/baselines.h"
 #include "supervised/config.h"
 #include "supervised/csv_data.h"
 #include "supervised/metrics.h"
+#include "supervised/preprocess.h"
 #include "supervised/protocol.h"
 
 namespace tadell::python {
@@ -184,6 +186,92 @@ py::dict LoadCsvPy(const py::dict& kwargs) {
   return out;
 }
 
+
+// A list of tasks' (X, y) as SupervisedTask parts: X with the constant
+// column last and the same column count in every part, labels 0/1 for
+// classification, at least one row in all.
+std::vector<SupervisedTask> Parts(const py::handle& xs, const py::handle& ys, Problem problem) {
+  const py::list xl = py::list(py::reinterpret_borrow<py::object>(xs));
+  const py::list yl = py::list(py::reinterpret_borrow<py::object>(ys));
+  if (xl.size() == 0 || xl.size() != yl.size())
+    throw py::value_error("Xs and ys must be non-empty lists of equal length, got " +
+                          std::to_string(xl.size()) + " and " + std::to_string(yl.size()));
+  std::vector<SupervisedTask> parts;
+  for (std::size_t i = 0; i < xl.size(); ++i) {
+    const std::string at = "[" + std::to_string(i) + "]";
+    SupervisedTask t;
+    t.id = static_cast<int>(i);
+    t.name = std::to_string(i);
+    t.x = Matrix(xl[i], "Xs" + at, -1, parts.empty() ? -1 : parts.front().x.cols());
+    if (t.x.cols() < 1) throw py::value_error("Xs" + at + " must have the constant column");
+    t.y = Vector(yl[i], "ys" + at, t.x.rows());
+    if (problem == Problem::kClassification) CheckLabels(t.y, "ys" + at);
+    parts.push_back(std::move(t));
+  }
+  Eigen::Index rows = 0;
+  for (const SupervisedTask& t : parts) rows += t.x.rows();
+  if (rows == 0) throw py::value_error("Xs must hold at least one row in all");
+  return parts;
+}
+
+py::dict PreprocessDict(const Preprocess& p) {
+  py::dict out;
+  out["feature_mean"] = p.feature_mean;
+  out["feature_scale"] = p.feature_scale;
+  out["target_mean"] = p.target_mean;
+  out["target_scale"] = p.target_scale;
+  out["coupling_scale"] = p.coupling_scale;
+  return out;
+}
+
+Preprocess PreprocessArg(const py::dict& d) {
+  for (const char* key :
+       {"feature_mean", "feature_scale", "target_mean", "target_scale", "coupling_scale"})
+    if (!d.contains(key)) throw py::value_error(std::string("preprocess needs '") + key + "'");
+  Preprocess p;
+  p.feature_mean = Vector(d["feature_mean"], "preprocess['feature_mean']");
+  p.feature_scale = Vector(d["feature_scale"], "preprocess['feature_scale']",
+                           p.feature_mean.size());
+  if ((p.feature_scale.array() <= 0.0).any())
+    throw py::value_error("preprocess['feature_scale'] must be > 0");
+  p.target_mean = Finite(d["target_mean"], "preprocess['target_mean']");
+  p.target_scale = Finite(d["target_scale"], "preprocess['target_scale']");
+  p.coupling_scale = Finite(d["coupling_scale"], "preprocess['coupling_scale']");
+  if (p.target_scale <= 0.0 || p.coupling_scale <= 0.0)
+    throw py::value_error("preprocess['target_scale'] and ['coupling_scale'] must be > 0");
+  return p;
+}
+
+// Eqs. P1-P3 (supervised/preprocess.h) from the rows of the parts.
+py::dict FitPreprocessPy(const py::handle& xs, const py::handle& ys, const py::handle& problem,
+                         const py::dict& kwargs) {
+  const Problem p = ProblemArg(problem);
+  PreprocessOptions options;
+  ReadOptions(kwargs, "preprocess", options);
+  return PreprocessDict(FitPreprocess(options, p, Parts(xs, ys, p)));
+}
+
+// Eqs. P1-P2 on (X, y): (X~, y~); y may be None (then y~ is None).
+py::tuple ApplyPreprocessPy(const py::dict& pre, const py::handle& x, const py::handle& y) {
+  const Preprocess p = PreprocessArg(pre);
+  SupervisedTask t;
+  t.x = Matrix(x, "X", -1, p.feature_mean.size() + 1);
+  t.y = y.is_none() ? Eigen::VectorXd::Zero(t.x.rows()) : Vector(y, "y", t.x.rows());
+  const SupervisedTask out = ApplyPreprocess(p, t);
+  return py::make_tuple(out.x, y.is_none() ? py::object(py::none()) : py::cast(out.y));
+}
+
+Eigen::VectorXd RawModelPy(const py::dict& pre, const py::handle& theta) {
+  const Preprocess p = PreprocessArg(pre);
+  return RawModel(p, Vector(theta, "theta", p.feature_mean.size() + 1));
+}
+
+Eigen::VectorXd ConstantModelPy(const py::handle& xs, const py::handle& ys,
+                                const py::handle& problem) {
+  const Problem p = ProblemArg(problem);
+  return ConstantModel(p, Parts(xs, ys, p));
+}
+
 }  // namespace
 
 void BindSupervised(py::module_& m) {
@@ -211,7 +299,22 @@ void BindSupervised(py::module_& m) {
       py::arg("y_true"), py::arg("y_score"));
   s.def(
       "accuracy", [](py::handle y, py::handle p) { return MetricPy<&Accuracy>(y, p, true); },
-      py::arg("y_true"), py::arg("y_score"), "labels by probability >= 0.5");
+      py::arg("y_true"), py::arg("margins"),
+      "share of labels equal to [margin > 0] (a margin of exactly 0 predicts 0)");
+  s.def(
+      "fit_preprocess",
+      [](py::handle xs, py::handle ys, py::handle problem, const py::kwargs& options) {
+        return FitPreprocessPy(xs, ys, problem, options);
+      },
+      py::arg("Xs"), py::arg("ys"), py::arg("problem"),
+      "Eqs. P1-P3: the preprocessing statistics of the rows of Xs (constant column last), ys; "
+      "options are the config's preprocess: keys features, target");
+  s.def("apply_preprocess", &ApplyPreprocessPy, py::arg("preprocess"), py::arg("X"),
+        py::arg("y") = py::none(), "Eqs. P1-P2: (X~, y~) of (X, y) (constant column last)");
+  s.def("raw_model", &RawModelPy, py::arg("preprocess"), py::arg("theta"),
+        "Eq. P4: the model of the raw data equal to theta of the transformed data");
+  s.def("constant_model", &ConstantModelPy, py::arg("Xs"), py::arg("ys"), py::arg("problem"),
+        "Eq. S14: (0, ..., 0, b), b the mean target or the log-odds of label 1 of the rows");
   s.def("learner_seed", &LearnerSeedPy, py::arg("seed"), py::arg("trial"), py::arg("method"),
         py::arg("train_tasks"), py::arg("n") = py::none(),
         "The stream root of a method's learner in a supervised CLI trial");

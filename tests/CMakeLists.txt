@@ -274,10 +274,12 @@ set_tests_properties(reproduction_plots PROPERTIES LABELS "python;slow" TIMEOUT 
 # The Python module (python/; docs/python.md), when it is built: the CLI's
 # numbers through the module bit for bit (a tiny run of its own), bad inputs
 # raising with messages and a fuzz of a few hundred calls in a subprocess,
-# and every example under examples/. Run with the interpreter the module was
-# built for, the module imported from the build tree.
+# every example under examples/ and docs/python.md's, scikit-learn's own
+# estimator checks on every estimator, and the package's metadata and stubs.
+# Run with the interpreter the module was built for, the module imported from
+# the build tree.
 if(TADELL_PYTHON_MODULE)
-  foreach(test cli_agreement supervised errors examples)
+  foreach(test cli_agreement supervised errors examples sklearn_checks persistence docs packaging)
     add_test(NAME python_module_${test}
       COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_module/test_${test}.py
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -6,7 +6,21 @@ CLI's options, defaults and random streams (docs/python.md); the supervised
 family with scikit-learn style estimators in tadell.supervised.
 """
 
-from . import _tadell
+import sys as _sys
+
+try:
+    from . import _tadell
+except ImportError as _e:  # most often: the module was built for another interpreter
+    import glob as _glob
+    import os as _os
+    _built = sorted(_os.path.basename(p) for p in
+                    _glob.glob(_os.path.join(_os.path.dirname(__file__), "_tadell*.so")))
+    raise ImportError(
+        f"tadell's compiled part could not be loaded into Python "
+        f"{_sys.version_info.major}.{_sys.version_info.minor} ({_sys.executable}): "
+        f"{_e}. It was built as {', '.join(_built) or 'nothing'}; use the interpreter it was "
+        "built for (its cpython-3XY tag), or rebuild with that interpreter: "
+        "pip install --no-build-isolation . with it, or cmake -DPython_EXECUTABLE=...") from None
 from ._tadell import (DescriptorMap, Domain, PolicyGradient, Task, domain_names, enac,
                       hessian_gamma, lasso, learner_seed, lifelong_schedule, method_names,
                       reinforce)
@@ -36,6 +50,34 @@ class Learner:
                  constant_features=0, **options):
         self._impl = _tadell._Learner(method, policy_dim, descriptor_dim, seed, theta_init,
                                       constant_features, options)
+        self._args = (method, policy_dim, descriptor_dim, seed, theta_init, constant_features,
+                      dict(options))
+        self._history = []  # every observation in order: what pickling replays
+
+    def _observe(self, task, alpha, gamma, phi):
+        import numpy as np
+        self._impl.observe(task, alpha, gamma, phi)
+        self._history.append((task, np.array(alpha, dtype=float), np.array(gamma, dtype=float),
+                              None if phi is None else np.array(phi, dtype=float)))
+
+    # Pickling (pickle, copy.deepcopy, joblib): the constructor's arguments and
+    # every observation; unpickling replays them into a new learner, which is
+    # then the same bit for bit (the learners are deterministic given their
+    # seed), so it predicts the same and continues updating to the same bases.
+    def __getstate__(self):
+        return {"args": self._args, "history": self._history,
+                "finished": getattr(self, "_fitted", None)}
+
+    def __setstate__(self, state):
+        method, policy_dim, descriptor_dim, seed, theta_init, constant, options = state["args"]
+        Learner.__init__(self, method, policy_dim, descriptor_dim, seed, theta_init, constant,
+                         **options)
+        for task, alpha, gamma, phi in state["history"]:
+            self._observe(task, alpha, gamma, phi)
+        if state["finished"] is not None:
+            if state["finished"]:
+                self._impl.finish()
+            self._fitted = state["finished"]
 
     @property
     def method(self):
@@ -93,8 +135,10 @@ class _Online(Learner):
                          constant_features, **options)
 
     def update(self, task, alpha, gamma, phi=None):
-        """One presentation of task `task` with its alpha, Gamma (and phi)."""
-        self._impl.observe(task, alpha, gamma, phi)
+        """One presentation of task `task` with its alpha, Gamma (and phi).
+
+        Gamma must be symmetric positive semi-definite (ValueError naming the task)."""
+        self._observe(task, alpha, gamma, phi)
         return self
 
 
@@ -134,7 +178,7 @@ class _Batch(Learner):
                 raise ValueError(f"phis must be a (T, dm) array with T = {len(alphas)}, "
                                  f"got shape {phis.shape}")
         for t in range(len(alphas)):
-            self._impl.observe(t, alphas[t], gammas[t], None if phis is None else phis[t])
+            self._observe(t, alphas[t], gammas[t], None if phis is None else phis[t])
         self._impl.finish()
         self._fitted = True
         return self

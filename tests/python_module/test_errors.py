@@ -7,6 +7,7 @@ import sys
 import unittest
 
 import numpy as np
+import sklearn.exceptions
 
 import tadell
 
@@ -70,38 +71,70 @@ class Errors(unittest.TestCase):
         sup = tadell.supervised
         X, y = np.ones((4, 2)), np.array([0.0, 1.0, 0.0, 1.0])
         est = sup.TaDeLLClassifier(k=2).partial_fit(X, y, task=0, descriptor=[0.5])
-        self.raises(ValueError, ["y", "labels 0 or 1", "2.0"], est.partial_fit, X,
-                    [0, 1, 2, 1], task=1, descriptor=[1.0])
-        self.raises(ValueError, ["X has 3 features", "fitted with 2"], est.partial_fit,
+        self.raises(ValueError, ["y holds labels outside classes_", "[0.0, 1.0]"],
+                    est.partial_fit, X, [0, 1, 2, 1], task=1, descriptor=[1.0])
+        self.raises(ValueError, ["X has 3 features", "expecting 2"], est.partial_fit,
                     np.ones((4, 3)), y, task=1, descriptor=[1.0])
-        self.raises(ValueError, ["X", "finite"], est.predict, [[np.nan, 0.0]], task=0)
-        self.raises(ValueError, ["descriptor has 2 entries", "fitted with 1"], est.zero_shot,
+        self.raises(ValueError, ["X", "NaN"], est.predict, [[np.nan, 0.0]], task=0)
+        self.raises(ValueError, ["descriptor has 2 features", "expecting 1"], est.zero_shot,
                     [1.0, 2.0])
-        self.raises(ValueError, ["needs the task's descriptor"], est.partial_fit, X, y, task=1)
-        self.raises(KeyError, ["task 7", "never given"], est.predict_proba, X, task=7)
+        self.raises(ValueError, ["descriptors", "needs one per task"], est.partial_fit, X, y,
+                    task=1)
+        self.raises(ValueError, ["task 7", "never given"], est.predict_proba, X, task=7)
         self.raises(ValueError, ["cannot be mixed"], est.partial_fit, X, y, task="a",
                     descriptor=[1.0])
-        self.raises(ValueError, ["y has shape (3,)", "must be 4"], est.score, X, y[:3], task=0)
+        self.raises(ValueError, ["y has 3 entries", "4 rows"], est.score, X, y[:3], task=0)
+        for label, words in [(None, ["tasks", "None"]), (float("nan"), ["tasks", "NaN"]),
+                             (True, ["tasks", "bool"]), ([1], ["tasks", "hashable"])]:
+            self.raises(ValueError, words, sup.GoMtlClassifier().fit, [X, X], [y, y],
+                        tasks=[label, "b"])
+        for label, words in [(float("inf"), ["task", "inf"]), (np.bool_(False), ["bool"])]:
+            self.raises(ValueError, words, est.partial_fit, X, y, task=label, descriptor=[1.0])
         self.assertEqual(est.tasks_, [0], "a failed partial_fit adds no task")
-        self.raises(ValueError, ["'mu'", ">= 0"], sup.EllaRegressor(mu=-1).partial_fit, X, y, 0)
-        self.raises(ValueError, ["base: 'c'", "> 0"], sup.EllaClassifier(C=0).partial_fit, X, y,
-                    0)
+        est.set_params(k=3)
+        self.raises(ValueError, ["set_params after partial_fit", "call fit"], est.partial_fit,
+                    X, y, task=1, descriptor=[1.0])
+        self.raises(ValueError, ["mu must be >= 0"], sup.EllaRegressor(mu=-1).partial_fit, X,
+                    y, 0)
+        self.raises(ValueError, ["C must be > 0"], sup.EllaClassifier(C=0).partial_fit, X, y, 0)
         self.raises(ValueError, ["random_state"], sup.GoMtlRegressor(random_state=-1).fit, [X],
                     [y])
-        self.raises(ValueError, ["invalid parameter 'muu'", "valid parameters"],
-                    sup.TaDeLLRegressor().set_params, muu=1)
-        self.raises(sup.NotFittedError, ["not fitted", "partial_fit"],
-                    sup.EllaRegressor().predict, X, task=0)
+        for k, words in [("2", ["k must be a whole number", "'2'"]),
+                         (None, ["k must be a whole number", "None"]), (2.5, ["k", "2.5"]),
+                         (True, ["k", "True"])]:
+            self.raises(ValueError, words, sup.GoMtlRegressor(k=k).fit, [X], [y])
+        self.assertEqual(sup.GoMtlRegressor(k=np.float64(2.0)).fit([X], [y]).L_.shape[1], 2)
+        self.raises(ValueError, ["Invalid parameter 'muu'"], sup.TaDeLLRegressor().set_params,
+                    muu=1)
+        self.raises(sup.NotFittedError, ["not fitted"], sup.EllaRegressor().predict, X, task=0)
+        self.assertTrue(issubclass(sup.NotFittedError, sklearn.exceptions.NotFittedError))
         self.raises(ValueError, ["descriptors must have 2 rows"], sup.TaDeMtlRegressor().fit,
                     [X, X], [y, y], descriptors=[[1.0]])
-        self.raises(ValueError, ["tasks must be 2 distinct labels"], sup.GoMtlRegressor().fit,
+        self.raises(ValueError, ["tasks must be distinct labels"], sup.GoMtlRegressor().fit,
                     [X, X], [y, y], tasks=["a", "a"])
+        self.raises(ValueError, ["Complex data not supported"], sup.SingleTaskRegressor().fit,
+                    X + 1j, y)
+        self.raises(ValueError, ["0 feature(s)"], sup.SingleTaskRegressor().fit,
+                    np.ones((4, 0)), y)
+        self.raises(ValueError, ["exactly 2 classes", "3 class"],
+                    sup.SingleTaskClassifier().fit, np.eye(4)[:, :2], [0, 1, 2, 1])
         self.raises(ValueError, ["problem must be", "'regresion'"], sup.base_fit, X, y,
                     "regresion")
         self.raises(ValueError, ["data.csv: unknown key 'fil'", "did you mean 'file'"],
                     sup.load_csv, fil="x.csv")
         self.raises(ValueError, ["'nope.csv' does not exist"], sup.load_csv, file="nope.csv",
                     task="t", features=["a"], target="y", descriptor=["rows"])
+
+    def test_gamma_must_be_symmetric_psd(self):
+        learner = tadell.TaDeLL(2, 1, k=1)
+        self.raises(ValueError, ["gamma of task 3", "positive semi-definite"], learner.update,
+                    3, [0.0, 0.0], [[1.0, 0.0], [0.0, -1.0]], [1.0])
+        self.raises(ValueError, ["gamma of task 4", "symmetric"], learner.update, 4,
+                    [0.0, 0.0], [[1.0, 0.5], [0.0, 1.0]], [1.0])
+        self.raises(ValueError, ["gamma of task 0", "positive semi-definite"],
+                    tadell.GoMtl(2, k=1).fit, [[0.0, 0.0]], [[[1.0, 2.0], [2.0, 1.0]]])
+        learner.update(0, [0.0, 0.0], [[1.0, 1.0], [1.0, 1.0]], [1.0])  # PSD, singular: taken
+        self.assertEqual(learner.tasks, [0])
 
     def test_fuzz_never_crashes(self):
         proc = subprocess.run([sys.executable, os.path.join(HERE, "fuzz_module.py"), "400", "23"],
