@@ -3,7 +3,8 @@
 One 2-D X (a DataFrame or an array) holds every task's rows: the column
 `task_column` (a name, or a position) the task label of each row, the
 columns `descriptor_columns` the task's descriptor (equal on each of its
-rows), the other columns the features. Or, the list-of-tasks form: a list
+rows; the task column may be one of them, a numeric label that describes its
+task), the other columns the features. Or, the list-of-tasks form: a list
 of per-task 2-D feature arrays with their labels and descriptors apart.
 """
 
@@ -43,12 +44,13 @@ def _positions(est, columns, width):
     elif isinstance(desc, (str, numbers.Integral)):
         raise ValueError(f"descriptor_columns must be a list of columns, got {desc!r}")
     desc = [position("descriptor_columns", c) for c in desc]
-    if task in desc or len(set(desc)) != len(desc):
-        raise ValueError("task_column and descriptor_columns must name distinct columns")
+    if len(set(desc)) != len(desc):
+        raise ValueError("descriptor_columns must name distinct columns")
     if est._uses_descriptors and not desc:
         raise ValueError(f"descriptor_columns: {type(est).__name__} needs the descriptor "
                          "columns of X")
-    rest = [j for j in range(width) if j != task and j not in desc]
+    rest = [j for j in range(width) if j != task and j not in desc]  # the task column may
+    # also be a descriptor (a numeric label that describes its task)
     if not rest:
         raise ValueError(f"X has {width} feature(s), but {type(est).__name__} needs at least "
                          "one feature column beside the task and descriptor columns")

@@ -17,17 +17,29 @@ from . import _validate as v
 from .supervised import (_Base, _log_proba, _margins, _proba, _zero_shot_model, apply_preprocess,
                          base_fit, descriptor_features, evaluate, fit_preprocess, raw_model)
 
-# The checks of scikit-learn's suite that a multi-task estimator cannot pass,
-# with the reason (the one place they are listed; tests/python_module).
+# The checks of scikit-learn's suite (sklearn.utils.estimator_checks) that a
+# multi-task estimator cannot pass, with the reason: the one place they are
+# listed (the `_xfail_checks` tag; tests/python_module/test_sklearn_checks.py
+# runs each and requires it to fail, so the list cannot go stale).
+_NO_ZERO_SHOT = (
+    "it predicts a held-out part of the check's X, whose rows are tasks never given, and "
+    "{name} has no zero-shot model (a ValueError naming task_column)")
+_DICT_LABEL = (
+    "the check's dict lands in the task column: an unhashable task label is refused with a "
+    "ValueError naming task_column, not the TypeError of a float conversion")
+_OWN_LABEL = (
+    "nearly every row of the check's X is a task of its own (one label each), and {name}'s "
+    "shared-basis models of those tasks predict one label throughout")
 XFAIL_CHECKS = {
-    "check_estimators_dtypes":
-        "its integer X repeats task labels with different descriptor values",
-    "check_fit2d_1feature":
-        "X of one column holds the task label only: no feature is left (refused, with a "
-        "message the check does not match)",
-}
-XFAIL_CLASSIFIER_CHECKS = {
-    "check_classifiers_one_label_sample_weights": "sample_weight is not supported",
+    "EllaRegressor": {"check_fit_idempotent": _NO_ZERO_SHOT, "check_dtype_object": _DICT_LABEL},
+    "GoMtlRegressor": {"check_fit_idempotent": _NO_ZERO_SHOT, "check_dtype_object": _DICT_LABEL},
+    "EllaClassifier": {"check_fit_idempotent": _NO_ZERO_SHOT, "check_dtype_object": _DICT_LABEL,
+                       "check_decision_proba_consistency": _NO_ZERO_SHOT,
+                       "check_classifiers_classes": _OWN_LABEL},
+    "GoMtlClassifier": {"check_fit_idempotent": _NO_ZERO_SHOT, "check_dtype_object": _DICT_LABEL,
+                        "check_decision_proba_consistency": _NO_ZERO_SHOT,
+                        "check_classifiers_classes": _OWN_LABEL},
+    "TaDeLLClassifier": {"check_classifiers_classes": _OWN_LABEL},
 }
 
 
@@ -38,11 +50,13 @@ class _MultiTask(_Base):
     _batch = False
 
     def _more_tags(self):
-        checks = dict(XFAIL_CHECKS)
-        if self._problem == "classification":
-            checks.update(XFAIL_CLASSIFIER_CHECKS)
-        # poor_score: in the checks' data every row is a task of its own.
-        return {"binary_only": True, "poor_score": True, "_xfail_checks": checks}
+        name = type(self).__name__
+        checks = {check: why.format(name=name)
+                  for check, why in XFAIL_CHECKS.get(name, {}).items()}
+        # poor_score: in the checks' data nearly every row is a task of its own, so the
+        # training score says nothing about the estimator.
+        return {"binary_only": self._problem == "classification", "poor_score": True,
+                "_xfail_checks": checks}
 
     # ---- the options, checked at fit
     def _learner_options(self):

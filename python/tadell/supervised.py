@@ -243,7 +243,7 @@ class _Base(BaseEstimator):
         return self.classes_[(np.asarray(margins) > 0).astype(int)]
 
     def _more_tags(self):
-        return {"binary_only": True}
+        return {"binary_only": self._problem == "classification"}
 
 
 def _margins(Xc, theta):

@@ -11,9 +11,10 @@ DataFrame: clone, Pipeline, cross_val_score with GroupKFold (held-out tasks
 are zero-shot), GridSearchCV, and a scikit-learn tool that cannot work
 raising rather than scoring NaN.
 
-The multi-task estimators see the checks' X with column 0 as the task label
-and (TaDeLL, TaDeMTL) column 1 as the descriptor: in those data every row is
-a task of its own, so their scores are not judged (the poor_score tag).
+The multi-task estimators see the checks' X with column 0 as the task label,
+which TaDeLL and TaDeMTL also take as the task's descriptor (so it is equal
+on a task's rows): in those data nearly every row is a task of its own, so
+their scores are not judged (the poor_score tag).
 
     PYTHONPATH=build/python /usr/bin/python3 tests/python_module/test_sklearn_checks.py
 """
@@ -25,7 +26,8 @@ import numpy as np
 import pandas as pd
 from sklearn.base import clone, is_classifier, is_regressor
 from sklearn.exceptions import SkipTestWarning
-from sklearn.model_selection import GridSearchCV, GroupKFold, cross_val_score
+from sklearn.model_selection import (GridSearchCV, GroupKFold, RandomizedSearchCV,
+                                     cross_val_score)
 from sklearn.pipeline import make_pipeline
 from sklearn.utils.estimator_checks import check_estimator
 
@@ -34,7 +36,7 @@ from tadell import supervised as sup
 DESCRIPTORS = {"TaDeLLRegressor", "TaDeLLClassifier", "TaDeMtlRegressor", "TaDeMtlClassifier"}
 ESTIMATORS = [
     sup.SingleTaskRegressor(), sup.SingleTaskClassifier(),
-    *[getattr(sup, name)(descriptor_columns=[1] if name in DESCRIPTORS else None, k=2)
+    *[getattr(sup, name)(descriptor_columns=[0] if name in DESCRIPTORS else None, k=2)
       for name in ["EllaRegressor", "EllaClassifier", "TaDeLLRegressor", "TaDeLLClassifier",
                    "GoMtlRegressor", "GoMtlClassifier", "TaDeMtlRegressor", "TaDeMtlClassifier"]],
 ]
@@ -88,8 +90,9 @@ class EstimatorChecks(unittest.TestCase):
 
 
 def schools(n_tasks=12, rows=30, seed=0):
-    """A small multi-task regression DataFrame: tasks share a 2-column basis, and each
-    task's code is a linear function of its descriptor."""
+    """A small multi-task regression DataFrame: each task's weights are a linear function
+    of its 2-entry descriptor, and its intercept the same (so a 3-column basis, with the
+    centred target's per-task offset, is enough)."""
     rng = np.random.default_rng(seed)
     frames = []
     for t in range(n_tasks):
@@ -105,7 +108,7 @@ def schools(n_tasks=12, rows=30, seed=0):
 
 class Layout(unittest.TestCase):
     def est(self, **kw):
-        return sup.TaDeLLRegressor(k=2, mu=0.01, task_column="school",
+        return sup.TaDeLLRegressor(k=3, mu=0.01, task_column="school",
                                    descriptor_columns=["m1", "m2"], **kw)
 
     def test_pipeline_clone_and_group_kfold_zero_shot(self):
@@ -115,7 +118,7 @@ class Layout(unittest.TestCase):
         self.assertGreater(est.score(X, y), 0.9)
         scores = cross_val_score(self.est(), X, y, groups=X["school"], cv=GroupKFold(3))
         self.assertTrue(np.all(np.isfinite(scores)), scores)
-        self.assertGreater(scores.mean(), 0.5, scores)  # zero-shot from the descriptors
+        self.assertGreater(scores.min(), 0.9, scores)  # zero-shot from the descriptors
         pipe = make_pipeline(clone(self.est())).fit(X, y)
         self.assertTrue(np.array_equal(pipe.predict(X), est.predict(X)))
         with self.assertRaisesRegex(ValueError, "feature names"):
@@ -125,10 +128,34 @@ class Layout(unittest.TestCase):
 
     def test_grid_search(self):
         X, y = schools()
-        grid = GridSearchCV(self.est(), {"k": [1, 2], "mu": [0.01, 1.0]}, cv=GroupKFold(3),
+        grid = GridSearchCV(self.est(), {"k": [1, 3], "mu": [0.01, 1.0]}, cv=GroupKFold(3),
                             error_score="raise").fit(X, y, groups=X["school"])
         self.assertTrue(np.all(np.isfinite(grid.cv_results_["mean_test_score"])))
-        self.assertEqual(grid.best_params_["k"], 2)
+        self.assertEqual(grid.best_params_["k"], 3)
+        self.assertEqual(grid.best_estimator_.L_.shape[1], 3)
+
+    def test_randomized_search(self):
+        X, y = schools()
+        search = RandomizedSearchCV(self.est(), {"k": [1, 3], "mu": [0.01, 0.1, 1.0]}, n_iter=3,
+                                    cv=GroupKFold(3), random_state=0, error_score="raise")
+        search.fit(X, y, groups=X["school"])
+        self.assertTrue(np.all(np.isfinite(search.cv_results_["mean_test_score"])))
+
+    def test_labels_and_the_tie_at_margin_zero(self):
+        # Labels 1 and 2, independent of x: the logistic optimum is theta = 0 exactly, every
+        # margin is 0 and the prediction is the first class, as scikit-learn's.
+        X, y = np.array([[1.0], [-1.0], [1.0], [-1.0]]), np.array([2, 2, 1, 1])
+        est = sup.SingleTaskClassifier().fit(X, y)
+        self.assertEqual(list(est.classes_), [1, 2])
+        self.assertTrue(np.array_equal(est.decision_function(X), np.zeros(4)))
+        self.assertEqual(list(est.predict(X)), [1, 1, 1, 1])
+        self.assertTrue(np.array_equal(est.predict_proba(X), np.full((4, 2), 0.5)))
+        self.assertTrue(np.allclose(est.predict_log_proba(X), np.log(0.5)))
+        frame = pd.DataFrame({"task": ["a", "a", "b", "b"] * 2, "x": [1.0, -1.0] * 4})
+        labels = np.array(["no", "yes", "yes", "no", "yes", "no", "no", "yes"])
+        multi = sup.GoMtlClassifier(k=1, task_column="task").fit(frame, labels)
+        self.assertEqual(list(multi.classes_), ["no", "yes"])
+        self.assertEqual(set(multi.predict(frame)) <= {"no", "yes"}, True)
 
     def test_a_tool_that_cannot_work_raises(self):
         # ELLA has no zero-shot model: held-out tasks raise, never a NaN score.
