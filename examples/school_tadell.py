@@ -6,14 +6,20 @@ stream over the training schools (half of each school's students train its
 model, the other half score it), then zero-shot models for held-out schools
 from their descriptors alone, against the pooled model (one ridge fit on
 every training school's students) and each held-out school's own model.
-The data options and the hyper-parameters are configs/school.yaml's.
+The data options and the hyper-parameters are configs/school.yaml's, and
+the estimators follow the CLI's protocol: features standardised and the
+score centred with the training schools' training rows, descriptors
+standardised over the training schools.
 
-On these data the transfer helps the training schools' models (TaDeLL's
-r2 above each school's own fit), but the pooled model is the better
-zero-shot model for a new school: the CLI's runs of configs/school.yaml say
-the same.
+With these settings, on these data, TaDeLL's models of the training
+schools score below each school's own fit, and the pooled model is the
+better zero-shot model for a new school; the CLI's runs of
+configs/school.yaml (2 trials, learning and zero-shot) say the same.
 
-    PYTHONPATH=build/python python3 examples/school_tadell.py [--seed S] [--train N]
+    /usr/bin/python3 examples/school_tadell.py [--seed S] [--train N]
+
+(with the package installed: docs/python.md, "Installing"; or with
+PYTHONPATH=build/python from a build tree).
 """
 
 import argparse
@@ -42,23 +48,20 @@ def main():
     # configs/school.yaml's data.csv section.
     data = sup.load_csv(file=DATA, problem="regression", task="school",
                         features=["x1..x3", "x6..x21"], target="score",
-                        descriptor=["x22..x27", "mean(x4)", "mean(x5)"], standardize=True)
+                        descriptor=["x22..x27", "mean(x4)", "mean(x5)"])
     rng = np.random.default_rng(args.seed)
     order = rng.permutation(len(data.tasks))
     train = [data.tasks[i] for i in order[: args.train]]
     test = [data.tasks[i] for i in order[args.train:]]
-    # The CLI's descriptor transform: standardised over the training schools
-    # (the estimator appends the constant feature itself).
-    raw = np.array([t.descriptor for t in data.tasks])
-    phi = sup.descriptor_features(raw[order[: args.train]], raw, constant=0)
     rows = {t.name: halves(rng, len(t.y)) for t in data.tasks}
 
-    # The lifelong stream: each training school once, in a random order.
+    # The lifelong stream: each training school once, in a random order; the
+    # preprocessing comes from every training school's training half, the
+    # descriptors' standardisation from the training schools (the CLI's).
     tadell = sup.TaDeLLRegressor(k=2, mu=0.1, lam=1e-4, beta=0.01, random_state=args.seed)
-    for i in rng.permutation(args.train):
-        t = train[i]
-        fit_rows = rows[t.name][0]
-        tadell.partial_fit(t.X[fit_rows], t.y[fit_rows], task=t.name, descriptor=phi[order[i]])
+    tadell.fit([t.X[rows[t.name][0]] for t in train], [t.y[rows[t.name][0]] for t in train],
+               tasks=[t.name for t in train], descriptors=[t.descriptor for t in train],
+               stream=rng.permutation(args.train))
 
     learned, single = [], []
     for t in train:
@@ -82,7 +85,7 @@ def main():
     for j, t in enumerate(test):
         fit_rows, score_rows = rows[t.name]
         X, y = t.X[score_rows], t.y[score_rows]
-        zero_shot = tadell.zero_shot(phi[order[args.train + j]])
+        zero_shot = tadell.zero_shot(t.descriptor)
         own = sup.SingleTaskRegressor(beta=0.01).fit(t.X[fit_rows], t.y[fit_rows])
         for name, model in [("tadell", zero_shot), ("pooled", pooled), ("own", own)]:
             scores[name].append(r2_score(y, model.predict(X)))
