@@ -18,7 +18,7 @@ with the task's descriptor phi = (m, l) scaled to [0, 1]. At the end, TaDeLL's
 zero-shot policies for pendulums it has never seen are compared with the
 initial policy.
 
-    PYTHONPATH=build/python python3 examples/pendulum_lifelong.py
+    PYTHONPATH=build/python /usr/bin/python3 examples/pendulum_lifelong.py
 """
 
 import argparse
