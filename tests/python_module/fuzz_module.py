@@ -81,8 +81,14 @@ def supervised_calls(rng, g):
     online = sup.TaDeLLClassifier(k=2).partial_fit(np.ones((4, 2)), [0, 1, 0, 1], 0, [0.5])
     batch = sup.TaDeMtlRegressor(k=1).fit([np.ones((3, 2))] * 2, [np.ones(3)] * 2,
                                           descriptors=[[0.0], [1.0]])
+    pre = sup.fit_preprocess([X], [y], "regression")
+    layout = np.column_stack([[0, 0, 1, 1, 2, 2], [0.5, 0.5, 1.0, 1.0, 2.0, 2.0],
+                              np.arange(6.0), np.arange(6.0) ** 2])
+    y6, labels6 = np.arange(6.0), np.array([0, 1, 0, 1, 1, 0])
+    fitted_layout = sup.TaDeLLRegressor(k=1, descriptor_columns=[1]).fit(layout, y6)
     keys = ["k", "mu", "lam", "rho", "zero_shot_mu", "C", "beta", "base_tol", "random_state",
-            "descriptor_constant", "lasso", "tol"]
+            "descriptor_constant", "lasso", "tol", "preprocess_features", "penalize_intercept",
+            "task_column", "descriptor_columns", "descriptor_transform"]
     params = lambda: {rng.choice(keys): bad(rng) for _ in range(rng.randint(0, 2))}  # noqa: E731
     problem = lambda: g(rng.choice(["regression", "classification"]))  # noqa: E731
     return [
@@ -107,6 +113,14 @@ def supervised_calls(rng, g):
         lambda: batch.zero_shot(g([0.5])).score(g(np.ones((3, 2))), g(np.ones(3))),
         lambda: batch.predict(g(np.ones((3, 2))), task=g(1)),
         lambda: online.set_params(**params()),
+        lambda: sup.fit_preprocess(g([X]), g([y]), problem(), **{rng.choice(
+            ["features", "target", "x"]): bad(rng)}),
+        lambda: sup.apply_preprocess(pre, g(X), g(y)),
+        lambda: sup.raw_model(g(pre), g(np.ones(3))),
+        lambda: sup.constant_model(g([X]), g([labels]), problem()),
+        lambda: sup.TaDeLLRegressor(descriptor_columns=g([1]), **params()).fit(g(layout), g(y6)),
+        lambda: sup.GoMtlClassifier(task_column=g(0), **params()).fit(g(layout), g(labels6)),
+        lambda: fitted_layout.predict(g(layout)),
     ]
 
 
