@@ -6,15 +6,16 @@ stream over the training schools (half of each school's students train its
 model, the other half score it), then zero-shot models for held-out schools
 from their descriptors alone, against the pooled model (one ridge fit on
 every training school's students) and each held-out school's own model.
-The data options and the hyper-parameters are configs/school.yaml's, and
-the estimators follow the CLI's protocol: features standardised and the
-score centred with the training schools' training rows, descriptors
-standardised over the training schools.
+The data options and the hyper-parameters (tadell: k, mu, lambda,
+rho_scale; base: beta) are read from configs/school.yaml, and the
+estimators follow the CLI's protocol: features standardised and the score
+centred with the training schools' training rows, descriptors standardised
+over the training schools.
 
-With these settings, on these data, TaDeLL's models of the training
-schools score below each school's own fit, and the pooled model is the
-better zero-shot model for a new school; the CLI's runs of
-configs/school.yaml (2 trials, learning and zero-shot) say the same.
+It prints TaDeLL's mean r2 on the training schools beside each school's own
+fit's, and the zero-shot scores against the pooled model's: on these data
+the pooled model is the better zero-shot model for a new school, as in the
+CLI's runs of configs/school.yaml.
 
     /usr/bin/python3 examples/school_tadell.py [--seed S] [--train N]
 
@@ -28,9 +29,11 @@ import os
 import numpy as np
 from sklearn.metrics import mean_squared_error, r2_score
 
+from tadell import _tadell
 from tadell import supervised as sup
 
-DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "school.csv.gz")
+SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+DATA = os.path.join(SOURCE, "data", "school.csv.gz")
 
 
 def halves(rng, n):
@@ -58,7 +61,11 @@ def main():
     # The lifelong stream: each training school once, in a random order; the
     # preprocessing comes from every training school's training half, the
     # descriptors' standardisation from the training schools (the CLI's).
-    tadell = sup.TaDeLLRegressor(k=2, mu=0.1, lam=1e-4, beta=0.01, random_state=args.seed)
+    config = _tadell.load_yaml(os.path.join(SOURCE, "configs", "school.yaml"))
+    o, beta = config["tadell"], config["base"]["beta"]
+    tadell = sup.TaDeLLRegressor(k=o["k"], mu=o["mu"], lam=o["lambda"],
+                                 rho_scale=o.get("rho_scale", 1.0), beta=beta,
+                                 random_state=args.seed)
     tadell.fit([t.X[rows[t.name][0]] for t in train], [t.y[rows[t.name][0]] for t in train],
                tasks=[t.name for t in train], descriptors=[t.descriptor for t in train],
                stream=rng.permutation(args.train))
@@ -68,13 +75,13 @@ def main():
         fit_rows, score_rows = rows[t.name]
         X, y = t.X[score_rows], t.y[score_rows]
         learned.append(r2_score(y, tadell.predict(X, task=t.name)))
-        own = sup.SingleTaskRegressor(beta=0.01).fit(t.X[fit_rows], t.y[fit_rows])
+        own = sup.SingleTaskRegressor(beta=beta).fit(t.X[fit_rows], t.y[fit_rows])
         single.append(r2_score(y, own.predict(X)))
         assert abs(learned[-1] - tadell.score(X, y, task=t.name)) < 1e-9  # score = r2_score
     print(f"TaDeLL on {len(train)} training schools ({tadell.L_.shape[1]} basis columns): "
           f"mean r2 {np.mean(learned):.3f} (each school alone: {np.mean(single):.3f})")
 
-    pooled = sup.SingleTaskRegressor(beta=0.01).fit(
+    pooled = sup.SingleTaskRegressor(beta=beta).fit(
         np.vstack([t.X[rows[t.name][0]] for t in train]),
         np.concatenate([t.y[rows[t.name][0]] for t in train]))
     print(f"\nzero-shot on {len(test)} held-out schools (scored on the same half of each):")
@@ -86,7 +93,7 @@ def main():
         fit_rows, score_rows = rows[t.name]
         X, y = t.X[score_rows], t.y[score_rows]
         zero_shot = tadell.zero_shot(t.descriptor)
-        own = sup.SingleTaskRegressor(beta=0.01).fit(t.X[fit_rows], t.y[fit_rows])
+        own = sup.SingleTaskRegressor(beta=beta).fit(t.X[fit_rows], t.y[fit_rows])
         for name, model in [("tadell", zero_shot), ("pooled", pooled), ("own", own)]:
             scores[name].append(r2_score(y, model.predict(X)))
         predictions["tadell"].append(zero_shot.predict(X))
