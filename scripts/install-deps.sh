@@ -11,6 +11,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib zlib1g-dev
   pybind11-dev python3-dev python3-pandas python3-sklearn python3-yaml
+  python3-pip python3-venv python3-setuptools python3-wheel
 )
 TEST_PACKAGES=(slurm-wlm munge)
 if [ "${1:-}" = --test ]; then
