@@ -120,6 +120,7 @@ int Run(Args args) {
   RunOptions options;
   options.out_dir = args.out_dir.empty() ? "results/" + config->Name() : args.out_dir;
   options.force = args.force;
+  options.inputs = {args.config_file};
   if (!args.resume_dir.empty()) {
     options.out_dir = args.resume_dir;
     options.resume = true;
@@ -208,6 +209,8 @@ int Sweep(Args args, bool tune) {
   options.threads = threads;
   options.force = args.force;
   options.command_line = args.command_line;
+  for (const auto& c : configs)
+    for (const std::string& f : c->InputFiles()) options.inputs.push_back(f);
   for (const auto& w : configs.front()->Warnings()) spdlog::warn("{}", w);
   spdlog::info("{} {} points ({} units) into {}", tune ? "tuning" : "sweeping",
                plan.points.size(), CountSweepUnits(configs), options.out_dir);
@@ -250,6 +253,17 @@ int List() {
 }
 
 int Predict(const Args& args) {
+  // predict is the RL family's: a model of another family's run is named
+  // as such, not read with the RL config's rules.
+  const std::filesystem::path config = std::filesystem::path(args.predict.model).parent_path().parent_path() / "config.yaml";
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(config, ec))
+    if (const std::string family = FamilyOf(config.string()); family != "rl")
+      throw InputError("--model " + args.predict.model + ": a model of a " + family + " run (" +
+                       config.string() + " says family: " + family +
+                       "); predict gives the zero-shot policy of an RL run's saved TaDeLL or "
+                       "TaDeMTL model for new task parameters (--task); a " + family +
+                       " model file holds its test tasks' zero-shot models itself (test[].theta)");
   std::cout << tadell::Predict(args.predict).dump(2) << "\n";
   return 0;
 }

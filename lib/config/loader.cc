@@ -203,6 +203,20 @@ void Reader::operator()(const char* key, std::vector<std::vector<double>>& value
   if (ok) value = parsed;
 }
 
+void Reader::operator()(const char* key, std::string& value, const char*, const RunName&) {
+  const YAML::Node child = Child(key);
+  if (!child) return;
+  const std::string path = internal::Join(prefix_, key);
+  std::string parsed;
+  if (!ScalarOrError(child, path, &parsed)) return;
+  if (const std::string why = RunNameProblem(parsed); !why.empty()) {
+    ctx_.Error(path, "'" + path + "' = '" + PrintableCut(parsed) + "' " + why +
+                         " (it names the results directory results/<name>/)");
+    return;
+  }
+  value = parsed;
+}
+
 void Reader::operator()(const char* key, std::vector<std::string>& value, const char*,
                         const AnyString&) {
   const YAML::Node child = Child(key);
@@ -334,15 +348,18 @@ class KeyChecker {
 };
 
 // Parses the config file: one YAML document whose keys are all distinct.
-YAML::Node ParseConfigFile(const std::string& file, Context& ctx) {
-  std::ifstream in(file);
-  if (!in) {
-    ctx.ErrorAtMark(YAML::Mark::null_mark(), "cannot open config file");
+// *no_document is set when it holds none (empty, only comments or blank).
+YAML::Node ParseConfigFile(const std::string& file, Context& ctx, bool* no_document = nullptr) {
+  std::string problem;
+  YAML::Mark mark = YAML::Mark::null_mark();
+  const std::string text = ReadConfigText(file, &problem, &mark);
+  if (!problem.empty()) {
+    ctx.ErrorAtMark(mark, problem);
     return {};
   }
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(in);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     ctx.ErrorAtMark(e.mark, "YAML syntax error: " + e.msg);
     return {};
@@ -359,6 +376,7 @@ YAML::Node ParseConfigFile(const std::string& file, Context& ctx) {
   if (several) return {};
   YAML::Node root = YAML::Node(YAML::NodeType::Map);
   if (!documents.empty() && !documents[0].IsNull()) root = documents[0];
+  if (no_document) *no_document = documents.empty() || documents[0].IsNull();
   KeyChecker([&ctx](const YAML::Mark& mark,
                     const std::string& message) { ctx.ErrorAtMark(mark, message); },
              /*in_file=*/true)
@@ -366,12 +384,37 @@ YAML::Node ParseConfigFile(const std::string& file, Context& ctx) {
   return root;
 }
 
+// A file without a document would run every default, silently: most likely
+// the wrong file. (`{}` says "every default"; with overrides the keys come
+// from the command line.) True when refused.
+bool RefusedAsEmpty(bool no_document, const std::vector<std::string>& overrides, Context& ctx) {
+  if (!no_document || !overrides.empty()) return false;
+  ctx.ErrorAtMark(YAML::Mark::null_mark(),
+                  "no keys: is this the right file? (it is empty or only comments; for every "
+                  "default write {})");
+  return true;
+}
+
+// "a.b.c" -> {a, b, c} (an empty part stays, for the error).
+std::vector<std::string> SplitKeyPath(const std::string& path) {
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
 }  // namespace
 
 YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& overrides,
                     Context& ctx) {
-  YAML::Node root = ParseConfigFile(file, ctx);
+  bool no_document = false;
+  YAML::Node root = ParseConfigFile(file, ctx, &no_document);
   if (ctx.HasErrors()) return root;
+  if (RefusedAsEmpty(no_document, overrides, ctx)) return root;
   CheckUtf8(root, "", [&ctx](const YAML::Mark& m, const std::string& e) { ctx.ErrorAtMark(m, e); });
   if (!root.IsMap()) {
     ctx.ErrorAtMark(root.Mark(),
@@ -405,14 +448,7 @@ YAML::Node LoadYaml(const std::string& file, const std::vector<std::string>& ove
         /*in_file=*/false)
         .Check(value, path);
     if (!value_ok) continue;
-    std::vector<std::string> parts;
-    for (std::size_t start = 0;;) {
-      const auto dot = path.find('.', start);
-      parts.push_back(
-          path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-      if (dot == std::string::npos) break;
-      start = dot + 1;
-    }
+    const std::vector<std::string> parts = SplitKeyPath(path);
     if (std::find(parts.begin(), parts.end(), "") != parts.end()) {
       ctx.OverrideError(text, "empty key in '" + path + "'");
       continue;

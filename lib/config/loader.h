@@ -70,6 +70,11 @@ class Context {
   std::vector<std::string> errors_;
 };
 
+// "" when `name` may name a run's results directory, else why not: empty,
+// "." or "..", holding '/' or a control character, or longer than 255 bytes
+// (a file name's limit, NAME_MAX).
+std::string RunNameProblem(const std::string& name);
+
 // The closest of `candidates` to `word` by edit distance, or "" if none is close.
 std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates);
 
@@ -162,6 +167,9 @@ class Reader {
     std::string parsed;
     if (ScalarOrError(child, internal::Join(prefix_, key), &parsed)) value = parsed;
   }
+
+  // A run name (RunName): a string that RunNameProblem accepts.
+  void operator()(const char* key, std::string& value, const char* /*doc*/, const RunName&);
 
   // `auto` or a number in `range`.
   void operator()(const char* key, AutoNumber& value, const char* doc, const Range& range);
@@ -259,6 +267,14 @@ class Writer {
   YAML::Emitter& out_;
   bool comments_;
 };
+
+// The largest config file read: anything bigger is refused before parsing.
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;  // 1 MiB
+
+// The text of config file `file` as the loader reads it; when it cannot be
+// opened, holds more than kMaxConfigBytes or has CR-only line endings,
+// *problem says so (at *mark, or a null mark) and the text is "".
+std::string ReadConfigText(const std::string& file, std::string* problem, YAML::Mark* mark);
 
 // Parses `file`, applies the overrides ("a.b=value", value parsed as YAML),
 // and returns the root node; syntax errors and malformed overrides go to ctx.

@@ -87,6 +87,11 @@ struct Choice {};
 // A string with no constraint beyond being a string (names, paths).
 struct AnyString {};
 
+// A run's name, which names its results directory results/<name>/: a
+// string that RunNameProblem accepts (loader.h), checked where it is read so
+// that `validate` and `run` refuse the same names with the same location.
+struct RunName {};
+
 // A list of names each of which must be one of `allowed`.
 struct EachOneOf {
   std::vector<std::string> values;

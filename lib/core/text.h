@@ -56,24 +56,60 @@ inline std::size_t InvalidUtf8At(const std::string& s) {
   return std::string::npos;
 }
 
+// The code point of the well-formed UTF-8 sequence of `n` bytes at s[i].
+inline unsigned Utf8CodePoint(const std::string& s, std::size_t i, std::size_t n) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+  if (n == 1) return b(0);
+  if (n == 2) return ((b(0) & 0x1fu) << 6) | (b(1) & 0x3fu);
+  if (n == 3) return ((b(0) & 0x0fu) << 12) | ((b(1) & 0x3fu) << 6) | (b(2) & 0x3fu);
+  return ((b(0) & 0x07u) << 18) | ((b(1) & 0x3fu) << 12) | ((b(2) & 0x3fu) << 6) | (b(3) & 0x3fu);
+}
+
+// True for the characters a terminal shows as nothing: the byte-order mark
+// U+FEFF, the zero-width and direction marks U+200B-U+200F, U+2028-U+202E,
+// U+2060-U+2064 and U+00AD (soft hyphen).
+inline bool IsInvisibleCodePoint(unsigned cp) {
+  return cp == 0xfeff || cp == 0xad || (cp >= 0x200b && cp <= 0x200f) ||
+         (cp >= 0x2028 && cp <= 0x202e) || (cp >= 0x2060 && cp <= 0x2064);
+}
+
 // The text for a message: control characters, and bytes that are not
-// UTF-8, shown as \xNN.
+// UTF-8, shown as \xNN; invisible characters (a byte-order mark, ...) as
+// \uNNNN.
 inline std::string Printable(const std::string& s) {
   std::string out;
   for (std::size_t i = 0; i < s.size();) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
     const std::size_t n = Utf8SequenceAt(s, i);
+    char buf[16];
     if (n == 0 || c < 0x20 || c == 0x7f) {
-      char buf[8];
       std::snprintf(buf, sizeof(buf), "\\x%02x", c);
       out += buf;
       ++i;
+    } else if (n > 1 && IsInvisibleCodePoint(Utf8CodePoint(s, i, n))) {
+      std::snprintf(buf, sizeof(buf), "\\u%04x", Utf8CodePoint(s, i, n));
+      out += buf;
+      i += n;
     } else {
       out.append(s, i, n);
       i += n;
     }
   }
   return out;
+}
+
+// Printable(s), cut after about `most` bytes of `s` (at a character
+// boundary) with "... (N bytes)" appended, so that a huge bad value does
+// not make a huge message.
+inline std::string PrintableCut(const std::string& s, std::size_t most = 80) {
+  if (s.size() <= most) return Printable(s);
+  std::size_t cut = 0;
+  while (cut < most) {
+    const std::size_t n = Utf8SequenceAt(s, cut);
+    if (cut + std::max<std::size_t>(n, 1) > most) break;
+    cut += std::max<std::size_t>(n, 1);
+  }
+  return Printable(s.substr(0, cut)) + "... (" + std::to_string(s.size()) + " bytes)";
 }
 
 // The Levenshtein distance of a and b (for "did you mean").

@@ -24,8 +24,12 @@ const FamilyRegistry& Families() {
 
 std::string FamilyOf(const std::string& file) {
   YAML::Node root;
+  std::string problem;
+  YAML::Mark mark;
+  const std::string text = config::ReadConfigText(file, &problem, &mark);
+  if (!problem.empty()) return "rl";  // the family's loader reports it, with its location
   try {
-    root = YAML::LoadFile(file);
+    root = YAML::Load(text);
   } catch (const YAML::Exception&) {
     return "rl";  // the family's loader reports the file's problem with its location
   }

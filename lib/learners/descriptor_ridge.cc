@@ -25,6 +25,12 @@ Eigen::MatrixXd SolveNormalEquations(const Eigen::MatrixXd& a, const Eigen::Matr
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(a);
   const double scale = a.diagonal().cwiseAbs().maxCoeff();
   const double pivot = ldlt.vectorD().minCoeff();
+  if ((ldlt.info() != Eigen::Success || !(pivot > 1e-13 * scale)) && ridge > 0)
+    // The unpenalised intercept's pivot is lost against a huge ridge.
+    throw InputError("descriptor_ridge: the normal equations are numerically singular: "
+                     "descriptor_ridge.ridge = " + FormatDouble(ridge) +
+                     " swamps the data (largest diagonal entry " + FormatDouble(scale) +
+                     ", smallest pivot " + FormatDouble(pivot) + "); lower descriptor_ridge.ridge");
   if (ldlt.info() != Eigen::Success || !(pivot > 1e-13 * scale))
     throw InputError("descriptor_ridge: the normal equations are singular (descriptor_ridge.ridge = " +
                      FormatDouble(ridge) +

@@ -118,8 +118,7 @@ std::string ImprovementText(const ImprovementTable& t, const std::string& a, con
 
 ReportRun LoadRun(const std::string& dir) { return {dir, dir, ReadRunSummary(dir)}; }
 
-// `dir` without "." or ".." parts where they can go, and without a trailing
-// separator ("a/./b/" -> "a/b").
+// `dir` without "." or ".." parts where they can go, and a trailing "/".
 fs::path NormalDir(const std::string& dir) {
   fs::path p = fs::path(dir).lexically_normal();
   return p.filename().empty() && p.has_relative_path() ? p.parent_path() : p;
@@ -467,10 +466,11 @@ json ReadRunSummary(const std::string& dir) {
   if (!fs::is_regular_file(file, ec))
     throw InputError("report: " + dir + " holds no summary.json (not a finished tadell run)");
   json summary;
+  const std::string text = ReadFile(file);
   try {
-    summary = json::parse(ReadFile(file));
-  } catch (const json::exception& e) {
-    throw InputError("report: " + file.string() + ": not JSON (" + e.what() + ")");
+    summary = json::parse(text);
+  } catch (const json::exception& e) {  // a number overflow (1e400): where
+    throw InputError("report: " + file.string() + JsonOverflowPlace(text) + ": " + e.what());
   }
   if (!summary.is_object()) throw InputError("report: " + file.string() + ": not a summary");
   try {

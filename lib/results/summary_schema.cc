@@ -1,6 +1,8 @@
 #include "results/summary_schema.h"
 
 #include <cctype>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -8,6 +10,7 @@
 #include <utility>
 
 #include "core/check.h"
+#include "core/text.h"
 
 namespace tadell {
 
@@ -221,6 +224,7 @@ class SummaryChecker {
   void ZeroShotMethod(const json& entry, const std::string& path) const;
   void Comparisons(const json& list, const std::string& path, bool study) const;
   void Optional(const json& summary) const;
+  void Metric(const json& entry, const std::string& path) const;
 
   std::string file_;
   bool intervals_;  // it has bootstrap or comparisons: kWithIntervals keys are required
@@ -251,6 +255,16 @@ void SummaryChecker::Optional(const json& summary) const {
   if (const json* l = Member(summary, "", "probability_of_improvement", kOptional))
     EachEntry(*l, ".probability_of_improvement",
               [this](const json& e, const std::string& at) { Record(e, at, kImprovementFields); });
+  // The supervised family's: methods (their names, in report order) and
+  // metrics.<metric> (supervised/summary.h), each the phases, zero_shot and
+  // comparisons of a summary of that metric's scores.
+  if (const json* m = Member(summary, "", "methods", kOptional))
+    EachEntry(*m, ".methods", [this](const json& name, const std::string& at) {
+      CheckLeaf(name, at, SchemaLeaf::kString);
+    });
+  if (const json* m = Member(summary, "", "metrics", kOptional))
+    EachValue(*m, ".metrics",
+              [this](const json& metric, const std::string& at) { Metric(metric, at); });
   if (const json* a = Member(summary, "", "aggregates", kOptional))
     EachValue(*a, ".aggregates", [this](const json& text, const std::string& at) {
       CheckLeaf(text, at, SchemaLeaf::kString);
@@ -272,6 +286,24 @@ void SummaryChecker::Optional(const json& summary) const {
         });
       });
     });
+}
+
+void SummaryChecker::Metric(const json& entry, const std::string& path) const {
+  Object(entry, path);
+  EachValue(*Member(entry, path, "phases", kRequired), path + ".phases",
+            [this](const json& phase, const std::string& at) {
+              EachValue(phase, at,
+                        [this](const json& m, const std::string& to) { PhaseMethod(m, to); });
+            });
+  EachValue(*Member(entry, path, "zero_shot", kRequired), path + ".zero_shot",
+            [this](const json& m, const std::string& at) { ZeroShotMethod(m, at); });
+  if (const json* l = Member(entry, path, "comparisons", kOptional))
+    Comparisons(*l, path + ".comparisons", false);
+  if (const json* l = Member(entry, path, "probability_of_improvement", kOptional))
+    EachEntry(*l, path + ".probability_of_improvement",
+              [this](const json& e, const std::string& at) { Record(e, at, kImprovementFields); });
+  if (const json* h = Member(entry, path, "higher_is_better", kOptional); h && !h->is_boolean())
+    Fail(path + ".higher_is_better", What(*h) + ", not true or false");
 }
 
 void SummaryChecker::Number(const json& j, const std::string& path) const {
@@ -347,6 +379,51 @@ void SummaryChecker::Comparisons(const json& list, const std::string& path, bool
 }
 
 }  // namespace
+
+// ":line:column, key 'k'" of the first number of the JSON `text` that
+// overflows a double, or "" when none does.
+std::string JsonOverflowPlace(const std::string& text) {
+  std::size_t line = 1, column = 1;
+  bool in_string = false;
+  std::string last_key, string_text;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        string_text += c;
+        if (i + 1 < text.size()) string_text += text[++i];
+      } else if (c == '"') {
+        in_string = false;
+        std::size_t j = i + 1;
+        while (j < text.size() && std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+        if (j < text.size() && text[j] == ':') last_key = string_text;
+      } else {
+        string_text += c;
+      }
+    } else if (c == '"') {
+      in_string = true;
+      string_text.clear();
+    } else if (c == '-' || std::isdigit(static_cast<unsigned char>(c))) {
+      std::size_t j = i;
+      while (j < text.size() && std::strchr("+-.eE0123456789", text[j]) != nullptr) ++j;
+      const std::string number = text.substr(i, j - i);
+      if (std::isinf(std::strtod(number.c_str(), nullptr)))
+        return ":" + std::to_string(line) + ":" + std::to_string(column) +
+               (last_key.empty() ? "" : ", key '" + PrintableCut(last_key) + "'") + ", " +
+               PrintableCut(number);
+      column += j - i;
+      i = j - 1;
+      continue;
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "";
+}
 
 void ValidateSummary(const json& summary, const std::string& file) {
   SummaryChecker(file, summary).Check(summary);

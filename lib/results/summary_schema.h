@@ -44,4 +44,9 @@ namespace tadell {
 // studies.feature_subsets["m+d"].tadell.reward.mean.
 void ValidateSummary(const nlohmann::json& summary, const std::string& file);
 
+// ":line:column, key 'k', 1e400" of the first number in the JSON `text`
+// that overflows a double (nlohmann's "number overflow" names no place), or
+// "" when none does.
+std::string JsonOverflowPlace(const std::string& text);
+
 }  // namespace tadell

@@ -5,6 +5,7 @@
 
 #include "config/loader.h"
 #include "core/format.h"
+#include "core/text.h"
 #include "rl/experiment.h"
 #include "learners/dictionary.h"
 #include "learners/learner.h"
@@ -182,6 +183,9 @@ void Validate(const ExperimentConfig& c, config::Context& ctx) {
   if (c.methods.empty()) ctx.Error("methods", "'methods' must name at least one method");
   if (c.name.empty() || c.name.find('/') != std::string::npos)
     ctx.Error("name", "'name' must be a non-empty name without '/'");
+  else if (const std::string why = config::RunNameProblem(c.name); !why.empty())
+    ctx.Error("name", "'name' = '" + PrintableCut(c.name) + "' " + why +
+                          " (it names the results directory results/<name>/)");
 }
 
 }  // namespace

@@ -52,6 +52,10 @@ class RunConfig {
   // The resolved config as YAML: config.yaml of the run; its hash
   // (ConfigHash, runs/units.h) tells runs of different configs apart.
   virtual std::string ResolvedYaml() const = 0;
+  // The resolved config with every value in one form where the family has
+  // several for it (a column range x1..x3 and its columns), for telling
+  // configs of equal values apart (sweep points); ResolvedYaml by default.
+  virtual std::string CanonicalYaml() const { return ResolvedYaml(); }
   // For the log line of a run, e.g. "7 trials, domain sm".
   virtual std::string Describe() const = 0;
   // One sentence per thing the user should hear before the run (e.g. a
@@ -68,6 +72,10 @@ class RunConfig {
   // Throws std::runtime_error when `body` is not a complete unit body of
   // this family and format, or not of unit `unit`.
   virtual void CheckUnit(const nlohmann::json& body, int unit) const = 0;
+
+  // The files a run of this config reads besides its config (its data):
+  // --force never moves aside a directory that holds one.
+  virtual std::vector<std::string> InputFiles() const { return {}; }
 
   // Every result file a run of this config may write besides config.yaml
   // and meta.json (for removing an earlier state's), and the directories of

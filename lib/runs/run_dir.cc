@@ -20,6 +20,7 @@
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
+#include "config/loader.h"
 #include "core/check.h"
 #include "core/files.h"
 #include "core/host.h"
@@ -38,12 +39,17 @@ constexpr const char* kLockFile = ".tadell.lock";
 // Flattens a YAML node into "a.b.c" -> scalar text; a sequence of scalars is
 // one value "[x, y]", other sequences are indexed ("a[0].b").
 void FlattenYaml(const YAML::Node& node, const std::string& key,
-                 std::map<std::string, std::string>* out) {
+                 std::map<std::string, std::string>* out, bool unsigned_zero = false) {
+  // -0 and 0 are one value (a sweep of tadell.mu=0,-0 is one config twice).
+  const auto text = [unsigned_zero](const YAML::Node& n) {
+    const std::string& v = n.Scalar();
+    return unsigned_zero && (v == "-0" || v == "-0.0" || v == "-.0") ? std::string("0") : v;
+  };
   switch (node.Type()) {
     case YAML::NodeType::Map:
       for (const auto& kv : node) {
         const std::string k = kv.first.as<std::string>();
-        FlattenYaml(kv.second, key.empty() ? k : key + "." + k, out);
+        FlattenYaml(kv.second, key.empty() ? k : key + "." + k, out, unsigned_zero);
       }
       if (node.size() == 0) (*out)[key] = "{}";
       break;
@@ -53,16 +59,16 @@ void FlattenYaml(const YAML::Node& node, const std::string& key,
       if (scalars) {
         std::string v = "[";
         for (std::size_t i = 0; i < node.size(); ++i)
-          v += (i ? ", " : "") + (node[i].IsNull() ? std::string("null") : node[i].Scalar());
+          v += (i ? ", " : "") + (node[i].IsNull() ? std::string("null") : text(node[i]));
         (*out)[key] = v + "]";
       } else {
         for (std::size_t i = 0; i < node.size(); ++i)
-          FlattenYaml(node[i], key + "[" + std::to_string(i) + "]", out);
+          FlattenYaml(node[i], key + "[" + std::to_string(i) + "]", out, unsigned_zero);
       }
       break;
     }
     case YAML::NodeType::Scalar:
-      (*out)[key] = node.Scalar();
+      (*out)[key] = text(node);
       break;
     default:
       (*out)[key] = "null";
@@ -185,17 +191,9 @@ fs::path Normalized(const fs::path& dir) {
 }  // namespace
 
 void CheckRunName(const std::string& name) {
-  auto bad = [&](const std::string& why) {
-    throw InputError("name '" + Printable(name) + "' " + why +
+  if (const std::string why = config::RunNameProblem(name); !why.empty())
+    throw InputError("name '" + PrintableCut(name) + "' " + why +
                      " (it names the results directory results/<name>/)");
-  };
-  if (name.empty()) bad("is empty");
-  if (name == "." || name == "..") bad("is not a directory name");
-  if (name.find('/') != std::string::npos) bad("contains '/'");
-  if (HasControlCharacter(name)) bad("contains a control character");
-  if (name.size() > kMaxNameBytes)
-    bad("is " + std::to_string(name.size()) + " bytes long, more than " +
-        std::to_string(kMaxNameBytes));
 }
 
 void CheckDirArgument(const std::string& flag, const std::string& path) {
@@ -215,6 +213,14 @@ void CheckDirArgument(const std::string& flag, const std::string& path) {
           std::to_string(kMaxNameBytes));
     start = end + 1;
   }
+}
+
+std::string NormalizedConfig(const std::string& yaml) {
+  std::map<std::string, std::string> flat;
+  FlattenYaml(YAML::Load(yaml), "", &flat, /*unsigned_zero=*/true);
+  std::string out;
+  for (const auto& [k, v] : flat) out += k + ": " + v + "\n";
+  return out;
 }
 
 std::vector<std::string> DifferingKeys(const std::string& old_yaml, const std::string& new_yaml,
@@ -423,6 +429,7 @@ PreparedDir PrepareOutputDir(const fs::path& dir_arg, const std::string& yaml,
   const bool shard = request.kind == OutputDirRequest::Kind::kShard;
   PreparedDir p;
   p.created = OpenOutputDir(dir, d, request);
+  if (request.force && !p.created) RefuseForceOn(dir, d, request.inputs);
   // Runs and merges own the directory; shards share it (each owns its own
   // record, below). Moving it aside needs it whole.
   try {

@@ -40,6 +40,11 @@ void CheckRunName(const std::string& name);
 // component over 255 bytes. Throws InputError.
 void CheckDirArgument(const std::string& flag, const std::string& path);
 
+// A config (YAML text) flattened into one "key.path: value" line per value,
+// in key order, with -0 written 0: two configs of equal values give the same
+// text. Throws YAML::Exception if it does not parse.
+std::string NormalizedConfig(const std::string& yaml);
+
 // The keys in which two resolved configs (YAML text) differ, as
 // "trials (<old_label>: 7, <new_label>: 2)", in key order: both documents
 // flattened into dotted key paths ("pg.sigma", "tasks.train"; a list of
@@ -58,7 +63,17 @@ struct OutputDirRequest {
   // A merge whose run directories include the output directory: --force
   // would move its own units away.
   bool merge_reads_dir = false;
+  // The files the run reads (config, data): --force refuses a directory
+  // holding one (RefuseForceOn).
+  std::vector<std::string> inputs;
 };
+
+// --force moves the directory `dir` (named `d` in messages) aside: refused
+// for the working directory or one of its ancestors, a directory holding
+// .git (a checkout), and one holding any of `inputs` (the run's own config
+// or data, which a later --resume needs). Throws InputError; moves nothing.
+void RefuseForceOn(const std::filesystem::path& dir, const std::string& d,
+                   const std::vector<std::string>& inputs);
 
 // What the process then does in the directory.
 enum class DirAction {

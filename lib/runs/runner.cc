@@ -201,6 +201,7 @@ OutputDirRequest RunRequest(const RunOptions& options) {
   request.resume = options.resume;
   request.force = options.force;
   request.shard = ShardName(options);
+  request.inputs = options.inputs;
   return request;
 }
 
@@ -242,7 +243,9 @@ RunSummary Run(const RunConfig& config, const RunOptions& options) {
   const std::string yaml = config.ResolvedYaml();
   const std::vector<int> mine = MyUnits(config.CountUnits(), options);
   // Held until the run returns: no other process writes this run meanwhile.
-  PreparedDir prepared = PrepareOutputDir(dir, yaml, hash, RunRequest(options));
+  OutputDirRequest request = RunRequest(options);
+  for (const std::string& f : config.InputFiles()) request.inputs.push_back(f);
+  PreparedDir prepared = PrepareOutputDir(dir, yaml, hash, request);
   if (prepared.action == DirAction::kComplete) return CompletedRun(options, prepared, sharded);
 
   RunSummary run;
@@ -337,7 +340,7 @@ std::vector<json> CollectUnits(const RunConfig& config, const std::vector<std::s
   std::string list;
   for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
   std::string msg = "merge: " + std::to_string(missing.size()) + " of " + std::to_string(n_units) +
-                    " units are missing (" + list +
+                    " units are missing" + (notes.empty() ? "" : " or unusable") + " (" + list +
                     "); run them with `tadell run CONFIG --resume DIR` or the missing --shard";
   for (const auto& n : notes) msg += "\n  " + n;
   cleanup();
@@ -359,6 +362,7 @@ RunSummary Merge(const std::vector<std::string>& dirs, const std::string& out_di
   OutputDirRequest request;
   request.kind = OutputDirRequest::Kind::kMerge;
   request.force = options.force;
+  request.inputs = config->InputFiles();
   for (const auto& d : dirs) {
     std::error_code ec;
     request.merge_reads_dir = request.merge_reads_dir || fs::equivalent(d, out, ec);

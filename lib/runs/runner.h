@@ -35,6 +35,9 @@ struct RunOptions {
   // --force: move whatever `out_dir` holds aside to `out_dir`.old-<UTC time>
   // (rename, never delete) and start afresh.
   bool force = false;
+  // The files the run reads (its config file; the runner adds the config's
+  // InputFiles): --force refuses a directory holding one of them.
+  std::vector<std::string> inputs;
 };
 
 // What a run returns (Ceres' Summary): how it ended, where its files are,

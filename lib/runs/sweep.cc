@@ -50,13 +50,15 @@ std::vector<std::shared_ptr<const RunConfig>> LoadPointConfigs(const std::string
     CheckRunName(configs.back()->Name());
   }
   // Two points of one config (e.g. pg.sigma=0.1,1e-1: different texts, one
-  // value) would be one run twice under two labels.
-  std::map<std::string, std::size_t> seen;  // config hash -> first point
+  // value; tadell.mu=0,-0; a column range and its columns) would be one run
+  // twice under two labels: compared after parsing and normalising.
+  std::map<std::string, std::size_t> seen;  // normalised config -> first point
   for (std::size_t i = 0; i < configs.size(); ++i) {
-    const auto [it, added] = seen.emplace(ConfigHash(*configs[i]), i);
+    const auto [it, added] = seen.emplace(NormalizedConfig(configs[i]->CanonicalYaml()), i);
     if (!added)
       throw InputError("sweep points " + plan.points[it->second].label + " and " +
-                       plan.points[i].label + " are the same config (hash " + it->first +
+                       plan.points[i].label + " are the same config (hash " +
+                       ConfigHash(*configs[it->second]) +
                        "): their values differ only as text; give each value once");
   }
   return configs;

@@ -158,6 +158,9 @@ DirLock PrepareSweepDir(const fs::path& dir, const json& plan, const std::string
     const bool same = has_plan && old.is_object() && old.value("format", "") == kSweepFormat &&
                       KindOf(old) == KindOf(plan) && PointIds(old) == PointIds(plan);
     if (options.force) {
+      std::vector<std::string> inputs = options.inputs;
+      inputs.push_back(config_file);
+      RefuseForceOn(dir, d, inputs);
       const fs::path aside = MoveAside(dir);
       lock.Moved(aside / kSweepLock);
       lock.Used();

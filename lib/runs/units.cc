@@ -1,5 +1,6 @@
 #include "runs/units.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <type_traits>
@@ -24,6 +25,48 @@ std::string ConfigHash(const std::string& yaml) {
 }
 
 std::string ConfigHash(const RunConfig& config) { return ConfigHash(config.ResolvedYaml()); }
+
+namespace {
+
+bool Listed(const std::vector<std::string>& keys, const std::string& key) {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+// The first scalar below `v` (at `path`, under object key `key`) that is
+// not a number and not allowed there; "" when there is none.
+std::string NonNumberAt(const json& v, const std::string& path, const std::string& key,
+                        bool in_null_key, const std::vector<std::string>& text_keys,
+                        const std::vector<std::string>& null_keys) {
+  if (v.is_object()) {
+    for (const auto& [k, x] : v.items()) {
+      std::string p = NonNumberAt(x, path + "." + k, k, in_null_key || Listed(null_keys, k),
+                                  text_keys, null_keys);
+      if (!p.empty()) return p;
+    }
+    return "";
+  }
+  if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      std::string p = NonNumberAt(v[i], path + "[" + std::to_string(i) + "]", key, in_null_key,
+                                  text_keys, null_keys);
+      if (!p.empty()) return p;
+    }
+    return "";
+  }
+  if (v.is_number()) return "";
+  if (v.is_null() && in_null_key) return "";
+  if ((v.is_string() || v.is_boolean()) && Listed(text_keys, key)) return "";
+  std::string shown = v.dump();
+  if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+  return path + " is " + shown + ", where a number belongs";
+}
+
+}  // namespace
+
+std::string ModelNumbersProblem(const json& models, const std::vector<std::string>& text_keys,
+                                const std::vector<std::string>& null_keys) {
+  return NonNumberAt(models, "models", "", false, text_keys, null_keys);
+}
 
 fs::path UnitPath(const fs::path& dir, int unit) {
   return dir / "units" / ("trial" + std::to_string(unit) + ".json");

@@ -40,6 +40,18 @@ std::string ConfigHash(const RunConfig& config);
 
 std::filesystem::path UnitPath(const std::filesystem::path& dir, int unit);
 
+// The saved models of a unit (its body's `models`, a list of {file, model})
+// hold numbers where numbers belong: "" when every scalar is a number, or a
+// string or boolean at one of `text_keys`, or null inside `null_keys`;
+// else the first one that is not, by its key path ("models[1].model.L[0][2]
+// is \"x\", where a number belongs"). The key of a scalar in a list is the
+// list's. A family's RunConfig::CheckUnit calls it with its models' keys,
+// so that --resume recomputes such a unit and a merge refuses it instead of
+// copying the value into models/*.json.
+std::string ModelNumbersProblem(const nlohmann::json& models,
+                                const std::vector<std::string>& text_keys,
+                                const std::vector<std::string>& null_keys);
+
 // Writes the body of unit `unit` atomically.
 void WriteUnit(const std::filesystem::path& dir, int unit, const nlohmann::json& body,
                const std::string& config_hash);

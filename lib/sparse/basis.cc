@@ -9,14 +9,28 @@
 
 namespace tadell {
 
+namespace {
+// The side rows k of the Eq. 5 system, checked before anything is allocated:
+// both factors positive and their product (in 64 bits) at most
+// kMaxBasisSystem, whose square matrix of doubles (128 GiB) no machine here
+// holds. Configs are refused long before (k <= 4 d, and the memory
+// estimates of rl/resources.h and supervised/resources.h).
+constexpr long long kMaxBasisSystem = 1LL << 17;
+Eigen::Index BasisSystemSize(int rows, int k) {
+  TADELL_CHECK_GT(rows, 0);
+  TADELL_CHECK_GT(k, 0);
+  const long long n = static_cast<long long>(rows) * k;
+  TADELL_CHECK_LE(n, kMaxBasisSystem);
+  return static_cast<Eigen::Index>(n);
+}
+}  // namespace
+
 OnlineBasis::OnlineBasis(int rows, int k, double lambda)
     : rows_(rows),
       k_(k),
       lambda_(lambda),
-      a_(Eigen::MatrixXd::Zero(rows * k, rows * k)),
-      b_(Eigen::VectorXd::Zero(rows * k)) {
-  TADELL_CHECK_GT(rows, 0);
-  TADELL_CHECK_GT(k, 0);
+      a_(Eigen::MatrixXd::Zero(BasisSystemSize(rows, k), BasisSystemSize(rows, k))),
+      b_(Eigen::VectorXd::Zero(BasisSystemSize(rows, k))) {
   TADELL_CHECK_GT(lambda, 0.0);
 }
 
@@ -71,14 +85,15 @@ Eigen::MatrixXd OnlineBasis::BatchSolve(const std::map<int, Triple>& triples, in
                                         double lambda) {
   // Sum of (s s') kron W and of vec(W beta s') computed directly with Eigen's
   // Kronecker-free formulas, independent of the incremental bookkeeping.
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows * k, rows * k);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(rows * k);
+  const Eigen::Index n = BasisSystemSize(rows, k);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
   for (const auto& [task, t] : triples) {
     const Eigen::MatrixXd ss = t.s * t.s.transpose();
     for (int i = 0; i < k; ++i)
       for (int j = 0; j < k; ++j) a.block(i * rows, j * rows, rows, rows) += ss(i, j) * t.weight;
     const Eigen::MatrixXd wbs = t.weight * t.beta * t.s.transpose();  // rows x k
-    b += Eigen::Map<const Eigen::VectorXd>(wbs.data(), rows * k);
+    b += Eigen::Map<const Eigen::VectorXd>(wbs.data(), n);
   }
   return SolveSystem(a, b, static_cast<int>(triples.size()), rows, k, lambda);
 }

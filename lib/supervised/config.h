@@ -182,7 +182,7 @@ template <class V>
 void SupervisedConfig::Visit(V& v) {
   v("family", family, "problem family: supervised (docs/supervised.md)",
     config::OneOf{{"supervised"}});
-  v("name", name, "run name; results go to results/<name>/ by default", config::AnyString{});
+  v("name", name, "run name; results go to results/<name>/ by default", config::RunName{});
   v("seed", seed, "root random seed", config::NonNegative());
   v("trials", trials, "independent trials (task and sample splits, stream order)",
     config::AtLeast(1));

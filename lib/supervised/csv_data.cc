@@ -24,6 +24,21 @@ struct CsvTaskRows {
   std::vector<int> rows;
 };
 
+// A task name is kept as written in the results (CSV and JSON, UTF-8): one
+// that is not UTF-8 would be rewritten (distinct names could merge), and a
+// control character would break the lines of a table.
+void CsvCheckTaskName(const CsvTable& t, int r, int task_col, std::string_view name) {
+  const std::string text(name);
+  const std::string where = t.Where(r) + ", column '" + t.header[task_col] + "': the task name '" +
+                            PrintableCut(text) + "' ";
+  if (const std::size_t bad = InvalidUtf8At(text); bad != std::string::npos)
+    throw InputError(where + "is not UTF-8 (byte " + std::to_string(bad + 1) +
+                     "); task names are kept as written in the results, which are UTF-8: "
+                     "re-encode the file (e.g. iconv -f latin1 -t utf-8)");
+  if (HasControlCharacter(text))
+    throw InputError(where + "holds a control character");
+}
+
 std::vector<CsvTaskRows> CsvGroupTasks(const CsvTable& t, int task_col) {
   std::vector<CsvTaskRows> tasks;
   std::unordered_map<std::string_view, int> index;
@@ -31,6 +46,7 @@ std::vector<CsvTaskRows> CsvGroupTasks(const CsvTable& t, int task_col) {
     const std::string_view name = t.Cell(r, task_col);
     if (name.empty())
       throw InputError(t.Where(r) + ", column '" + t.header[task_col] + "': no task name");
+    CsvCheckTaskName(t, r, task_col, name);
     const auto [it, added] = index.emplace(name, static_cast<int>(tasks.size()));
     if (added) tasks.push_back({std::string(name), {}});
     tasks[it->second].rows.push_back(r);
@@ -102,7 +118,7 @@ double CsvDescriptorValue(const CsvTable& t, const Eigen::MatrixXd& values, int 
       throw InputError(t.Where(task.rows[static_cast<std::size_t>(i)]) + ", column '" +
                        t.header[file_col] + "': " + FormatDouble(v(i)) + ", but " +
                        FormatDouble(v(0)) + " at line " + std::to_string(t.lines[task.rows[0]]) +
-                       " for task " + task_column + " = '" + task.name +
+                       " for task " + task_column + " = '" + PrintableCut(task.name) +
                        "'; a descriptor column must be constant within every task (mean(" +
                        entry.column + ") is its task mean)");
   return v(0);
@@ -122,7 +138,7 @@ Eigen::MatrixXd CsvTaskLevelDescriptors(const CsvTable& d, const std::string& ke
     const auto [it, added] = row_of.emplace(d.Cell(r, key_col), r);
     if (!added)
       throw InputError(d.Where(r) + ": a second row for task " + key + " = '" +
-                       std::string(d.Cell(r, key_col)) + "' (the first is line " +
+                       PrintableCut(std::string(d.Cell(r, key_col))) + "' (the first is line " +
                        std::to_string(d.lines[it->second]) + ")");
   }
   Eigen::MatrixXd out(static_cast<Eigen::Index>(tasks.size()),
@@ -130,7 +146,7 @@ Eigen::MatrixXd CsvTaskLevelDescriptors(const CsvTable& d, const std::string& ke
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const auto it = row_of.find(tasks[i].name);
     if (it == row_of.end())
-      throw InputError(d.file + ": no row for task " + key + " = '" + tasks[i].name + "' (of " +
+      throw InputError(d.file + ": no row for task " + key + " = '" + PrintableCut(tasks[i].name) + "' (of " +
                        data.Where(tasks[i].rows[0]) + ")");
     out.row(static_cast<Eigen::Index>(i)) = values.row(it->second);
   }
@@ -140,7 +156,7 @@ Eigen::MatrixXd CsvTaskLevelDescriptors(const CsvTable& d, const std::string& ke
 // The task's targets, and for classification the check for both classes.
 void CsvCheckTask(const CsvTable& t, const CsvTaskRows& task, const Eigen::VectorXd& y,
                   const CsvDataOptions& o) {
-  const std::string name = "task " + o.task + " = '" + task.name + "'";
+  const std::string name = "task " + o.task + " = '" + PrintableCut(task.name) + "'";
   if (static_cast<int>(task.rows.size()) < o.min_samples)
     throw InputError(t.file + ": " + name + " (first at line " +
                      std::to_string(t.lines[task.rows[0]]) + ") has " +
@@ -196,6 +212,27 @@ CsvLayout CsvLocate(const CsvTable& t, const CsvDataOptions& o,
   return l;
 }
 
+// The largest magnitude of a target, or of a feature the fits see as
+// written (standardize: false): the base fits sum squares and products of
+// these over a task's rows (X'X, X'y), which overflow to inf from about
+// 1e154, and long before that lose every digit of the smaller columns.
+constexpr double kCsvMaxMagnitude = 1e100;
+
+void CsvCheckMagnitudes(const CsvTable& t, const Eigen::MatrixXd& values, const CsvLayout& l,
+                        const CsvDataOptions& o) {
+  std::vector<int> cols = {l.target};
+  if (!o.standardize) cols.insert(cols.end(), l.features.begin(), l.features.end());
+  for (int r = 0; r < t.Rows(); ++r)
+    for (int col : cols) {
+      const double v = values(r, l.value_col[col]);
+      if (std::abs(v) > kCsvMaxMagnitude)
+        throw InputError(t.Where(r) + ", column '" + Printable(t.header[col]) + "': " +
+                         FormatDouble(v) + " is beyond +-1e100, where the fits' sums of squares "
+                         "overflow; rescale the column" +
+                         (col == l.target ? std::string() : " (or set standardize: true)"));
+    }
+}
+
 SupervisedTask CsvBuildTask(const CsvTable& t, const Eigen::MatrixXd& values, const CsvLayout& l,
                             const CsvTaskRows& rows, const std::vector<CsvDescriptorEntry>& entries,
                             const CsvDataOptions& o) {
@@ -233,6 +270,7 @@ SupervisedData LoadCsvData(const CsvDataOptions& o) {
   const CsvTable t = CsvRead(o.file, CsvReadBytes(o.file, "data file"));
   const CsvLayout layout = CsvLocate(t, o, features, entries);
   const Eigen::MatrixXd values = CsvNumericColumns(t, layout.numeric);
+  CsvCheckMagnitudes(t, values, layout, o);
   if (o.problem == Problem::kClassification)
     CsvCheckLabels(t, values, layout.value_col[layout.target], layout.target);
   const std::vector<CsvTaskRows> groups = CsvGroupTasks(t, layout.task);

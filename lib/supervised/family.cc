@@ -7,7 +7,11 @@
 
 #include "config/loader.h"
 #include "core/files.h"
+#include "core/host.h"
+#include "core/interrupt.h"
+#include "core/format.h"
 #include "core/rng.h"
+#include "core/text.h"
 #include "learners/model_json.h"
 #include "results/summary.h"
 #include "supervised/methods.h"
@@ -15,6 +19,8 @@
 #include "supervised/rows.h"
 #include "supervised/summary.h"
 #include "supervised/trial.h"
+#include "supervised/validate.h"
+#include "runs/units.h"
 
 namespace tadell {
 
@@ -57,8 +63,13 @@ void ValidateConfig(const SupervisedConfig& c, config::Context& ctx) {
   if (c.data.source == DataSource::kCsv && !c.data.csv.IsValid("data.csv", &error))
     ctx.Error("data.csv", error);
   if (c.data.source == DataSource::kSynthetic &&
-      !c.data.synthetic.IsValid("data.synthetic", &error))
-    ctx.Error("data.synthetic", error);
+      !c.data.synthetic.IsValid("data.synthetic", &error)) {
+    // The message opens with the quoted key it refuses: blame that key.
+    const std::size_t end = error.find('\'', 1);
+    ctx.Error(error.front() == '\'' && end != std::string::npos ? error.substr(1, end - 1)
+                                                                 : "data.synthetic",
+              error);
+  }
 }
 
 // What the data allow, once loaded: enough tasks for every split.
@@ -80,7 +91,10 @@ void ValidateAgainstData(const SupervisedConfig& c, const SupervisedData& data) 
 SupervisedConfig LoadSupervisedConfig(const std::string& file,
                                       const std::vector<std::string>& overrides) {
   SupervisedConfig c;
-  config::Load(file, overrides, c, ValidateConfig);
+  config::Load(file, overrides, c, [](const SupervisedConfig& cfg, config::Context& ctx) {
+    ValidateConfig(cfg, ctx);
+    if (!ctx.HasErrors()) ValidateSupervisedSizes(cfg, PhysicalMemoryBytes(), ctx);
+  });
   return c;
 }
 
@@ -101,8 +115,13 @@ SupervisedData LoadData(const SupervisedConfig& c, SyntheticTruth* truth) {
 }  // namespace
 
 SupervisedRunConfig::SupervisedRunConfig(SupervisedConfig config) : config_(std::move(config)) {
+  config::Context ctx(config_.name);
+  ValidateSupervisedSizes(config_, PhysicalMemoryBytes(), ctx);
+  ctx.ThrowIfErrors();
   data_ = LoadData(config_, &truth_);
   ValidateAgainstData(config_, data_);
+  ValidateSupervisedData(config_, data_, PhysicalMemoryBytes(), ctx);
+  ctx.ThrowIfErrors();
 }
 
 SupervisedRunConfig::SupervisedRunConfig(SupervisedConfig config, SupervisedData data,
@@ -110,6 +129,18 @@ SupervisedRunConfig::SupervisedRunConfig(SupervisedConfig config, SupervisedData
     : config_(std::move(config)), data_(std::move(data)), truth_(std::move(truth)) {}
 
 std::string SupervisedRunConfig::ResolvedYaml() const { return tadell::ResolvedYaml(config_); }
+
+std::string SupervisedRunConfig::CanonicalYaml() const {
+  SupervisedConfig c = config_;
+  CsvDataOptions& csv = c.data.csv;
+  try {
+    csv.features = ExpandColumnRanges(csv.features, "data.csv.features");
+    csv.descriptor_columns = ExpandColumnRanges(csv.descriptor_columns, "data.csv.descriptor_columns");
+  } catch (const InputError&) {
+    // refused when the config was loaded
+  }
+  return tadell::ResolvedYaml(c);
+}
 
 std::string SupervisedRunConfig::Describe() const {
   return std::to_string(config_.trials) + " trials, " + ToString(data_.problem) + " data '" +
@@ -137,7 +168,28 @@ std::uint64_t SupervisedRunConfig::UnitWork(int) const {
 
 json SupervisedRunConfig::RunUnit(int unit, int, const Tick& tick, Progress&) const {
   const SyntheticTruth* truth = config_.data.source == DataSource::kSynthetic ? &truth_ : nullptr;
-  return SupervisedTrialToJson(RunSupervisedTrial(config_, data_, truth, unit, tick));
+  const std::string where = "trial " + std::to_string(unit) + " on data '" + config_.data.name +
+                            "' (" + data_.source + "): ";
+  SupervisedTrialResult r;
+  try {
+    r = RunSupervisedTrial(config_, data_, truth, unit, tick);
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const InputError& e) {
+    throw InputError(where + e.what());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(where + e.what());
+  }
+  // docs/results.md: a completed run holds no NaN. The checks before the
+  // run refuse what is known to make one; anything else fails the run here,
+  // naming where, rather than completing with a hole in its tables.
+  for (const SupervisedRow& row : r.rows)
+    if (!std::isfinite(row.value))
+      throw std::runtime_error(where + "experiment " + row.experiment + ", method " + row.method +
+                               ", " + row.split + " task '" + PrintableCut(row.task) + "', n " +
+                               row.n + ": its " + row.metric + " is " + FormatDouble(row.value) +
+                               " (the data or settings are too extreme for this method)");
+  return SupervisedTrialToJson(r);
 }
 
 void SupervisedRunConfig::CheckUnit(const json& body, int unit) const {
@@ -150,6 +202,27 @@ void SupervisedRunConfig::CheckUnit(const json& body, int unit) const {
   if (r.trial != unit)
     throw std::runtime_error("holds the result of trial " + std::to_string(r.trial) +
                              ", not of trial " + std::to_string(unit));
+  // The keys of the saved models (supervised/models.h) whose values are
+  // text or flags: the split's task names, the method and its settings.
+  static const std::vector<std::string> kText = {"file",  "method",    "problem",
+                                                 "regressors", "task_name", "zero_shot_guard",
+                                                 "gamma_weighted", "rho_auto", "train",
+                                                 "test",  "tune",      "gamma_weight",
+                                                 "features"};
+  if (const std::string p = ModelNumbersProblem(body.value("models", json::array()), kText, {});
+      !p.empty())
+    throw std::runtime_error(p);
+  for (const SupervisedRow& row : r.rows)
+    if (!std::isfinite(row.value))
+      throw std::runtime_error("its " + row.metric + " of method " + row.method + " on task '" +
+                               PrintableCut(row.task) + "' is not a finite number");
+}
+
+std::vector<std::string> SupervisedRunConfig::InputFiles() const {
+  if (config_.data.source != DataSource::kCsv) return {};
+  std::vector<std::string> files = {config_.data.csv.file};
+  if (!config_.data.csv.descriptor_file.empty()) files.push_back(config_.data.csv.descriptor_file);
+  return files;
 }
 
 std::vector<std::string> SupervisedRunConfig::ResultFiles() const {
@@ -222,6 +295,8 @@ std::unique_ptr<RunConfig> LoadSupervisedRunConfig(const std::string& file,
   config::Load(file, overrides, c, [&](const SupervisedConfig& cfg, config::Context& ctx) {
     ValidateConfig(cfg, ctx);
     if (ctx.HasErrors()) return;
+    ValidateSupervisedSizes(cfg, PhysicalMemoryBytes(), ctx);
+    if (ctx.HasErrors()) return;
     const std::string section = cfg.data.source == DataSource::kCsv ? "data.csv" : "data.synthetic";
     try {
       data = LoadData(cfg, &truth);
@@ -233,6 +308,7 @@ std::unique_ptr<RunConfig> LoadSupervisedRunConfig(const std::string& file,
     } catch (const InputError& e) {
       ctx.Error("split", "'split': " + std::string(e.what()));
     }
+    if (!ctx.HasErrors()) ValidateSupervisedData(cfg, data, PhysicalMemoryBytes(), ctx);
   });
   return std::make_unique<SupervisedRunConfig>(std::move(c), std::move(data), std::move(truth));
 }

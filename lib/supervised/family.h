@@ -35,6 +35,8 @@ class SupervisedRunConfig : public RunConfig {
   const std::string& Name() const override { return config_.name; }
   std::uint64_t Seed() const override { return config_.seed; }
   std::string ResolvedYaml() const override;
+  // ResolvedYaml with the CSV column ranges expanded (x1..x3 = x1, x2, x3).
+  std::string CanonicalYaml() const override;
   std::string Describe() const override;
   std::vector<std::string> Warnings() const override;
   int CountUnits() const override { return config_.trials; }
@@ -42,6 +44,8 @@ class SupervisedRunConfig : public RunConfig {
   nlohmann::json RunUnit(int unit, int threads, const Tick& tick,
                          Progress& progress) const override;
   void CheckUnit(const nlohmann::json& body, int unit) const override;
+  // The CSV data file and descriptor file (none for synthetic data).
+  std::vector<std::string> InputFiles() const override;
   std::vector<std::string> ResultFiles() const override;
   std::vector<std::string> ResultDirs() const override { return {"models"}; }
   WrittenResults WriteResults(const std::filesystem::path& dir,

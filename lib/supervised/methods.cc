@@ -1,5 +1,6 @@
 #include "supervised/methods.h"
 
+#include "core/interrupt.h"
 #include "core/rng.h"
 #include "supervised/baselines.h"
 
@@ -47,6 +48,7 @@ MethodModels FitLearner(const std::string& method, const std::string& name,
   ctx.seed = Rng::ForStream(in.seed, {StreamLabel(method)}).NextU64();
   std::unique_ptr<Learner> learner = info.make(ctx, *in.options);
   for (int pos : in.stream) {
+    ThrowIfInterrupted();  // a stream may be long (passes): stop within one presentation
     const auto p = static_cast<std::size_t>(pos);
     learner->Observe({pos, in.train_fits[p].alpha, in.train_fits[p].gamma, in.train_phi[p]});
   }

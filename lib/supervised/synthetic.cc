@@ -1,6 +1,9 @@
 #include "supervised/synthetic.h"
 
 #include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <limits>
 #include <numeric>
 
 #include "config/loader.h"
@@ -44,6 +47,36 @@ Eigen::VectorXd SyntheticCode(int k, int nonzeros, Rng& rng) {
 }  // namespace
 
 bool SyntheticOptions::IsValid(const std::string& prefix, std::string* error) const {
+  // The sizes as 64-bit products, checked: tasks x samples x (features + 1)
+  // values of X, (features + 1) x k of L*, descriptor_dim x k of D*. (The
+  // memory they take is checked against the machine by the config's
+  // validation, supervised/resources.h; this is about arithmetic.)
+  const auto product = [](std::initializer_list<std::int64_t> factors) {
+    std::int64_t out = 1;
+    for (std::int64_t f : factors)
+      if (__builtin_mul_overflow(out, f, &out)) return std::numeric_limits<std::int64_t>::max();
+    return out;
+  };
+  const std::int64_t cols = static_cast<std::int64_t>(features) + 1;
+  const std::int64_t kMaxValues = std::int64_t{1} << 40;  // 8 TiB of doubles: no machine
+  const char* too_large = nullptr;
+  if (cols > std::numeric_limits<int>::max() ||
+      product({samples, cols}) > std::numeric_limits<int>::max())
+    too_large = samples > cols ? "samples" : "features";
+  else if (product({tasks, samples, cols}) > kMaxValues)
+    too_large = "tasks";
+  else if (product({cols, k}) > kMaxValues || product({descriptor_dim, k}) > kMaxValues)
+    too_large = "k";
+  if (too_large != nullptr) {
+    if (error)
+      *error = "'" + config::internal::Join(prefix, too_large) +
+               "' is too large: the data would hold " + std::to_string(tasks) + " x " +
+               std::to_string(samples) + " x " + std::to_string(cols) +
+               " values (tasks x samples x (features + 1)) and bases of " +
+               std::to_string(cols) + " x " + std::to_string(k) + " and " +
+               std::to_string(descriptor_dim) + " x " + std::to_string(k);
+    return false;
+  }
   if (nonzeros > k) {
     if (error)
       *error = "'" + config::internal::Join(prefix, "nonzeros") +
@@ -58,7 +91,7 @@ SupervisedData GenerateSynthetic(const SyntheticOptions& o, std::uint64_t seed,
                                  SyntheticTruth* truth) {
   if (std::string error; !o.IsValid("data.synthetic", &error)) throw InputError(error);
   Rng bases = Rng::ForStream(seed, {kSyntheticLabel, StreamLabel("bases")});
-  const Eigen::MatrixXd l = SyntheticNormalMatrix(o.features + 1, o.k, bases);  // D1
+  const Eigen::MatrixXd l = SyntheticNormalMatrix(Eigen::Index{o.features} + 1, o.k, bases);  // D1
   const Eigen::MatrixXd d = SyntheticNormalMatrix(o.descriptor_dim, o.k, bases);
   SupervisedData data;
   data.problem = o.problem;
@@ -79,7 +112,7 @@ SupervisedData GenerateSynthetic(const SyntheticOptions& o, std::uint64_t seed,
     task.descriptor = d * s;  // D4
     for (Eigen::Index j = 0; j < task.descriptor.size(); ++j)
       task.descriptor(j) += o.descriptor_noise * descriptor_rng.Normal();
-    task.x = SyntheticNormalMatrix(o.samples, o.features + 1, sample_rng);  // D5
+    task.x = SyntheticNormalMatrix(o.samples, Eigen::Index{o.features} + 1, sample_rng);  // D5
     task.x.col(o.features).setOnes();
     const Eigen::VectorXd f = task.x * theta;
     task.y.resize(o.samples);

@@ -109,8 +109,8 @@ class LoaderTest : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(LoaderTest, EmptyFileGivesValidExperimentDefaults) {
-  const std::string file = Write("empty.yaml", "");
+TEST_F(LoaderTest, AnEmptyMappingGivesValidExperimentDefaults) {
+  const std::string file = Write("braces.yaml", "{}\n");
   ExperimentConfig loaded;
   ASSERT_NO_THROW(loaded = LoadExperimentConfig(file, {}));
   ExperimentConfig defaults;
@@ -118,8 +118,87 @@ TEST_F(LoaderTest, EmptyFileGivesValidExperimentDefaults) {
   EXPECT_EQ(ToYaml(loaded, false), ToYaml(defaults, false));
 }
 
-TEST_F(LoaderTest, CommentOnlyFileGivesDefaults) {
-  const std::string file = Write("comment.yaml", "# nothing set\n");
+// A file with no document at all would run every default silently: the
+// wrong file, most likely (or CR-only line endings, which read as one line).
+TEST_F(LoaderTest, AFileWithoutKeysIsRefusedUnlessOverridesGiveThem) {
+  for (const std::string text : {"", "# nothing set\n", "\n\n", "  \n\t\n", "~\n", "---\n...\n"}) {
+    const std::string file = Write("nothing.yaml", text);
+    Outer o;
+    std::vector<std::string> errors;
+    try {
+      Load(file, {}, o, NoValidation);
+    } catch (const ConfigError& e) {
+      errors = e.errors();
+    }
+    ASSERT_EQ(errors.size(), 1u) << text;
+    EXPECT_EQ(errors[0], file + ": no keys: is this the right file? (it is empty or only "
+                                "comments; for every default write {})");
+    EXPECT_NO_THROW(Load(file, {"trials=2"}, o, NoValidation));
+    EXPECT_EQ(o.trials, 2);
+  }
+}
+
+TEST_F(LoaderTest, CarriageReturnsAloneAreRefusedWithTheirLine) {
+  const std::string file = Write("cr.yaml", "# a comment\ntrials: 2\rseed: 3\r");
+  Outer o;
+  std::vector<std::string> errors;
+  try {
+    Load(file, {}, o, NoValidation);
+  } catch (const ConfigError& e) {
+    errors = e.errors();
+  }
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].rfind(file + ":2:10: a line ends in a carriage return alone", 0), 0u)
+      << errors[0];
+  // CRLF is a line break.
+  EXPECT_NO_THROW(Load(Write("crlf.yaml", "trials: 2\r\n"), {}, o, NoValidation));
+  EXPECT_EQ(o.trials, 2);
+}
+
+TEST_F(LoaderTest, AFileLargerThanAnyConfigIsRefusedBeforeParsing) {
+  // A list of a million entries: parsing it would take over a GiB.
+  std::string big = "trials: [";
+  while (big.size() <= kMaxConfigBytes) big += "1, 1, 1, 1, 1, 1, 1, 1, ";
+  const std::string file = Write("big.yaml", big + "1]\n");
+  Outer o;
+  std::vector<std::string> errors;
+  try {
+    Load(file, {}, o, NoValidation);
+  } catch (const ConfigError& e) {
+    errors = e.errors();
+  }
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0], file + ": more than 1 MiB, larger than any config: is this the right file?");
+}
+
+struct NamedRun {
+  std::string name = "run";
+  template <class V>
+  void Visit(V& v) {
+    v("name", name, "run name", RunName{});
+  }
+};
+void NoNameValidation(const NamedRun&, Context&) {}
+
+TEST_F(LoaderTest, ARunNameIsCheckedWhereItIsRead) {
+  NamedRun n;
+  std::vector<std::string> errors;
+  try {
+    Load(Write("name.yaml", "name: " + std::string(300, 'n') + "\n"), {}, n, NoNameValidation);
+  } catch (const ConfigError& e) {
+    errors = e.errors();
+  }
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find(":1:1: 'name' = 'nnnn"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("is 300 bytes long, more than 255"), std::string::npos) << errors[0];
+  for (const std::string bad : {"", ".", "..", "a/b", "a\x01"}) EXPECT_NE(RunNameProblem(bad), "");
+  EXPECT_EQ(RunNameProblem(std::string(255, 'n')), "");
+  EXPECT_NO_THROW(Load(Write("ok.yaml", "name: fine\n"), {}, n, NoNameValidation));
+  EXPECT_EQ(n.name, "fine");
+}
+
+TEST_F(LoaderTest, CommentsBesideKeysGiveDefaultsForTheRest) {
+  const std::string file = Write("comment.yaml", "# nothing else set\nflag: false\n");
   Outer o;
   ASSERT_NO_THROW(Load(file, {}, o, NoValidation));
   EXPECT_EQ(o.trials, 1);
