@@ -391,7 +391,10 @@ std::string JsonOverflowPlace(const std::string& text) {
     if (in_string) {
       if (c == '\\') {
         string_text += c;
-        if (i + 1 < text.size()) string_text += text[++i];
+        if (i + 1 < text.size()) {
+          string_text += text[++i];
+          ++column;
+        }
       } else if (c == '"') {
         in_string = false;
         std::size_t j = i + 1;
