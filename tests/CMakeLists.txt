@@ -140,22 +140,30 @@ set_tests_properties(simulate_reference PROPERTIES LABELS "e2e;python" TIMEOUT 3
 # configs, overrides and simulate arguments must exit 0 or 2 with a located
 # message, never crash, hang, write nan or leave a partial run; hand-edited
 # summary.json files must be refused by `tadell report` naming the key.
+# Then the supervised family's cases (fuzz/supervised_cases.py): fixed
+# refusals, generated CSV data sets and a SIGINT inside a long stream.
 # Under the sanitizers (where the point is a sanitizer report) 40 of its
-# cases, 5 sweep cases and 5 report cases, each tadell call being about 5x
-# slower there; 300, 60 and 20 in Release.
+# cases, 5 sweep cases, 5 report cases and 10 data sets, each tadell call
+# being about 5x slower there, and 2 s for the SIGINT; 300, 60, 20, 40 and
+# 0.5 s in Release.
 if(TADELL_SANITIZE)
   set(TADELL_FUZZ_CASES 40)
   set(TADELL_FUZZ_SWEEP_CASES 5)
   set(TADELL_FUZZ_REPORT_CASES 5)
+  set(TADELL_FUZZ_SUPERVISED_DATA_CASES 10)
+  set(TADELL_FUZZ_SIGINT_LIMIT 2)
 else()
   set(TADELL_FUZZ_CASES 300)
   set(TADELL_FUZZ_SWEEP_CASES 60)
   set(TADELL_FUZZ_REPORT_CASES 20)
+  set(TADELL_FUZZ_SUPERVISED_DATA_CASES 40)
+  set(TADELL_FUZZ_SIGINT_LIMIT 0.5)
 endif()
 add_test(NAME fuzz_cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cli.py $<TARGET_FILE:tadell>
     ${CMAKE_SOURCE_DIR} --cases ${TADELL_FUZZ_CASES} --sweep-cases ${TADELL_FUZZ_SWEEP_CASES}
-    --report-cases ${TADELL_FUZZ_REPORT_CASES} --seed 14 --timeout 60 --strict)
+    --report-cases ${TADELL_FUZZ_REPORT_CASES} --supervised-data-cases ${TADELL_FUZZ_SUPERVISED_DATA_CASES}
+    --sigint-limit ${TADELL_FUZZ_SIGINT_LIMIT} --seed 14 --timeout 60 --strict)
 # COST: the longest tests start first, so that ctest -j2 in a clean clone
 # (no timing data yet) does not leave them for the end on one core.
 set_tests_properties(fuzz_cli PROPERTIES LABELS "e2e;fuzz" TIMEOUT 600 COST 1000)

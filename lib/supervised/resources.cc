@@ -37,6 +37,19 @@ bool Chosen(const std::vector<std::string>& v, const char* x) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, int>> LearnerBasisSizes(const SupervisedConfig& c) {
+  std::vector<std::pair<std::string, int>> out;
+  MethodOptions options = c.method_options;
+  for (const std::string& m : c.methods) {
+    if (!SupervisedMethods().Contains(m)) continue;  // refused with its name
+    const SupervisedMethodInfo& info = SupervisedMethods().Get(m);
+    if (info.kind != SupervisedMethodKind::kLearner || !Methods().Contains(info.learner)) continue;
+    const MethodInfo& learner = Methods().Get(info.learner);
+    if (learner.tunable()) out.emplace_back(m, learner.tuned_options(options)->k);
+  }
+  return out;
+}
+
 SupervisedShape ConfigShape(const SupervisedConfig& c, double csv_rows, double csv_tasks) {
   SupervisedShape s;
   if (c.data.source == DataSource::kSynthetic) {
@@ -95,15 +108,9 @@ SupervisedMemoryEstimate EstimateSupervisedMemory(const SupervisedConfig& c,
                    features_key});
   // Each learner's basis update: the (rows k) x (rows k) system of Eq. 5
   // (sparse/basis.h), rows = d1, or d1 + dm with the descriptor basis.
-  for (const std::string& m : c.methods) {
-    if (!SupervisedMethods().Contains(m)) continue;
-    const SupervisedMethodInfo& info = SupervisedMethods().Get(m);
-    if (info.kind != SupervisedMethodKind::kLearner || !Methods().Contains(info.learner)) continue;
-    const MethodInfo& learner = Methods().Get(info.learner);
-    if (!learner.tunable()) continue;
-    MethodOptions options = c.method_options;
-    const double k = learner.tuned_options(options)->k;
-    const double rows = info.zero_shot ? d1 + dm : d1;
+  for (const auto& [m, k_int] : LearnerBasisSizes(c)) {
+    const double k = k_int;
+    const double rows = SupervisedMethods().Get(m).zero_shot ? d1 + dm : d1;
     parts.push_back({3 * (rows * k) * (rows * k) * 8 + 2 * tasks * k * 8,
                      m + "'s basis update (a " + Whole(rows * k) + "-square system for k = " +
                          Whole(k) + ")",

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "config/loader.h"
 #include "supervised/config.h"
@@ -29,6 +31,10 @@ struct SupervisedShape {
 // data; for CSV data the features and descriptor entries the config names,
 // and `csv_rows` rows (the file's, or 0 before it is read) in as many tasks.
 SupervisedShape ConfigShape(const SupervisedConfig& config, double csv_rows, double csv_tasks);
+
+// The basis size k of every method of `config` that learns a basis (ella,
+// tadell, go_mtl, tademtl), with the method's name, in `methods` order.
+std::vector<std::pair<std::string, int>> LearnerBasisSizes(const SupervisedConfig& config);
 
 // The largest memory a run holds at once, in bytes, and its largest part:
 // what it is in words and the config key that sets it.

@@ -24,14 +24,7 @@ std::string Limit(double d1) {
 
 void ValidateBasisSizes(const SupervisedConfig& c, double d1, config::Context& ctx) {
   const double limit = kMaxBasisPerPolicyDim * d1;
-  for (const std::string& m : c.methods) {
-    if (!SupervisedMethods().Contains(m)) continue;
-    const SupervisedMethodInfo& info = SupervisedMethods().Get(m);
-    if (info.kind != SupervisedMethodKind::kLearner || !Methods().Contains(info.learner)) continue;
-    const MethodInfo& learner = Methods().Get(info.learner);
-    if (!learner.tunable()) continue;
-    MethodOptions options = c.method_options;
-    const int k = learner.tuned_options(options)->k;
+  for (const auto& [m, k] : LearnerBasisSizes(c)) {
     if (k > limit)
       ctx.Error(m + ".k", "'" + m + ".k' = " + std::to_string(k) + " exceeds the limit " +
                               Limit(d1));

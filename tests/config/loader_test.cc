@@ -124,12 +124,7 @@ TEST_F(LoaderTest, AFileWithoutKeysIsRefusedUnlessOverridesGiveThem) {
   for (const std::string text : {"", "# nothing set\n", "\n\n", "  \n\t\n", "~\n", "---\n...\n"}) {
     const std::string file = Write("nothing.yaml", text);
     Outer o;
-    std::vector<std::string> errors;
-    try {
-      Load(file, {}, o, NoValidation);
-    } catch (const ConfigError& e) {
-      errors = e.errors();
-    }
+    const std::vector<std::string> errors = OuterErrors(file, {});
     ASSERT_EQ(errors.size(), 1u) << text;
     EXPECT_EQ(errors[0], file + ": no keys: is this the right file? (it is empty or only "
                                 "comments; for every default write {})");
@@ -141,12 +136,7 @@ TEST_F(LoaderTest, AFileWithoutKeysIsRefusedUnlessOverridesGiveThem) {
 TEST_F(LoaderTest, CarriageReturnsAloneAreRefusedWithTheirLine) {
   const std::string file = Write("cr.yaml", "# a comment\ntrials: 2\rseed: 3\r");
   Outer o;
-  std::vector<std::string> errors;
-  try {
-    Load(file, {}, o, NoValidation);
-  } catch (const ConfigError& e) {
-    errors = e.errors();
-  }
+  const std::vector<std::string> errors = OuterErrors(file, {});
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].rfind(file + ":2:10: a line ends in a carriage return alone", 0), 0u)
       << errors[0];
@@ -160,13 +150,7 @@ TEST_F(LoaderTest, AFileLargerThanAnyConfigIsRefusedBeforeParsing) {
   std::string big = "trials: [";
   while (big.size() <= kMaxConfigBytes) big += "1, 1, 1, 1, 1, 1, 1, 1, ";
   const std::string file = Write("big.yaml", big + "1]\n");
-  Outer o;
-  std::vector<std::string> errors;
-  try {
-    Load(file, {}, o, NoValidation);
-  } catch (const ConfigError& e) {
-    errors = e.errors();
-  }
+  const std::vector<std::string> errors = OuterErrors(file, {});
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0], file + ": more than 1 MiB, larger than any config: is this the right file?");
 }

@@ -46,6 +46,11 @@ directory, a sweep of equal points, a malformed summary.json, ...): one
 accepted is "wrongly accepted", and a refused command may change no byte of
 the directories it names.
 
+Last the supervised family's cases of supervised_cases.py (its fixed
+refusals, --supervised-data-cases generated CSV data sets from the stream of
+--seed, and a SIGINT inside a long lifelong stream that must stop within
+--sigint-limit seconds), counted as "supervised ...".
+
 It prints the counts (tried / rejected clearly / rejected without a
 location / accepted / crash / hang / nan / partial, then the refusals') and
 exits 1 if any case broke a rule above ("rejected without a location" is
@@ -67,6 +72,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import refusals  # noqa: E402  (beside this file)
+import supervised_cases  # noqa: E402
 
 EXTREME = ["0", "-1", "-0.0", "1e308", "-1e308", "1e-320", "1e100", "1e-100", "nan", ".nan", ".inf",
            "-.inf", "2147483648", "-2147483649", "99999999999999999999", "abc", "''", "[]", "{}",
@@ -503,6 +509,10 @@ def main():
     ap.add_argument("--report-cases", type=int, default=20)
     ap.add_argument("--seed", type=int, default=14)
     ap.add_argument("--timeout", type=float, default=60.0)
+    ap.add_argument("--supervised-data-cases", type=int, default=40,
+                    help="generated CSV data sets of supervised_cases.py")
+    ap.add_argument("--sigint-limit", type=float, default=0.5,
+                    help="seconds a supervised run may take to stop after SIGINT")
     ap.add_argument("--strict", action="store_true", help="also fail on rejections without a location")
     ap.add_argument("--keep", help="keep the cases in this directory")
     args = ap.parse_args()
@@ -549,7 +559,8 @@ def main():
                     continue
                 if case.kind == "config":
                     # file:line:col, or file: 'key' for a default the file lacks
-                    located = re.search(re.escape(case.args[-1]) + r":(\d+|\s+')", message) is not None
+                    located = re.search(re.escape(case.args[-1]) + r":(\d+|\s+'|\s+no keys)",
+                                        message) is not None
                 elif case.kind == "override":
                     key = case.expect.split("=")[0]
                     located = case.expect in message or (key and ("'%s'" % key in message or
@@ -605,6 +616,11 @@ def main():
                                                                   args.timeout)
         counts.update(refusal_counts)
         problems += refusal_problems
+        sup_counts, sup_problems = supervised_cases.run_supervised(
+            args.tadell, args.repo, tmp, args.timeout, args.supervised_data_cases, args.seed,
+            args.sigint_limit)
+        counts.update({"supervised " + k: v for k, v in sup_counts.items()})
+        problems += sup_problems
     finally:
         if not args.keep:
             shutil.rmtree(tmp, ignore_errors=True)
@@ -613,8 +629,10 @@ def main():
     print("fuzz_cli (seed %d): " % args.seed + ", ".join("%s %d" % (k, v) for k, v in counts.items()))
     hard = sum(counts[k] for k in ["crash", "hang", "nan", "partial", "bad exit",
                                    "wrongly accepted", "changed"])
+    hard += sum(counts.get("supervised " + k, 0) for k in supervised_cases.HARD)
     if args.strict:
         hard += counts["rejected without a location"] + counts["refused without a location"]
+        hard += sum(counts.get("supervised " + k, 0) for k in supervised_cases.UNLOCATED)
     return 1 if hard else 0
 
 

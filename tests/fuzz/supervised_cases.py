@@ -43,7 +43,14 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import refusals  # noqa: E402  (beside this file)
+
 NAN_WORDS = ("nan", "inf", "-inf")
+# The counts that fail the fuzzer, and those that fail it with --strict.
+HARD = ["wrongly accepted", "crashed", "changed", "data silently changed", "data nan",
+        "data crashed", "sigint late"]
+UNLOCATED = ["refused without a location", "data rejected without a location"]
 
 
 def _run(tadell, args, timeout, cwd, env=None):
@@ -342,14 +349,7 @@ def report_cases(tadell, tmp, timeout, base):
 
     metric = next(iter(summary["metrics"]))
 
-    def set_path(path, value):
-        def edit(s):
-            cur = s
-            for k in path[:-1]:
-                cur = cur[k]
-            cur[path[-1]] = value
-            return s
-        return edit
+    set_path = refusals._setitem  # the edit of refusals.py's summaries
 
     m = summary["metrics"][metric]
     learning = m["phases"]["learning"]
@@ -707,10 +707,7 @@ def main():
     for p in problems:
         print(p)
     print("supervised cases: " + ", ".join("%s %d" % (k, v) for k, v in counts.items()))
-    hard = sum(v for k, v in counts.items() if k not in ("refusals tried", "refused clearly",
-                                                         "data tried", "data accepted",
-                                                         "data rejected clearly", "sigint tried"))
-    return 1 if hard else 0
+    return 1 if sum(counts.get(k, 0) for k in HARD + UNLOCATED) else 0
 
 
 if __name__ == "__main__":
