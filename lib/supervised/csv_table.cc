@@ -137,6 +137,13 @@ CsvTable CsvRead(const std::string& file, std::string bytes) {
   t.file = file;
   t.bytes = std::make_unique<std::string>(std::move(bytes));
   const std::string_view text = *t.bytes;
+  // CR-only (classic Mac) line endings would make the file one line.
+  for (std::size_t i = text.find('\r'); i != std::string_view::npos; i = text.find('\r', i + 1))
+    if (i + 1 < text.size() && text[i + 1] != '\n')
+      throw InputError(file + ":" +
+                       std::to_string(1 + std::count(text.begin(), text.begin() + i, '\n')) +
+                       ": a line ends in a carriage return alone (CR-only line endings); "
+                       "convert the file to LF line endings");
   std::vector<std::string_view> fields;
   int line = 0;
   for (std::size_t pos = 0; pos < text.size();) {

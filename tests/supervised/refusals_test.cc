@@ -168,6 +168,17 @@ TEST(SupervisedMessages, BomControlCharactersAndLongValuesAreShownAsEscapesAndCu
   EXPECT_EQ(InvalidUtf8At(PrintableCut(accents)), std::string::npos);
 }
 
+TEST_F(SupervisedRefusalTest, CarriageReturnsAloneAreRefusedAndCrlfIsALineBreak) {
+  std::string cr = RefusalCsv(), crlf = RefusalCsv();
+  for (char& c : cr)
+    if (c == '\n') c = '\r';
+  std::string with_crlf;
+  for (char c : crlf) with_crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const std::string file = Write("cr.csv", cr);
+  EXPECT_TRUE(Has(LoadError(Options(file)), file + ":1: a line ends in a carriage return alone"));
+  EXPECT_EQ(LoadCsvData(Options(Write("crlf.csv", with_crlf))).tasks.size(), 2u);
+}
+
 TEST_F(SupervisedRefusalTest, AHeaderWithAByteOrderMarkSaysSo) {
   const std::string file = Write("bom.csv", "\xef\xbb\xbf" + RefusalCsv());
   const std::string error = LoadError(Options(file));
