@@ -200,14 +200,15 @@ void RlRunConfig::CheckUnit(const json& body, int unit) const {
     throw std::runtime_error("holds the result of trial " + std::to_string(r.trial) +
                              ", not of trial " + std::to_string(unit));
   // The keys of the saved models (rl/models.h) whose values are text or
-  // flags; Sinapov's transferability table has null where no transfer was
-  // measured.
+  // flags; Sinapov's report (learners/sinapov.h) has null where a number is
+  // undefined: the transferability table's diagonal, r2_heldout without
+  // held-out pairs.
   static const std::vector<std::string> kText = {"file",       "method",         "features",
                                                  "gamma_weight", "regressors",   "zero_shot_guard",
                                                  "gamma_weighted", "rho_auto"};
   if (const std::string p =
           ModelNumbersProblem(body.value("models", json::array()), kText,
-                              {"transferability", "scratch_reward"});
+                              {"transferability", "scratch_reward", "r2_heldout"});
       !p.empty())
     throw std::runtime_error(p);
 }
