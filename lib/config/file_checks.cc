@@ -39,10 +39,12 @@ std::string ReadConfigText(const std::string& file, std::string* problem, YAML::
   for (std::size_t i = text.find('\r'); i != std::string::npos; i = text.find('\r', i + 1)) {
     if (i + 1 < text.size() && text[i + 1] == '\n') continue;
     const std::size_t line_start = text.rfind('\n', i);
-    mark->line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(i), '\n'));
+    mark->line =
+        static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(i), '\n'));
     mark->column = static_cast<int>(line_start == std::string::npos ? i : i - line_start - 1);
-    *problem = "a line ends in a carriage return alone (CR-only line endings), which is not read "
-               "as a line break; convert the file to LF line endings";
+    *problem =
+        "a line ends in a carriage return alone (CR-only line endings), which is not read "
+        "as a line break; convert the file to LF line endings";
     return "";
   }
   return text;

@@ -1,10 +1,10 @@
 #include "results/summary_schema.h"
 
 #include <cctype>
-#include <cstdlib>
-#include <cstring>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <span>
 #include <utility>

@@ -40,8 +40,9 @@ void RefuseForceOn(const fs::path& dir, const std::string& d,
   const std::string no = "--force " + d + ": ";
   const std::string why = "; --force moves a run's directory aside, give another --out";
   if (WithinDir(cwd, target))
-    throw InputError(no + (cwd == target ? "it is the working directory"
-                                         : "it holds the working directory " + cwd.string()) +
+    throw InputError(no +
+                     (cwd == target ? "it is the working directory"
+                                    : "it holds the working directory " + cwd.string()) +
                      why);
   if (fs::exists(target / ".git", ec))
     throw InputError(no + "it holds .git (a source checkout?)" + why);

@@ -35,8 +35,7 @@ void CsvCheckTaskName(const CsvTable& t, int r, int task_col, std::string_view n
     throw InputError(where + "is not UTF-8 (byte " + std::to_string(bad + 1) +
                      "); task names are kept as written in the results, which are UTF-8: "
                      "re-encode the file (e.g. iconv -f latin1 -t utf-8)");
-  if (HasControlCharacter(text))
-    throw InputError(where + "holds a control character");
+  if (HasControlCharacter(text)) throw InputError(where + "holds a control character");
 }
 
 std::vector<CsvTaskRows> CsvGroupTasks(const CsvTable& t, int task_col) {
@@ -146,8 +145,8 @@ Eigen::MatrixXd CsvTaskLevelDescriptors(const CsvTable& d, const std::string& ke
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const auto it = row_of.find(tasks[i].name);
     if (it == row_of.end())
-      throw InputError(d.file + ": no row for task " + key + " = '" + PrintableCut(tasks[i].name) + "' (of " +
-                       data.Where(tasks[i].rows[0]) + ")");
+      throw InputError(d.file + ": no row for task " + key + " = '" + PrintableCut(tasks[i].name) +
+                       "' (of " + data.Where(tasks[i].rows[0]) + ")");
     out.row(static_cast<Eigen::Index>(i)) = values.row(it->second);
   }
   return out;
@@ -226,8 +225,9 @@ void CsvCheckMagnitudes(const CsvTable& t, const Eigen::MatrixXd& values, const 
     for (int col : cols) {
       const double v = values(r, l.value_col[col]);
       if (std::abs(v) > kCsvMaxMagnitude)
-        throw InputError(t.Where(r) + ", column '" + Printable(t.header[col]) + "': " +
-                         FormatDouble(v) + " is beyond +-1e100, where the fits' sums of squares "
+        throw InputError(t.Where(r) + ", column '" + Printable(t.header[col]) +
+                         "': " + FormatDouble(v) +
+                         " is beyond +-1e100, where the fits' sums of squares "
                          "overflow; rescale the column" +
                          (col == l.target ? std::string() : " (or set standardize: true)"));
     }

@@ -94,10 +94,9 @@ std::string CsvGunzip(const std::string& file, const std::string& raw) {
   const std::size_t end = fed - z.avail_in;  // the offset after the stream
   inflateEnd(&z);
   if (status != Z_STREAM_END)
-    throw InputError(file + ": not a valid gzip-compressed file (" +
-                     (message.empty() ? std::string("it ends before its gzip stream does")
-                                      : message) +
-                     ")");
+    throw InputError(
+        file + ": not a valid gzip-compressed file (" +
+        (message.empty() ? std::string("it ends before its gzip stream does") : message) + ")");
   if (end < raw.size())
     throw InputError(file + ": " + std::to_string(raw.size() - end) +
                      " bytes after the end of its gzip stream (at byte " + std::to_string(end) +

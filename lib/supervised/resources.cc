@@ -64,9 +64,9 @@ SupervisedShape ConfigShape(const SupervisedConfig& c, double csv_rows, double c
   s.samples = csv_rows;
   try {
     s.features = static_cast<double>(ExpandColumnRanges(c.data.csv.features, "").size());
-    s.descriptors = static_cast<double>(c.data.csv.descriptor.size()) +
-                    static_cast<double>(
-                        ExpandColumnRanges(c.data.csv.descriptor_columns, "").size());
+    s.descriptors =
+        static_cast<double>(c.data.csv.descriptor.size()) +
+        static_cast<double>(ExpandColumnRanges(c.data.csv.descriptor_columns, "").size());
   } catch (const InputError&) {
     // reported by CsvDataOptions::IsValid
   }
@@ -92,12 +92,11 @@ SupervisedMemoryEstimate EstimateSupervisedMemory(const SupervisedConfig& c,
   const std::string tasks_key = synthetic ? "data.synthetic.tasks" : "data.csv.file";
   std::vector<SupervisedMemoryEstimate> parts;
   // The data, their evaluation parts and the training parts the fits see.
-  parts.push_back({3 * shape.samples * (d1 + 1) * 8,
-                   "the data: " + Whole(shape.samples) + " samples of " + Whole(d1) +
-                       " values each",
-                   synthetic && c.data.synthetic.samples > c.data.synthetic.tasks
-                       ? "data.synthetic.samples"
-                       : tasks_key});
+  parts.push_back(
+      {3 * shape.samples * (d1 + 1) * 8,
+       "the data: " + Whole(shape.samples) + " samples of " + Whole(d1) + " values each",
+       synthetic && c.data.synthetic.samples > c.data.synthetic.tasks ? "data.synthetic.samples"
+                                                                      : tasks_key});
   if (synthetic && shape.features > std::max(shape.samples / tasks, tasks))
     parts.back().key = features_key;
   // Every task's base fit alpha (d1) and Gamma (d1 x d1), kept for the
@@ -111,10 +110,10 @@ SupervisedMemoryEstimate EstimateSupervisedMemory(const SupervisedConfig& c,
   for (const auto& [m, k_int] : LearnerBasisSizes(c)) {
     const double k = k_int;
     const double rows = SupervisedMethods().Get(m).zero_shot ? d1 + dm : d1;
-    parts.push_back({3 * (rows * k) * (rows * k) * 8 + 2 * tasks * k * 8,
-                     m + "'s basis update (a " + Whole(rows * k) + "-square system for k = " +
-                         Whole(k) + ")",
-                     m + ".k"});
+    parts.push_back(
+        {3 * (rows * k) * (rows * k) * 8 + 2 * tasks * k * 8,
+         m + "'s basis update (a " + Whole(rows * k) + "-square system for k = " + Whole(k) + ")",
+         m + ".k"});
   }
   // The lifelong stream: passes x training tasks presentations.
   const double presentations = static_cast<double>(c.passes) * train;
@@ -151,8 +150,7 @@ void CheckSupervisedMemory(const SupervisedConfig& c, const SupervisedShape& sha
   if (e.bytes <= static_cast<double>(limit_bytes)) return;
   ctx.Error(e.key, "'" + e.key + "': the run would need about " + SupervisedGib(e.bytes) +
                        " of memory, mostly " + e.largest + ", more than this machine's " +
-                       SupervisedGib(static_cast<double>(limit_bytes)) + "; lower '" + e.key +
-                       "'");
+                       SupervisedGib(static_cast<double>(limit_bytes)) + "; lower '" + e.key + "'");
 }
 
 }  // namespace tadell

@@ -72,9 +72,9 @@ bool SyntheticOptions::IsValid(const std::string& prefix, std::string* error) co
       *error = "'" + config::internal::Join(prefix, too_large) +
                "' is too large: the data would hold " + std::to_string(tasks) + " x " +
                std::to_string(samples) + " x " + std::to_string(cols) +
-               " values (tasks x samples x (features + 1)) and bases of " +
-               std::to_string(cols) + " x " + std::to_string(k) + " and " +
-               std::to_string(descriptor_dim) + " x " + std::to_string(k);
+               " values (tasks x samples x (features + 1)) and bases of " + std::to_string(cols) +
+               " x " + std::to_string(k) + " and " + std::to_string(descriptor_dim) + " x " +
+               std::to_string(k);
     return false;
   }
   if (nonzeros > k) {

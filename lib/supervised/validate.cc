@@ -16,8 +16,9 @@ namespace tadell {
 namespace {
 
 std::string Limit(double d1) {
-  return std::to_string(kMaxBasisPerPolicyDim) + " (d + 1) = " +
-         FormatDouble(kMaxBasisPerPolicyDim * d1) + " for the " + FormatDouble(d1 - 1) +
+  return std::to_string(kMaxBasisPerPolicyDim) +
+         " (d + 1) = " + FormatDouble(kMaxBasisPerPolicyDim * d1) + " for the " +
+         FormatDouble(d1 - 1) +
          " features and the intercept (a basis update costs O(k^2 d^3) time and O(k^2 d^2) "
          "memory)";
 }
@@ -26,8 +27,8 @@ void ValidateBasisSizes(const SupervisedConfig& c, double d1, config::Context& c
   const double limit = kMaxBasisPerPolicyDim * d1;
   for (const auto& [m, k] : LearnerBasisSizes(c)) {
     if (k > limit)
-      ctx.Error(m + ".k", "'" + m + ".k' = " + std::to_string(k) + " exceeds the limit " +
-                              Limit(d1));
+      ctx.Error(m + ".k",
+                "'" + m + ".k' = " + std::to_string(k) + " exceeds the limit " + Limit(d1));
   }
   if (c.tune.methods.empty()) return;
   for (double k : c.tune.k)
@@ -55,14 +56,15 @@ void CheckClassificationTask(const SupervisedConfig& c, const SupervisedData& da
     const int n = counts[label];
     const int train = SplitTrainCount(c.split.samples, n);
     if (n >= 1 && n - train >= 1) continue;
-    ctx.Error(n == 0 ? SamplesKey(c) : "split.samples",
-              TaskName(c, data, task) + " has " + std::to_string(n) + " sample" +
-                  (n == 1 ? "" : "s") + " of class " + std::to_string(label) + " (of " +
-                  std::to_string(task.y.size()) + "): " +
-                  (n == 0 ? "its training part" : "its evaluation part (split.samples = " +
-                                                      FormatDouble(c.split.samples) + ")") +
-                  " would hold none, and its AUC needs both classes; every task needs at "
-                  "least 2 samples of each class");
+    ctx.Error(
+        n == 0 ? SamplesKey(c) : "split.samples",
+        TaskName(c, data, task) + " has " + std::to_string(n) + " sample" + (n == 1 ? "" : "s") +
+            " of class " + std::to_string(label) + " (of " + std::to_string(task.y.size()) + "): " +
+            (n == 0
+                 ? "its training part"
+                 : "its evaluation part (split.samples = " + FormatDouble(c.split.samples) + ")") +
+            " would hold none, and its AUC needs both classes; every task needs at "
+            "least 2 samples of each class");
     return;
   }
 }
@@ -82,7 +84,8 @@ void CheckRegressionTask(const SupervisedConfig& c, const SupervisedData& data,
   ctx.Error(n < 3 ? SamplesKey(c) : "split.samples",
             TaskName(c, data, task) + " has " + std::to_string(n) + " sample" +
                 (n == 1 ? "" : "s") + ": split.samples = " + FormatDouble(c.split.samples) +
-                " leaves " + std::to_string(eval) + " to evaluate, and its explained variance "
+                " leaves " + std::to_string(eval) +
+                " to evaluate, and its explained variance "
                 "needs at least 2; " +
                 (n < 3 ? "every task needs at least 3 samples (raise " + SamplesKey(c) + ")"
                        : std::string("lower split.samples")));

@@ -130,8 +130,8 @@ TEST_F(SupervisedRefusalTest, ANumberHasOneSignAndARange) {
   EXPECT_EQ(LoadCsvData(Options(Write("plus.csv", RefusalCsv("+2")))).tasks[0].x(1, 0), 2.0);
   for (const std::string cell : {"+-1", "++1", "-+1", "--1"}) {
     const std::string file = Write("sign.csv", RefusalCsv(cell));
-    EXPECT_TRUE(Has(LoadError(Options(file)), file + ":3, column 'x1': '" + cell +
-                                                  "' is not a number"))
+    EXPECT_TRUE(
+        Has(LoadError(Options(file)), file + ":3, column 'x1': '" + cell + "' is not a number"))
         << cell;
   }
   const std::string big = Write("big.csv", RefusalCsv("1e400"));
@@ -147,7 +147,8 @@ TEST_F(SupervisedRefusalTest, MagnitudesWhoseSquaresOverflowAreRefusedUnlessStan
   o.standardize = true;  // then the standardising is responsible for its scale
   EXPECT_EQ(LoadError(o), "");
   // A target is never standardised.
-  const std::string target = Write("target.csv", "task,x1,m,y\na,1,1,1e300\na,2,1,1\nb,1,2,3\nb,2,2,4\n");
+  const std::string target =
+      Write("target.csv", "task,x1,m,y\na,1,1,1e300\na,2,1,1\nb,1,2,3\nb,2,2,4\n");
   o = Options(target);
   o.problem = Problem::kRegression;
   EXPECT_TRUE(Has(LoadError(o), target + ":2, column 'y'"));
@@ -191,7 +192,8 @@ TEST(SupervisedSplitCheck, TrainCountsAgreeWithSplitTrial) {
   Rng rng(7);
   for (int round = 0; round < 40; ++round) {
     SupervisedConfig c;
-    c.split.samples = round < 4 ? std::vector<double>{0.0, 1.0, 0.999, 0.001}[round] : rng.Uniform();
+    c.split.samples =
+        round < 4 ? std::vector<double>{0.0, 1.0, 0.999, 0.001}[round] : rng.Uniform();
     SupervisedData data;
     data.problem = round % 2 ? Problem::kClassification : Problem::kRegression;
     for (int t = 0; t < 4; ++t) {
@@ -244,8 +246,7 @@ SupervisedData TwoTasks(Problem problem, const std::vector<double>& y_b) {
     t.name = name;
     if (name == "a") {
       t.y.resize(10);
-      for (int i = 0; i < 10; ++i)
-        t.y(i) = problem == Problem::kClassification ? i % 2 : 0.1 * i;
+      for (int i = 0; i < 10; ++i) t.y(i) = problem == Problem::kClassification ? i % 2 : 0.1 * i;
     } else {
       t.y = Eigen::Map<const Eigen::VectorXd>(y_b.data(), static_cast<Eigen::Index>(y_b.size()));
     }
@@ -302,7 +303,8 @@ TEST(SupervisedResources, TheBasisSizeIsLimitedToFourTimesTheModelDimension) {
   EXPECT_TRUE(Has(errors[0], "'tadell.k' = 45 exceeds the limit 4 (d + 1) = 44")) << errors[0];
   c.method_options.tadell.k = 4;
   c.tune.k = {2, 100000};
-  EXPECT_TRUE(Has(SizeErrors(c, 0).at(0), "'tune.k' entry 1e+05 exceeds the limit")) << SizeErrors(c, 0).at(0);
+  EXPECT_TRUE(Has(SizeErrors(c, 0).at(0), "'tune.k' entry 1e+05 exceeds the limit"))
+      << SizeErrors(c, 0).at(0);
 }
 
 TEST(SupervisedResources, AnEstimateAboveTheMachineIsRefusedAtTheKeyOfItsLargestPart) {
@@ -317,7 +319,8 @@ TEST(SupervisedResources, AnEstimateAboveTheMachineIsRefusedAtTheKeyOfItsLargest
   };
   SupervisedConfig passes = c;
   passes.passes = 30'000'000;
-  EXPECT_TRUE(Has(refused(passes), "c.yaml: 'passes': the run would need about")) << refused(passes);
+  EXPECT_TRUE(Has(refused(passes), "c.yaml: 'passes': the run would need about"))
+      << refused(passes);
   SupervisedConfig trials = c;
   trials.trials = INT_MAX;
   EXPECT_TRUE(Has(refused(trials), "'trials'"));
