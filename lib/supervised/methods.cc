@@ -1,5 +1,6 @@
 #include "supervised/methods.h"
 
+#include "core/interrupt.h"
 #include "core/rng.h"
 #include "supervised/baselines.h"
 
@@ -53,6 +54,7 @@ MethodModels FitLearner(const std::string& method, const std::string& name,
   // c = 1 changes nothing).
   const double c = in.coupling_scale;
   for (int pos : in.stream) {
+    ThrowIfInterrupted();  // a stream may be long (passes): stop within one presentation
     const auto p = static_cast<std::size_t>(pos);
     learner->Observe({pos, in.train_fits[p].alpha / c, in.train_fits[p].gamma, in.train_phi[p]});
   }
