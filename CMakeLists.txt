@@ -46,12 +46,17 @@ option(TADELL_NATIVE "Build for this machine's CPU (-march=native): faster rollo
 # (core/lanes.h); it changes no number, only that libm no longer sets errno,
 # which nothing reads.
 add_compile_options(-fno-math-errno)
+# -ffp-contract=off: no fused multiply-adds, which GCC would otherwise form
+# differently in scalar and in vector code and for different targets. The
+# rollout kernels compiled for AVX2 and AVX-512 (core/kernel.h,
+# domains/domain_impl.h) give the sse2 kernel's bits only with it; in code for
+# the portable target it changes nothing (x86-64 without -march has no FMA).
+add_compile_options(-ffp-contract=off)
 if(TADELL_NATIVE)
-  # -ffp-contract=off: no fused multiply-adds, which GCC would otherwise form
-  # differently in scalar and in vector code, so every lock-step width still
-  # gives the same bits. Results can still differ from the portable build:
-  # Eigen's wider packets sum in another order (docs/performance.md).
-  add_compile_options(-march=native -ffp-contract=off)
+  # Every lock-step width and kernel still gives the same bits, but results can
+  # differ from the portable build: Eigen's wider packets sum in another order
+  # (docs/performance.md).
+  add_compile_options(-march=native)
 endif()
 
 add_library(tadell_warnings INTERFACE)

@@ -13,10 +13,11 @@
 // double and for every vector type, and do per lane exactly what the scalar
 // version does, with the same IEEE operations in the same order. That is what
 // makes the lock-step loop give the same bits as the one-episode loop (W = 1)
-// for every episode (tests/domains/lockstep_test.cc): the only differences
-// could come from contracting a*b+c into a fused multiply-add, which the
-// portable build cannot do (x86-64 without -march has no FMA instruction);
-// with TADELL_NATIVE, GCC may contract scalar and vector code differently.
+// for every episode (tests/domains/lockstep_test.cc), and every rollout kernel
+// (core/kernel.h) the same bits as the SSE2 one (tests/domains/kernel_test.cc):
+// the only differences could come from contracting a*b+c into a fused
+// multiply-add, which GCC would do differently in scalar and vector code and
+// for different targets; every build passes -ffp-contract=off (CMakeLists.txt).
 #pragma once
 
 #include <cmath>
@@ -122,8 +123,18 @@ concept LaneMask = (kMaskLaneCount<M> > 1);
 template <class M>
 concept GccLaneMask = LaneMask<M> && !std::is_class_v<M>;
 
+// The mask type of a value type: Lanes<W>::M, except for V4d, the 4-lane type of the AVX2
+// kernel (core/kernel.h), whose comparisons give V4m.
 template <class T>
-using MaskOf = typename Lanes<kLaneCount<T>>::M;
+struct MaskFor {
+  using Type = typename Lanes<kLaneCount<T>>::M;
+};
+template <>
+struct MaskFor<V4d> {
+  using Type = V4m;
+};
+template <class T>
+using MaskOf = typename MaskFor<T>::Type;
 
 // --- scalar versions (W = 1) ---
 inline double Abs(double x) { return std::abs(x); }

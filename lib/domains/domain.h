@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "core/kernel.h"
 #include "core/registry.h"
 #include "core/rng.h"
 
@@ -140,12 +141,18 @@ class Domain {
   virtual void Rollouts(const Task& task, const Eigen::VectorXd& theta,
                         const RolloutOptions& options, int episodes, Rng& rng,
                         RolloutBatch* out) const = 0;
-  // Rollouts with `lanes` (1, 2, 4 or 8) episodes advanced in lock step.
-  // Every choice gives the same bits; Rollouts uses the fastest. lanes = 1
-  // is the plain one-episode-at-a-time loop (tests and benchmarks compare it).
+  // Rollouts with `lanes` (1, 2, 4 or 8) episodes advanced in lock step, on
+  // the sse2 kernel. Every choice gives the same bits. lanes = 1 is the plain
+  // one-episode-at-a-time loop (tests and benchmarks compare it).
   virtual void RolloutsInLockStep(const Task& task, const Eigen::VectorXd& theta,
                                   const RolloutOptions& options, int episodes, Rng& rng,
                                   RolloutBatch* out, int lanes) const = 0;
+  // Rollouts on the given kernel (core/kernel.h), with its lane width; Rollouts
+  // is this with ActiveKernel(). Every kernel gives the same bits. The CPU must
+  // support the kernel (CpuSupports; a failed check otherwise).
+  virtual void RolloutsOnKernel(const Task& task, const Eigen::VectorXd& theta,
+                                const RolloutOptions& options, int episodes, Rng& rng,
+                                RolloutBatch* out, Kernel kernel) const = 0;
 
   // One trajectory from exactly x0 (no start noise): with `theta` the policy
   // Theta x plus sigma noise; with `actions` (steps x da) those actions.

@@ -19,6 +19,7 @@
 #include <optional>
 
 #include "core/check.h"
+#include "core/kernel.h"
 #include "core/lanes.h"
 #include "domains/domain.h"
 
@@ -147,46 +148,50 @@ class DomainImpl final : public Domain {
 
   void Rollouts(const Task& task, const Eigen::VectorXd& theta, const RolloutOptions& o,
                 int episodes, Rng& rng, RolloutBatch* out) const override {
-    RolloutsInLockStep(task, theta, o, episodes, rng, out, kRolloutLanes);
+    RolloutsOnKernel(task, theta, o, episodes, rng, out, ActiveKernel());
   }
 
   void RolloutsInLockStep(const Task& task, const Eigen::VectorXd& theta, const RolloutOptions& o,
                           int episodes, Rng& rng, RolloutBatch* out, int lanes) const override {
-    TADELL_CHECK_GT(episodes, 0);
-    TADELL_CHECK_GT(o.horizon, 0);
-    TADELL_CHECK_EQ(task.x0.size(), kS);
-    if (o.accumulate_score) TADELL_CHECK_GT(o.sigma, 0.0);
-    if (!o.start_box.empty()) TADELL_CHECK_EQ(static_cast<int>(o.start_box.size()), kS);
+    RunBatch(task, theta, o, episodes, rng, out, [&](const Params& p, const Gain& gain,
+                                                     std::uint64_t key, XxSums* xx_total) {
+      switch (lanes) {
+        case 1:
+          LockStep<Lanes<1>::V>(p, gain, o, task.x0, episodes, key, out, xx_total);
+          break;
+        case 2:
+          LockStep<Lanes<2>::V>(p, gain, o, task.x0, episodes, key, out, xx_total);
+          break;
+        case 4:
+          LockStep<Lanes<4>::V>(p, gain, o, task.x0, episodes, key, out, xx_total);
+          break;
+        case 8:
+          LockStep<Lanes<8>::V>(p, gain, o, task.x0, episodes, key, out, xx_total);
+          break;
+        default:
+          TADELL_CHECK_MSG(false, "lanes must be 1, 2, 4 or 8");
+      }
+    });
+  }
 
-    out->psi.setZero(o.accumulate_score ? episodes : 0, kS * kA);
-    out->disc_return.setZero(episodes);
-    out->reward_sum.setZero(episodes);
-    out->weighted_xx.setZero(kS, kS);
-    out->horizon = o.horizon;
-    out->failures = 0;
-    // One draw of the batch's stream keys the episodes' own streams
-    // {key, e} (domain.h), so episode e's numbers depend on nothing else.
-    const std::uint64_t key = rng.NextU64();
-    const Params p = D::FromVector(task.params);
-    const Gain gain = ToGain(theta);
-    Eigen::Matrix<double, kS, kS> xx_total = Eigen::Matrix<double, kS, kS>::Zero();
-    switch (lanes) {
-      case 1:
-        LockStep<1>(p, gain, o, task.x0, episodes, key, out, &xx_total);
-        break;
-      case 2:
-        LockStep<2>(p, gain, o, task.x0, episodes, key, out, &xx_total);
-        break;
-      case 4:
-        LockStep<4>(p, gain, o, task.x0, episodes, key, out, &xx_total);
-        break;
-      case 8:
-        LockStep<8>(p, gain, o, task.x0, episodes, key, out, &xx_total);
-        break;
-      default:
-        TADELL_CHECK_MSG(false, "lanes must be 1, 2, 4 or 8");
-    }
-    out->weighted_xx = xx_total;
+  void RolloutsOnKernel(const Task& task, const Eigen::VectorXd& theta, const RolloutOptions& o,
+                        int episodes, Rng& rng, RolloutBatch* out, Kernel kernel) const override {
+    TADELL_CHECK_MSG(CpuSupports(kernel), "this CPU cannot run the " << KernelName(kernel)
+                                                                     << " kernel");
+    RunBatch(task, theta, o, episodes, rng, out, [&](const Params& p, const Gain& gain,
+                                                     std::uint64_t key, XxSums* xx_total) {
+      switch (kernel) {
+        case Kernel::kSse2:
+          LockStep<typename Lanes<kRolloutLanes>::V>(p, gain, o, task.x0, episodes, key, out, xx_total);
+          break;
+        case Kernel::kAvx2:
+          LockStepAvx2(p, gain, o, task.x0, episodes, key, out, xx_total);
+          break;
+        case Kernel::kAvx512:
+          LockStepAvx512(p, gain, o, task.x0, episodes, key, out, xx_total);
+          break;
+      }
+    });
   }
 
   Trajectory SimulatePolicy(const Task& task, const Eigen::VectorXd& x0,
@@ -213,11 +218,40 @@ class DomainImpl final : public Domain {
   }
 
  private:
-  // Episodes per lock-step group in Rollouts (any choice gives the same
-  // bits): D::kRolloutLanes if the domain sets it, else 4 (two SSE2
+  using XxSums = Eigen::Matrix<double, kS, kS>;
+
+  // The checks and the bookkeeping of a batch around `run(p, gain, key, &xx_total)`, which
+  // fills `out` and the x x' sums: one LockStep of some lane type.
+  template <class Run>
+  void RunBatch(const Task& task, const Eigen::VectorXd& theta, const RolloutOptions& o,
+                int episodes, Rng& rng, RolloutBatch* out, Run&& run) const {
+    TADELL_CHECK_GT(episodes, 0);
+    TADELL_CHECK_GT(o.horizon, 0);
+    TADELL_CHECK_EQ(task.x0.size(), kS);
+    if (o.accumulate_score) TADELL_CHECK_GT(o.sigma, 0.0);
+    if (!o.start_box.empty()) TADELL_CHECK_EQ(static_cast<int>(o.start_box.size()), kS);
+
+    out->psi.setZero(o.accumulate_score ? episodes : 0, kS * kA);
+    out->disc_return.setZero(episodes);
+    out->reward_sum.setZero(episodes);
+    out->weighted_xx.setZero(kS, kS);
+    out->horizon = o.horizon;
+    out->failures = 0;
+    // One draw of the batch's stream keys the episodes' own streams
+    // {key, e} (domain.h), so episode e's numbers depend on nothing else.
+    const std::uint64_t key = rng.NextU64();
+    const Params p = D::FromVector(task.params);
+    const Gain gain = ToGain(theta);
+    XxSums xx_total = XxSums::Zero();
+    run(p, gain, key, &xx_total);
+    out->weighted_xx = xx_total;
+  }
+
+  // Episodes per lock-step group of the sse2 kernel (any choice gives the
+  // same bits): D::kRolloutLanes if the domain sets it, else 4 (two SSE2
   // registers), the fastest for sm, cart-pole and the bicycle in the portable
-  // build; 8 (one AVX-512 register) on every domain when the build targets
-  // AVX-512 (TADELL_NATIVE on such a machine; docs/performance.md).
+  // build; 8 (one AVX-512 register) on every domain when the whole build
+  // targets AVX-512 (TADELL_NATIVE on such a machine; docs/performance.md).
   static constexpr int kRolloutLanes = [] {
 #if defined(__AVX512F__)
     return 8;
@@ -228,6 +262,32 @@ class DomainImpl final : public Domain {
       return 4;
 #endif
   }();
+
+  // The avx2 and avx512 kernels (core/kernel.h): LockStep with 4 lanes in one YMM register and
+  // with 8 in one ZMM register, compiled for those instruction sets by the target attribute.
+  // Only these two functions are: `flatten` inlines every call in them (LockStep, RK4, the
+  // domain's Derivative, the normals, ...) into their bodies, which are compiled for the
+  // target; a call that is not inlined (the ziggurat's noinline slow path, libm's pow) goes to
+  // the one portable copy of its function. So no AVX-compiled copy of a function shared with
+  // the rest of the program exists for the linker to pick (tests/domains/kernel_isa_check.sh
+  // checks the binary). The same bits as the sse2 kernel: each lane does the IEEE operations
+  // of the one-episode loop in the same order (core/lanes.h), nothing is contracted into a
+  // fused multiply-add (-ffp-contract=off, CMakeLists.txt), the sums over episodes run in
+  // episode order whatever the width, and libm is called per episode as in the sse2 kernel.
+  template <class V = V4d>
+  [[gnu::target("avx2"), gnu::flatten]] void LockStepAvx2(const Params& p, const Gain& gain,
+                                                          const RolloutOptions& o,
+                                                          const Eigen::VectorXd& x0, int episodes,
+                                                          std::uint64_t key, RolloutBatch* out,
+                                                          XxSums* xx_total) const {
+    LockStep<V>(p, gain, o, x0, episodes, key, out, xx_total);
+  }
+  template <class V = V8d>
+  [[gnu::target("avx2,avx512f,avx512dq,avx512bw,avx512vl"), gnu::flatten]] void LockStepAvx512(
+      const Params& p, const Gain& gain, const RolloutOptions& o, const Eigen::VectorXd& x0,
+      int episodes, std::uint64_t key, RolloutBatch* out, XxSums* xx_total) const {
+    LockStep<V>(p, gain, o, x0, episodes, key, out, xx_total);
+  }
 
   static StateOf<double> ToState(const Eigen::VectorXd& x) {
     TADELL_CHECK_EQ(x.size(), kS);
@@ -257,13 +317,14 @@ class DomainImpl final : public Domain {
   // adds), then contributes nothing more; its state is frozen at the last
   // in-bounds one so its lanes stay finite. The group stops when every lane
   // has failed. Each lane does exactly the scalar operations of W = 1, so
-  // every W gives the same bits (tests/domains/lockstep_test.cc).
-  template <int W>
+  // every W gives the same bits (tests/domains/lockstep_test.cc). V is the
+  // lane type: double, V2d, Q2d or V8d (Lanes<W>::V), or V4d (the avx2 kernel).
+  template <class V>
   void LockStep(const Params& p, const Gain& gain, const RolloutOptions& o,
                 const Eigen::VectorXd& x0, int episodes, std::uint64_t key, RolloutBatch* out,
-                Eigen::Matrix<double, kS, kS>* xx_total) const {
-    using V = typename Lanes<W>::V;
-    using M = typename Lanes<W>::M;
+                XxSums* xx_total) const {
+    constexpr int W = kLaneCount<V>;
+    using M = MaskOf<V>;
     const bool score = o.accumulate_score;
     const double inv_var = score ? 1.0 / (o.sigma * o.sigma) : 0.0;
     const double dt = spec_.dt;
@@ -274,7 +335,7 @@ class DomainImpl final : public Domain {
       std::array<bool, W> alive{};
       M live{};
       StateOf<V> x;
-      StartGroup<W>(o, x0, key, e0, n, rngs, alive, live, x);
+      StartGroup<V>(o, x0, key, e0, n, rngs, alive, live, x);
       std::array<V, kA * kS> psi{};         // score sums, action-major like theta
       std::array<V, kS*(kS + 1) / 2> xx{};  // sum_h x x', upper triangle
       V disc{}, sum{};
@@ -352,14 +413,13 @@ class DomainImpl final : public Domain {
   // on sm with 8 lanes). As it is, GCC 12 makes the inlining decisions it
   // made before the split (but for Rng::ForStream, once per episode, in two
   // instantiations) and the benchmarks do not move.
-  template <int W>
+  template <class V>
   [[gnu::always_inline]] static void StartGroup(const RolloutOptions& o, const Eigen::VectorXd& x0,
                                                 std::uint64_t key, int e0, int n,
-                                                std::array<std::optional<Rng>, W>& rngs,
-                                                std::array<bool, W>& alive,
-                                                typename Lanes<W>::M& live,
-                                                StateOf<typename Lanes<W>::V>& x) {
-    using V = typename Lanes<W>::V;
+                                                std::array<std::optional<Rng>, kLaneCount<V>>& rngs,
+                                                std::array<bool, kLaneCount<V>>& alive,
+                                                MaskOf<V>& live, StateOf<V>& x) {
+    constexpr int W = kLaneCount<V>;
     const bool whole_box = !o.start_box.empty();
     std::array<std::array<double, W>, kS> start{};
     for (int l = 0; l < W; ++l) {
