@@ -16,6 +16,7 @@
 #include "commands.h"
 #include "core/check.h"
 #include "core/interrupt.h"
+#include "core/kernel.h"
 #include "core/text.h"
 #include "core/version.h"
 
@@ -279,7 +280,12 @@ int main(int argc, char** argv) {
                "tadell"};
   app.require_subcommand(0, 1);
   bool show_version = false;
-  app.add_flag("--version", show_version, "print version and git revision");
+  app.add_flag("--version", show_version, "print version, git revision and rollout kernel");
+  std::string kernel;
+  app.add_option("--kernel", kernel,
+                 "rollout kernel: sse2, avx2 or avx512 (default: TADELL_KERNEL, else the widest "
+                 "this CPU supports; every kernel gives the same results), before the command")
+      ->type_name("K");
   CLI::App* run = AddRun(app, a);
   CLI::App* merge = AddMerge(app, a);
   CLI::App* units =
@@ -308,10 +314,15 @@ int main(int argc, char** argv) {
   }
   namespace cli = tadell::cli;
   try {
+    // Chosen before any work: a kernel this CPU lacks, or a bad TADELL_KERNEL, fails here.
+    if (!kernel.empty())
+      tadell::SetActiveKernel(tadell::ParseKernel(kernel, "--kernel"));
+    else
+      (void)tadell::ActiveKernel();
     if (show_version) {
-      std::printf("tadell %s (git %s, %s build, %s)\n", tadell::Version().c_str(),
+      std::printf("tadell %s (git %s, %s build, %s)\n%s\n", tadell::Version().c_str(),
                   tadell::GitRevision().c_str(), tadell::BuildType().c_str(),
-                  tadell::Compiler().c_str());
+                  tadell::Compiler().c_str(), tadell::KernelReport().c_str());
       return 0;
     }
     if (*run) return cli::Run(a);

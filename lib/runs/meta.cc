@@ -6,6 +6,7 @@
 #include "core/files.h"
 #include "core/host.h"
 #include "core/interrupt.h"
+#include "core/kernel.h"
 #include "core/version.h"
 #include "results/summary.h"
 #include "runs/runner.h"
@@ -33,6 +34,7 @@ json NewMeta(const RunConfig& config, const RunOptions& options) {
           {"git_revision", GitRevision()},
           {"build_type", BuildType()},
           {"compiler", Compiler()},
+          {"rollout_kernel", KernelName(ActiveKernel())},
           {"host", HostName()},
           {"command_line", options.command_line},
           {"name", config.Name()},
