@@ -106,6 +106,20 @@ set_tests_properties(size_limits size_limits_catches_long_function PROPERTIES LA
 set_tests_properties(size_limits_catches_long_function PROPERTIES
   PASS_REGULAR_EXPRESSION "^tests/size/functions\\.cc:358: function TooLong is 81 lines \\(limit 80\\)\ncheck_size\\.py: 1 violation ")
 
+# AVX instructions only in the rollout kernels of the tadell binary, each
+# compiled for its target, no FMA, no libmvec (core/kernel.h) ...
+add_test(NAME kernel_isa
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/domains/kernel_isa_check.sh $<TARGET_FILE:tadell>)
+# ... and the check does catch AVX code outside them (domains/isa_violation.cc, built with -mavx2).
+add_executable(kernel_isa_violation domains/isa_violation.cc)
+target_compile_options(kernel_isa_violation PRIVATE -mavx2)
+add_test(NAME kernel_isa_catches_avx_outside_the_kernels
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/domains/kernel_isa_check.sh $<TARGET_FILE:kernel_isa_violation>)
+set_tests_properties(kernel_isa kernel_isa_catches_avx_outside_the_kernels PROPERTIES
+  LABELS unit TIMEOUT 60 SKIP_RETURN_CODE 77)
+set_tests_properties(kernel_isa_catches_avx_outside_the_kernels PROPERTIES
+  PASS_REGULAR_EXPRESSION "AVX instructions outside the kernels: ScaleAndAdd")
+
 # One smoke run (configs/smoke.yaml) shared by the checks below that read a
 # finished run: FIXTURES_REQUIRED smoke makes CTest run it first, once.
 set(TADELL_SMOKE_DIR ${CMAKE_BINARY_DIR}/fixtures/smoke)
@@ -119,6 +133,14 @@ set_tests_properties(smoke_run PROPERTIES FIXTURES_SETUP smoke LABELS e2e TIMEOU
 add_test(NAME golden_smoke
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.sh ${CMAKE_CURRENT_SOURCE_DIR}/golden ${TADELL_SMOKE_DIR})
 set_tests_properties(golden_smoke PROPERTIES FIXTURES_REQUIRED smoke LABELS e2e TIMEOUT 60)
+# The same run on the sse2 kernel, forced (what a CPU with SSE2 only runs): the same files.
+set(TADELL_SMOKE_SSE2_DIR ${CMAKE_BINARY_DIR}/fixtures/smoke_sse2)
+add_test(NAME golden_smoke_sse2_kernel
+  COMMAND bash -c "set -e; rm -rf '${TADELL_SMOKE_SSE2_DIR}'; \
+    TADELL_KERNEL=sse2 '$<TARGET_FILE:tadell>' run '${CMAKE_SOURCE_DIR}/configs/smoke.yaml' --out '${TADELL_SMOKE_SSE2_DIR}' --threads 2; \
+    grep -q '\"rollout_kernel\": \"sse2\"' '${TADELL_SMOKE_SSE2_DIR}/meta.json'; \
+    bash '${CMAKE_CURRENT_SOURCE_DIR}/check_golden.sh' '${CMAKE_CURRENT_SOURCE_DIR}/golden' '${TADELL_SMOKE_SSE2_DIR}'")
+set_tests_properties(golden_smoke_sse2_kernel PROPERTIES LABELS e2e TIMEOUT 120)
 
 # The Python unit tests (tests/python/), given the smoke run in TADELL_SMOKE_DIR
 # (about a minute: they draw every paper figure, so not in the `unit` inner loop).

@@ -24,6 +24,7 @@
 
 #include "cli_util.h"
 #include "core/files.h"
+#include "core/kernel.h"
 #include "core/version.h"
 #include "rl/config.h"
 #include "rl/headline.h"
@@ -144,6 +145,7 @@ TEST_F(CliTest, MetaJsonRecordsTheRun) {
   EXPECT_EQ(meta["tadell_version"], Version());
   EXPECT_EQ(meta["git_revision"], GitRevision());
   EXPECT_EQ(meta["build_type"], BuildType());
+  EXPECT_EQ(meta["rollout_kernel"], KernelName(ActiveKernel()));
   EXPECT_EQ(meta["seed"].get<std::uint64_t>(), SmokeConfig().seed);
   EXPECT_EQ(meta["threads"], 1);
   EXPECT_TRUE(Contains(meta["command_line"].get<std::string>(), "run " + kSmoke));
@@ -382,6 +384,16 @@ TEST_F(CliTest, VersionPrintsTheVersion) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(Contains(r.out, "tadell " + Version()));
   EXPECT_TRUE(Contains(r.out, GitRevision()));
+  EXPECT_TRUE(Contains(r.out, std::string("rollout kernel ") + KernelName(ActiveKernel())))
+      << r.out;
+}
+
+TEST_F(CliTest, AnUnknownKernelIsRefusedBeforeAnyWork) {
+  const Result r = Tadell({"--kernel", "avx3", "list"}, scratch_->path());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "unknown rollout kernel; the kernels are sse2, avx2, avx512"))
+      << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 TEST_F(CliTest, UnwritableOutputDirectoryFails) {

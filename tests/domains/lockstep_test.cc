@@ -3,13 +3,15 @@
 // (W = 1), with and without the score, from x0 + noise and from the whole
 // box, with policies that never fail and ones that fail at different steps in
 // different lanes. And an episode's numbers depend only on the batch stream
-// and its index, not on the batch size.
+// and its index, not on the batch size. Every rollout kernel this CPU
+// supports (core/kernel.h: sse2, avx2, avx512) gives the sse2 kernel's bits.
 #include <cstdint>
 #include <cstring>
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include "core/kernel.h"
 #include "core/rng.h"
 #include "domain_test_util.h"
 #include "domains/domain.h"
@@ -117,6 +119,77 @@ TEST(LockStepTest, AnEpisodeDoesNotDependOnTheBatchSize) {
     }
     // The episodes are not copies of one another.
     EXPECT_NE(large.reward_sum[0], large.reward_sum[1]);
+  }
+}
+
+// Each kernel this CPU runs against the sse2 one, bit for bit, on every domain: with and
+// without the score and the x x' sums, from x0 + noise and from the whole box, batch sizes
+// that fill no group of 4 or 8 and ones that do, policies that never fail, that fail at
+// different steps in different lanes, and one so wild that the states overflow to inf and NaN
+// within an RK4 step (cart-pole's sin and cos then take libm in those lanes, core/vmath.h).
+TEST(KernelTest, EveryKernelThisCpuRunsGivesTheSse2Bits) {
+  int kernels_run = 0;
+  for (const Kernel kernel : kKernels) {
+    if (kernel == Kernel::kSse2 || !CpuSupports(kernel)) continue;
+    ++kernels_run;
+    SCOPED_TRACE(KernelName(kernel));
+    for (const auto& entry : Domains().entries()) {
+      SCOPED_TRACE(entry.name);
+      const Domain& domain = *entry.value;
+      const DomainSpec& spec = domain.spec();
+      Rng task_rng(109);
+      long failures = 0, episodes_run = 0;
+      for (int policy = 0; policy < 5; ++policy) {
+        const Task t = SampleTask(spec, spec.start_box, task_rng);
+        Eigen::VectorXd theta;
+        if (policy == 0) theta = domain_test::LqrTheta(domain, t);
+        if (policy == 1) theta = LockstepRandomTheta(spec, 0.5, task_rng);
+        if (policy == 2) theta = LockstepRandomTheta(spec, 20.0, task_rng);
+        if (policy == 3) theta = Eigen::VectorXd::Constant(spec.policy_dim(), 20.0);
+        if (policy == 4) theta = Eigen::VectorXd::Constant(spec.policy_dim(), 1e300);
+        for (const int sums : {0, 1, 2})  // rewards only; with psi; with psi and x x'
+          for (const bool whole_box : {false, true})
+            for (const int episodes : {1, 5, 8, 20, 21}) {
+              SCOPED_TRACE(::testing::Message() << "policy " << policy << " sums " << sums
+                                                << " box " << whole_box << " N " << episodes);
+              RolloutOptions o;
+              o.horizon = 50;
+              o.sigma = 0.3;
+              o.gamma = 0.97;
+              o.accumulate_score = sums > 0;
+              o.accumulate_xx = sums > 1;
+              if (whole_box) o.start_box = spec.start_box;
+              Rng rng_sse2(17 + episodes), rng(17 + episodes);
+              RolloutBatch sse2, b;
+              domain.RolloutsOnKernel(t, theta, o, episodes, rng_sse2, &sse2, Kernel::kSse2);
+              domain.RolloutsOnKernel(t, theta, o, episodes, rng, &b, kernel);
+              EXPECT_TRUE(LockstepSameBatch(b, sse2));
+              EXPECT_EQ(rng.NextU64(), rng_sse2.NextU64());
+              failures += sse2.failures;
+              episodes_run += episodes;
+            }
+      }
+      EXPECT_GT(failures, 0);
+      EXPECT_LT(failures, episodes_run);
+    }
+  }
+  if (kernels_run == 0) GTEST_SKIP() << "this CPU runs the sse2 kernel only";
+}
+
+// The reference of the test above gives the one-episode loop's bits itself.
+TEST(KernelTest, TheSse2KernelGivesTheOneEpisodeBits) {
+  for (const auto& entry : Domains().entries()) {
+    SCOPED_TRACE(entry.name);
+    const Domain& domain = *entry.value;
+    Rng task_rng(113);
+    const Task t = SampleTask(domain.spec(), domain.spec().start_box, task_rng);
+    const Eigen::VectorXd theta = LockstepRandomTheta(domain.spec(), 3.0, task_rng);
+    RolloutOptions o;
+    RolloutBatch one, sse2;
+    Rng a(19), b(19);
+    domain.RolloutsInLockStep(t, theta, o, 13, a, &one, 1);
+    domain.RolloutsOnKernel(t, theta, o, 13, b, &sse2, Kernel::kSse2);
+    EXPECT_TRUE(LockstepSameBatch(sse2, one));
   }
 }
 
