@@ -4,9 +4,12 @@
 //       (policy, noise, RK4, failure test and reward included); items = simulated
 //       steps, so items_per_second is steps/s on one core. score:1 also
 //       accumulates psi and the x x' sums (a learning batch), score:0 only the
-//       rewards (an evaluation batch). Episodes run 4 in lock step.
-//   BM_Rollouts/<domain>/score:1/lanes:{1,2,8}  the same with W episodes in
-//       lock step; lanes:1 is the library's one-episode-at-a-time path.
+//       rewards (an evaluation batch). It runs on the active rollout kernel
+//       (core/kernel.h: the widest this CPU supports, or TADELL_KERNEL).
+//   BM_Rollouts/<domain>/score:1/kernel:{sse2,avx2,avx512}  the same on each
+//       kernel this CPU supports, with that kernel's lane width.
+//   BM_Rollouts/<domain>/score:1/lanes:{1,2,4,8}  the same with W episodes in
+//       lock step on the sse2 kernel; lanes:1 is the one-episode-at-a-time path.
 //   BM_PlainLoop/<domain>  a plain loop written here: the same arithmetic
 //       (DomainImpl's Rk4, failure test, reward and action, the same streams),
 //       one episode after the other, no masks; it checks once that it
@@ -31,6 +34,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/check.h"
+#include "core/kernel.h"
 #include "core/rng.h"
 #include "domains/bicycle.h"
 #include "domains/cartpole.h"
@@ -102,7 +106,10 @@ Setup MakeSetup(const std::string& name, bool score) {
   return s;
 }
 
-void BM_Rollouts(benchmark::State& state, const std::string& name, bool score, int lanes) {
+// lanes 0: Rollouts (the active kernel); lanes -1: RolloutsOnKernel(kernel);
+// else RolloutsInLockStep(lanes).
+void BM_Rollouts(benchmark::State& state, const std::string& name, bool score, int lanes,
+                 Kernel kernel) {
   const Setup s = MakeSetup(name, score);
   Rng rng(2);
   RolloutBatch batch;
@@ -110,6 +117,8 @@ void BM_Rollouts(benchmark::State& state, const std::string& name, bool score, i
   for (auto _ : state) {
     if (lanes == 0)
       s.domain->Rollouts(s.task, s.theta, s.options, kEpisodes, rng, &batch);
+    else if (lanes < 0)
+      s.domain->RolloutsOnKernel(s.task, s.theta, s.options, kEpisodes, rng, &batch, kernel);
     else
       s.domain->RolloutsInLockStep(s.task, s.theta, s.options, kEpisodes, rng, &batch, lanes);
     benchmark::DoNotOptimize(batch.reward_sum.data());
@@ -236,11 +245,16 @@ void RegisterAll() {
     for (bool score : {true, false})
       benchmark::RegisterBenchmark(
           ("BM_Rollouts/" + name + (score ? "/score:1" : "/score:0")).c_str(), BM_Rollouts, name,
-          score, 0);
+          score, 0, Kernel::kSse2);
+    for (Kernel kernel : kKernels)
+      if (CpuSupports(kernel))
+        benchmark::RegisterBenchmark(
+            ("BM_Rollouts/" + name + "/score:1/kernel:" + KernelName(kernel)).c_str(),
+            BM_Rollouts, name, true, -1, kernel);
     for (int lanes : {1, 2, 4, 8})
       benchmark::RegisterBenchmark(
           ("BM_Rollouts/" + name + "/score:1/lanes:" + std::to_string(lanes)).c_str(), BM_Rollouts,
-          name, true, lanes);
+          name, true, lanes, Kernel::kSse2);
     benchmark::RegisterBenchmark(("BM_Enac/" + name).c_str(), BM_Enac, name);
     benchmark::RegisterBenchmark(("BM_Reinforce/" + name).c_str(), BM_Reinforce, name);
     benchmark::RegisterBenchmark(("BM_HessianGamma/" + name).c_str(), BM_HessianGamma, name);
@@ -257,6 +271,7 @@ void RegisterAll() {
 
 int main(int argc, char** argv) {
   tadell::RegisterAll();
+  benchmark::AddCustomContext("rollout_kernel", tadell::KernelReport());
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
