@@ -33,10 +33,15 @@ TEST(KernelChoiceTest, NamesRoundTrip) {
 
 TEST(KernelChoiceTest, EveryX8664CpuRunsSse2AndTheWiderKernelsNeedTheNarrower) {
   EXPECT_TRUE(CpuSupports(Kernel::kSse2));
-  if (CpuSupports(Kernel::kAvx512)) EXPECT_TRUE(CpuSupports(Kernel::kAvx2));
+  if (CpuSupports(Kernel::kAvx512)) {
+    EXPECT_TRUE(CpuSupports(Kernel::kAvx2));
+  }
   EXPECT_TRUE(CpuSupports(BestKernel()));
-  for (const Kernel k : kKernels)
-    if (CpuSupports(k)) EXPECT_GE(static_cast<int>(BestKernel()), static_cast<int>(k));
+  for (const Kernel k : kKernels) {
+    if (CpuSupports(k)) {
+      EXPECT_GE(static_cast<int>(BestKernel()), static_cast<int>(k));
+    }
+  }
 }
 
 TEST(KernelChoiceTest, AnUnknownNameListsTheKernels) {

@@ -24,11 +24,11 @@ objdump -d --no-show-raw-insn -C "$1" | awk '
   /^[0-9a-f]+ <.*>:$/ {
     fn = $0; sub(/^[0-9a-f]+ </, "", fn); sub(/>:$/, "", fn)
     kernel = ""
-    if (fn ~ /::LockStepAvx2\(/) kernel = "avx2"
-    if (fn ~ /::LockStepAvx512\(/) kernel = "avx512"
+    if (fn ~ /::LockStepAvx2(<[^>]*>)?\(/) kernel = "avx2"
+    if (fn ~ /::LockStepAvx512(<[^>]*>)?\(/) kernel = "avx512"
     if (kernel != "") {
-      domain = fn; sub(/::LockStepAvx.*/, "", domain)
-      kernels[kernel " " domain] = 1
+      domain = fn; sub(/::LockStepAvx.*/, "", domain); sub(/^void /, "", domain)
+      kernels[kernel SUBSEP domain] = 1
     }
     next
   }
@@ -48,13 +48,13 @@ objdump -d --no-show-raw-insn -C "$1" | awk '
     count = 0
     for (k in kernels) {
       count++
-      split(k, kd, " ")
+      split(k, kd, SUBSEP)
       if (kd[1] == "avx2" && !(kd[2] in ymm)) { print "no YMM register in the avx2 kernel of " kd[2]; bad = 1 }
       if (kd[1] == "avx512" && !(kd[2] in zmm)) { print "no ZMM register in the avx512 kernel of " kd[2]; bad = 1 }
     }
     for (k in kernels) {
-      split(k, kd, " ")
-      other = (kd[1] == "avx2" ? "avx512" : "avx2") " " kd[2]
+      split(k, kd, SUBSEP)
+      other = (kd[1] == "avx2" ? "avx512" : "avx2") SUBSEP kd[2]
       if (!(other in kernels)) { print "only one kernel for " kd[2]; bad = 1 }
     }
     if (count == 0) { print "no kernel function found"; bad = 1 }
