@@ -44,6 +44,19 @@ Eigen::VectorXd LockstepRandomTheta(const DomainSpec& spec, double scale, Rng& r
   return theta;
 }
 
+// Test policy `policy` (0-4) for task t: the LQR gain (no failures), a mild
+// random gain, a wild one, positive feedback on every coordinate (episodes
+// fail, at different steps in different lanes), and gains so large that the
+// states overflow to inf and NaN within an RK4 step.
+Eigen::VectorXd LockstepPolicy(int policy, const Domain& domain, const Task& t, Rng& rng) {
+  const DomainSpec& spec = domain.spec();
+  if (policy == 0) return domain_test::LqrTheta(domain, t);
+  if (policy == 1) return LockstepRandomTheta(spec, 0.5, rng);
+  if (policy == 2) return LockstepRandomTheta(spec, 20.0, rng);
+  if (policy == 3) return Eigen::VectorXd::Constant(spec.policy_dim(), 20.0);
+  return Eigen::VectorXd::Constant(spec.policy_dim(), 1e300);
+}
+
 TEST(LockStepTest, EveryLaneWidthGivesTheSameBitsAsOneEpisodeAtATime) {
   for (const auto& entry : Domains().entries()) {
     SCOPED_TRACE(entry.name);
@@ -53,14 +66,7 @@ TEST(LockStepTest, EveryLaneWidthGivesTheSameBitsAsOneEpisodeAtATime) {
     long failures = 0, episodes_run = 0;
     for (int policy = 0; policy < 4; ++policy) {
       const Task t = SampleTask(spec, spec.start_box, task_rng);
-      // The LQR gain (no failures), a mild random gain, a wild one, and
-      // positive feedback on every coordinate (episodes fail, at different
-      // steps in different lanes).
-      Eigen::VectorXd theta;
-      if (policy == 0) theta = domain_test::LqrTheta(domain, t);
-      if (policy == 1) theta = LockstepRandomTheta(spec, 0.5, task_rng);
-      if (policy == 2) theta = LockstepRandomTheta(spec, 20.0, task_rng);
-      if (policy == 3) theta = Eigen::VectorXd::Constant(spec.policy_dim(), 20.0);
+      const Eigen::VectorXd theta = LockstepPolicy(policy, domain, t, task_rng);
       for (const bool score : {true, false})
         for (const bool whole_box : {false, true})
           for (const int episodes : {1, 3, 20, 21}) {
@@ -141,12 +147,7 @@ TEST(KernelTest, EveryKernelThisCpuRunsGivesTheSse2Bits) {
       long failures = 0, episodes_run = 0;
       for (int policy = 0; policy < 5; ++policy) {
         const Task t = SampleTask(spec, spec.start_box, task_rng);
-        Eigen::VectorXd theta;
-        if (policy == 0) theta = domain_test::LqrTheta(domain, t);
-        if (policy == 1) theta = LockstepRandomTheta(spec, 0.5, task_rng);
-        if (policy == 2) theta = LockstepRandomTheta(spec, 20.0, task_rng);
-        if (policy == 3) theta = Eigen::VectorXd::Constant(spec.policy_dim(), 20.0);
-        if (policy == 4) theta = Eigen::VectorXd::Constant(spec.policy_dim(), 1e300);
+        const Eigen::VectorXd theta = LockstepPolicy(policy, domain, t, task_rng);
         for (const int sums : {0, 1, 2})  // rewards only; with psi; with psi and x x'
           for (const bool whole_box : {false, true})
             for (const int episodes : {1, 5, 8, 20, 21}) {
