@@ -211,16 +211,20 @@ CsvLayout CsvLocate(const CsvTable& t, const CsvDataOptions& o,
   return l;
 }
 
-// The largest magnitude of a target, or of a feature the fits see as
-// written (standardize: false): the base fits sum squares and products of
-// these over a task's rows (X'X, X'y), which overflow to inf from about
-// 1e154, and long before that lose every digit of the smaller columns.
+// The largest magnitude of a target or a feature: the base fits sum squares
+// and products of these over a task's rows (X'X, X'y), which overflow to
+// inf from about 1e154 and long before that lose every digit of the smaller
+// columns, whenever the features are used as written (preprocess.features:
+// none; the standardising itself is exact at any scale, but a descriptor
+// aggregate of such a column is not).
 constexpr double kCsvMaxMagnitude = 1e100;
 
-void CsvCheckMagnitudes(const CsvTable& t, const Eigen::MatrixXd& values, const CsvLayout& l,
-                        const CsvDataOptions& o) {
+void CsvCheckMagnitudes(const CsvTable& t, const Eigen::MatrixXd& values, const CsvLayout& l) {
   std::vector<int> cols = {l.target};
-  if (!o.standardize) cols.insert(cols.end(), l.features.begin(), l.features.end());
+  cols.insert(cols.end(), l.features.begin(), l.features.end());
+  // Descriptor columns too: standardising them squares their deviations.
+  for (int c : l.descriptors)
+    if (c >= 0) cols.push_back(c);
   for (int r = 0; r < t.Rows(); ++r)
     for (int col : cols) {
       const double v = values(r, l.value_col[col]);
@@ -228,8 +232,7 @@ void CsvCheckMagnitudes(const CsvTable& t, const Eigen::MatrixXd& values, const 
         throw InputError(t.Where(r) + ", column '" + Printable(t.header[col]) +
                          "': " + FormatDouble(v) +
                          " is beyond +-1e100, where the fits' sums of squares "
-                         "overflow; rescale the column" +
-                         (col == l.target ? std::string() : " (or set standardize: true)"));
+                         "overflow; rescale the column");
     }
 }
 
@@ -270,7 +273,7 @@ SupervisedData LoadCsvData(const CsvDataOptions& o) {
   const CsvTable t = CsvRead(o.file, CsvReadBytes(o.file, "data file"));
   const CsvLayout layout = CsvLocate(t, o, features, entries);
   const Eigen::MatrixXd values = CsvNumericColumns(t, layout.numeric);
-  CsvCheckMagnitudes(t, values, layout, o);
+  CsvCheckMagnitudes(t, values, layout);
   if (o.problem == Problem::kClassification)
     CsvCheckLabels(t, values, layout.value_col[layout.target], layout.target);
   const std::vector<CsvTaskRows> groups = CsvGroupTasks(t, layout.task);
@@ -289,6 +292,15 @@ SupervisedData LoadCsvData(const CsvDataOptions& o) {
     const CsvTable d =
         CsvRead(o.descriptor_file, CsvReadBytes(o.descriptor_file, "descriptor file"));
     const Eigen::MatrixXd task_level = CsvTaskLevelDescriptors(d, o.task, task_columns, t, groups);
+    for (Eigen::Index i = 0; i < task_level.rows(); ++i)
+      for (Eigen::Index j = 0; j < task_level.cols(); ++j)
+        if (std::abs(task_level(i, j)) > kCsvMaxMagnitude)
+          throw InputError(o.descriptor_file + ": task '" +
+                           Printable(groups[static_cast<std::size_t>(i)].name) + "', column '" +
+                           Printable(task_columns[static_cast<std::size_t>(j)]) + "': " +
+                           FormatDouble(task_level(i, j)) +
+                           " is beyond +-1e100, where the descriptor standardising's sums of "
+                           "squares overflow; rescale the column");
     for (std::size_t i = 0; i < groups.size(); ++i) {
       Eigen::VectorXd& m = data.tasks[i].descriptor;
       m.conservativeResize(m.size() + task_level.cols());

@@ -536,8 +536,8 @@ def generate(rng, tmp, i):
     d = os.path.join(tmp, "data%04d" % i)
     data = write(os.path.join(d, "data.csv" + (".gz" if gz else "")), raw)
     extra = rng.choice(["", "", "split: {train: 0.5, tune: 0, samples: 0.999}\n".replace("split", "#"),
-                        "passes: 3\n"])
-    csv_extra = rng.choice(["", "", "    standardize: true\n"])
+                        "passes: 3\n", "preprocess: {features: none, target: none}\n"])
+    csv_extra = ""
     cfg = write(os.path.join(d, "config.yaml"), config_text(data, problem, extra, csv_extra))
     tasks = len({row[0] for row in rows if row != [""]}) + appended
     samples = len([row for row in rows if row != [""]]) + appended

@@ -138,15 +138,20 @@ TEST_F(SupervisedRefusalTest, ANumberHasOneSignAndARange) {
   EXPECT_TRUE(Has(LoadError(Options(big)), "'1e400' is outside the range of a double"));
 }
 
-TEST_F(SupervisedRefusalTest, MagnitudesWhoseSquaresOverflowAreRefusedUnlessStandardized) {
+TEST_F(SupervisedRefusalTest, MagnitudesWhoseSquaresOverflowAreRefused) {
   const std::string file = Write("huge.csv", RefusalCsv("1e200"));
   EXPECT_TRUE(Has(LoadError(Options(file)), file + ":3, column 'x1': 1e+200 is beyond +-1e100"));
   CsvDataOptions o = Options(Write("limit.csv", RefusalCsv("1e100")));
   EXPECT_EQ(LoadError(o), "");  // the bound itself is allowed
-  o = Options(file);
-  o.standardize = true;  // then the standardising is responsible for its scale
-  EXPECT_EQ(LoadError(o), "");
-  // A target is never standardised.
+  // A descriptor column of the data file, and of a descriptor file.
+  const std::string descriptor = Write(
+      "descriptor.csv", "task,x1,m,y\na,1,1e300,0\na,2,1e300,1\nb,1,2,1\nb,2,2,0\n");
+  EXPECT_TRUE(Has(LoadError(Options(descriptor)), descriptor + ":2, column 'm': 1e+300"));
+  o = Options(Write("plain.csv", RefusalCsv()));
+  o.descriptor_file = Write("tasks.csv", "task,t\na,1e300\nb,1\n");
+  o.descriptor_columns = {"t"};
+  EXPECT_TRUE(Has(LoadError(o), o.descriptor_file + ": task 'a', column 't': 1e+300 is beyond"));
+  // A target too.
   const std::string target =
       Write("target.csv", "task,x1,m,y\na,1,1,1e300\na,2,1,1\nb,1,2,3\nb,2,2,4\n");
   o = Options(target);
