@@ -2,9 +2,13 @@ cmake_minimum_required(VERSION 3.22)
 # The version is part of every result's provenance (meta.json): 0.2.0 changed
 # the random numbers (per-episode streams, the ziggurat normal; docs/performance.md);
 # 0.2.1 times the runtime study with its thread's CPU clock (no other number moved).
-# 0.3.0 is the faithful reproduction (issue 13): new shipped settings chosen on the
+# 0.3.0 is the faithful reproduction: new shipped settings chosen on the
 # tuning tasks, the feature-subset study's k = |subset| + 1, and new result fields
 # (spectral radius, unstable fraction, IQM, probability of improvement).
+# 0.4.0 adds the 30-trial verdicts, descriptor_ridge and the zero-shot guard.
+# 0.5.0 fits the supervised preprocessing on training rows only, leaves the
+# intercept unpenalised and makes the coupling scale-free (supervised results
+# regenerated; the RL numbers are unchanged).
 project(tadell VERSION 0.5.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
